@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.20)
+project(freecut VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(FREECUT_TOP_LEVEL OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(FREECUT_TOP_LEVEL ON)
+endif()
+
+option(FREECUT_BUILD_TESTS "Build the GoogleTest suites" ${FREECUT_TOP_LEVEL})
+option(FREECUT_BUILD_DEMO "Build the demo game" ${FREECUT_TOP_LEVEL})
+option(FREECUT_BUILD_TOOLS "Build the command-line tools" ${FREECUT_TOP_LEVEL})
+option(FREECUT_ASSERTS "Keep freecut's internal asserts (programmer errors) on in Release" ON)
+option(FREECUT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Warnings for our own targets only (third-party headers are included as SYSTEM).
+add_library(freecut_warnings INTERFACE)
+target_compile_options(freecut_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion)
+
+if(FREECUT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Asserts stay on in tests: Release keeps -O3 but drops NDEBUG only where we ask (see tests/).
+find_package(glm REQUIRED)
+find_package(PkgConfig REQUIRED)
+
+add_subdirectory(modules/cut)
+add_subdirectory(modules/gltf)
+add_subdirectory(modules/io)
+
+if(FREECUT_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(FREECUT_BUILD_DEMO)
+  add_subdirectory(demo)
+endif()
+if(FREECUT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,10 @@
+# freecut_cut: the cutting core. Depends on GLM and the standard library only
+# (src/triangulate_backend.cpp may use the triangulation backend).
+file(GLOB FREECUT_CUT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(freecut_cut STATIC ${FREECUT_CUT_SOURCES})
+add_library(freecut::cut ALIAS freecut_cut)
+target_include_directories(freecut_cut PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(freecut_cut PUBLIC glm::glm PRIVATE freecut_warnings)
+if(FREECUT_ASSERTS)
+  target_compile_definitions(freecut_cut PUBLIC FREECUT_ENABLE_ASSERTS=1)
+endif()

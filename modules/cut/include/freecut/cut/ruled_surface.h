@@ -1,0 +1,71 @@
+#pragma once
+// Stage 1 and 2 of the pipeline: a stroke becomes a B-spline C(u) and is
+// swept into a ruled surface.
+//   Cylinder (orthographic view, world strokes): R(u,v) = C(u) + v * direction
+//   Cone (perspective view):                     R(u,v) = apex + v * (C(u) - apex)
+// u runs over the curve's domain [0,1]; v is unbounded for a cylinder and
+// v > 0 for a cone (in front of the eye).
+
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "freecut/cut/bspline.h"
+#include "freecut/cut/stroke.h"
+#include "freecut/cut/stroke_fit.h"
+
+namespace freecut {
+
+enum class SurfaceKind { Cylinder, Cone };
+
+struct RuledSurface {
+    SurfaceKind kind = SurfaceKind::Cylinder;
+    BSpline curve;                        ///< directrix C(u), domain [0,1]
+    std::vector<PolynomialSpan> spans;    ///< power basis of curve (filled by makeRuledSurface)
+    glm::dvec3 direction{0.0, 0.0, -1.0};  ///< Cylinder: generator direction r
+    glm::dvec3 apex{0.0};                 ///< Cone: the eye E
+
+    /// Generator line through C(u): origin + v * dir.
+    [[nodiscard]] glm::dvec3 generatorOrigin(const glm::dvec3& curvePoint) const {
+        return kind == SurfaceKind::Cylinder ? curvePoint : apex;
+    }
+    [[nodiscard]] glm::dvec3 generatorDirection(const glm::dvec3& curvePoint) const {
+        return kind == SurfaceKind::Cylinder ? direction : curvePoint - apex;
+    }
+    [[nodiscard]] glm::dvec3 point(double u, double v) const;
+    /// dR/du x dR/dv (not normalised). Zero where the surface is singular (cone apex).
+    [[nodiscard]] glm::dvec3 normal(double u, double v) const;
+};
+
+/// Fills spans from curve. Precondition: isValid(curve); direction non-zero for a cylinder.
+[[nodiscard]] RuledSurface makeCylinder(BSpline curve, const glm::dvec3& direction);
+[[nodiscard]] RuledSurface makeCone(BSpline curve, const glm::dvec3& apex);
+
+enum class StrokeStatus {
+    Ok,
+    TooFewPoints,        ///< fewer than 2 points
+    DegenerateStroke,    ///< all points equal (zero length)
+    NonFinite,           ///< NaN or infinite number anywhere
+    InvalidCamera,       ///< zero viewport, eye == target, up parallel to view, bad fov/height
+    ZeroDirection,       ///< world stroke with a zero (or non-finite) direction
+    InvalidTolerance,    ///< negative or non-finite tolerance
+};
+[[nodiscard]] const char* toString(StrokeStatus status);
+
+
+struct StrokeSurfaceResult {
+    StrokeStatus status = StrokeStatus::Ok;
+    RuledSurface surface;             ///< valid when status == Ok
+    double maxFitError = 0.0;         ///< max deviation of the samples from the fit (pixels or world units)
+    std::vector<glm::dvec3> samples;  ///< the resampled stroke points the fit used (world, on the directrix)
+};
+
+/// Stroke fitting plus ruled surface. Screen strokes are fitted in pixel space
+/// (tolerance in pixels) and mapped affinely onto the view plane at distance
+/// 1 in front of the eye (perspective) or through the eye (orthographic).
+/// Line mode gives a degree-1 curve through the first and last point.
+/// Never throws; bad input gives a status and an empty surface.
+[[nodiscard]] StrokeSurfaceResult buildRuledSurface(const Stroke& stroke, const FitOptions& options = {});
+
+}  // namespace freecut

@@ -1,0 +1,72 @@
+#pragma once
+// Validators are API: every stage's output is checked with these in tests,
+// and tools report them. All work on welded positions (see mesh.h).
+
+#include <array>
+#include <cstddef>
+
+#include <glm/vec3.hpp>
+
+#include "freecut/cut/mesh.h"
+
+namespace freecut {
+
+struct BoundingBox {
+    glm::dvec3 min{0.0};
+    glm::dvec3 max{0.0};
+    bool valid = false;  ///< false for a mesh without triangles
+    [[nodiscard]] glm::dvec3 size() const { return max - min; }
+    [[nodiscard]] double diagonal() const;
+    void expand(const glm::dvec3& p);
+};
+
+/// Relative area threshold below which a triangle counts as degenerate:
+/// area < kDegenerateAreaRelative * diagonal(bbox)^2. 1e-12 of the squared
+/// diagonal is ~1e-6 of the diagonal on each side: far below any modelled
+/// detail yet well above the rounding noise of double-precision coordinates.
+inline constexpr double kDegenerateAreaRelative = 1e-12;
+
+struct MeshReport {
+    std::size_t vertices = 0;          ///< welded positions referenced by triangles
+    std::size_t storedVertices = 0;    ///< vertices as stored
+    std::size_t triangles = 0;
+    std::size_t edges = 0;             ///< undirected welded edges
+    std::size_t boundaryEdges = 0;     ///< edges with one triangle
+    std::size_t nonManifoldEdges = 0;  ///< edges with three or more triangles
+    std::size_t nonManifoldVertices = 0;  ///< vertices whose triangle fan is not one disc/half-disc
+    std::size_t misorientedEdges = 0;  ///< two-triangle edges used twice in the same direction
+    std::size_t degenerateTriangles = 0;
+    std::size_t unreferencedVertices = 0;
+    std::size_t components = 0;        ///< connected through shared welded edges
+    bool closed = false;               ///< every edge has exactly two triangles (and mesh not empty)
+    bool manifold = false;             ///< closed-or-not, no non-manifold edge or vertex
+    bool oriented = false;             ///< every interior edge used once in each direction
+    double volume = 0.0;               ///< signed, by the divergence theorem (meaningful when closed)
+    double area = 0.0;
+    long eulerCharacteristic = 0;      ///< V - E + F
+    long genus = 0;                    ///< (2*components - chi) / 2 when closed, else 0
+    BoundingBox bbox;
+};
+
+/// Full report. Empty mesh: all counts 0, closed/manifold/oriented false.
+/// Precondition: checkMeshData(mesh) == None.
+[[nodiscard]] MeshReport analyzeMesh(const Mesh& mesh);
+
+// Individual validators (each recomputes what it needs; use analyzeMesh for several).
+[[nodiscard]] BoundingBox boundingBox(const Mesh& mesh);
+[[nodiscard]] double signedVolume(const Mesh& mesh);
+[[nodiscard]] double surfaceArea(const Mesh& mesh);
+[[nodiscard]] glm::dvec3 volumeCentroid(const Mesh& mesh);  ///< of a closed mesh; bbox centre if volume is 0
+[[nodiscard]] double triangleArea(const Mesh& mesh, std::size_t triangle);
+[[nodiscard]] std::size_t degenerateTriangleCount(const Mesh& mesh, double areaThreshold);
+/// The absolute threshold for `mesh`: kDegenerateAreaRelative * diagonal^2.
+[[nodiscard]] double degenerateAreaThreshold(const BoundingBox& bbox);
+[[nodiscard]] bool isClosed(const Mesh& mesh);
+[[nodiscard]] bool isManifold(const Mesh& mesh);
+[[nodiscard]] bool isOriented(const Mesh& mesh);
+[[nodiscard]] std::size_t componentCount(const Mesh& mesh);
+
+/// closed && manifold && oriented && volume > 0 && no degenerate triangle.
+[[nodiscard]] bool isValidSolid(const MeshReport& report);
+
+}  // namespace freecut

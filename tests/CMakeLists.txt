@@ -1,0 +1,25 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per source module; files are picked up by directory so
+# that tests mirror the source tree.
+function(freecut_add_test_suite name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main freecut_warnings ${ARGN})
+  target_compile_definitions(${name} PRIVATE
+    FREECUT_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/meshes"
+    FREECUT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+    FREECUT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    FREECUT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+freecut_add_test_suite(freecut_cut_tests cut freecut_cut freecut_io)
+freecut_add_test_suite(freecut_io_tests io freecut_io freecut_cut)
+freecut_add_test_suite(freecut_gltf_tests gltf freecut_gltf freecut_io freecut_cut)
+freecut_add_test_suite(freecut_tools_tests tools freecut_io freecut_cut)
