@@ -1,0 +1,64 @@
+#pragma once
+// glTF 2.0 (.gltf / .glb) reading and writing for freecut meshes, through
+// tinygltf, with KHR_draco_mesh_compression decoding (and, later, encoding).
+// No exceptions cross this boundary: results carry ok + a message.
+
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "freecut/cut/mesh.h"
+
+namespace freecut::gltf {
+
+struct ReadResult {
+    bool ok = false;
+    Mesh mesh;            ///< every triangle primitive of the default scene, node transforms applied
+    std::string error;    ///< when !ok: names the file and the reason
+};
+
+/// Reads a .gltf or .glb file (Draco-compressed primitives included). Node
+/// transforms (TRS or matrix, through the hierarchy) are applied to positions,
+/// normals and tangents. Primitives in TRIANGLES, TRIANGLE_STRIP or
+/// TRIANGLE_FAN mode are read; points and lines are ignored. A file with no
+/// triangles is an error. A material named "interior" maps to MaterialSlot::Interior.
+[[nodiscard]] ReadResult readGltfFile(const std::string& path);
+/// Same from memory; `name` is used in error messages; `baseDir` resolves external URIs.
+[[nodiscard]] ReadResult readGltfMemory(const std::vector<unsigned char>& bytes, const std::string& name,
+                                        const std::string& baseDir = "");
+
+struct ExportNode {
+    std::string name;             ///< node (and mesh) name, e.g. "piece_0"
+    Mesh mesh;                    ///< in the node's local frame
+    glm::dvec3 translation{0.0};  ///< node translation (pieces recentred on their centroid)
+};
+
+struct MaterialDesc {
+    std::string name;
+    glm::vec4 baseColor{1.0f};
+    float metallic = 0.0f;
+    float roughness = 0.8f;
+    std::vector<unsigned char> pngTexture;  ///< optional embedded base-colour texture (PNG bytes)
+};
+
+struct WriteOptions {
+    MaterialDesc surface{"surface", {0.8f, 0.8f, 0.8f, 1.0f}, 0.0f, 0.8f, {}};  ///< slot Surface
+    MaterialDesc interior{"interior", {0.85f, 0.3f, 0.25f, 1.0f}, 0.0f, 0.9f, {}};  ///< slot Interior
+    bool draco = false;   ///< KHR_draco_mesh_compression (export issue); false writes plain accessors
+};
+
+struct WriteResult {
+    bool ok = false;
+    std::size_t bytes = 0;   ///< size of the written file
+    std::string error;
+};
+
+/// Writes one .glb: one node per ExportNode, each with a mesh of up to two
+/// primitives ("surface", "interior") split by MaterialSlot. POSITION (float),
+/// NORMAL, TEXCOORD_0, TANGENT, COLOR_0 when present; uint32 indices.
+[[nodiscard]] WriteResult writeGlb(const std::string& path, const std::vector<ExportNode>& nodes,
+                                   const WriteOptions& options = {});
+
+}  // namespace freecut::gltf
