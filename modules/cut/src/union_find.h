@@ -1,0 +1,41 @@
+#pragma once
+// Disjoint sets with path halving and union by size; used for connected
+// components (validators, split) and vertex fans.
+
+#include <cstdint>
+#include <numeric>
+#include <vector>
+
+namespace freecut::detail {
+
+class UnionFind {
+public:
+    explicit UnionFind(std::size_t count) : parent_(count), size_(count, 1) {
+        std::iota(parent_.begin(), parent_.end(), std::uint32_t{0});
+    }
+
+    std::uint32_t find(std::uint32_t x) {
+        while (parent_[x] != x) {
+            parent_[x] = parent_[parent_[x]];
+            x = parent_[x];
+        }
+        return x;
+    }
+
+    /// Returns true when a and b were in different sets.
+    bool unite(std::uint32_t a, std::uint32_t b) {
+        a = find(a);
+        b = find(b);
+        if (a == b) return false;
+        if (size_[a] < size_[b]) std::swap(a, b);
+        parent_[b] = a;
+        size_[a] += size_[b];
+        return true;
+    }
+
+private:
+    std::vector<std::uint32_t> parent_;
+    std::vector<std::uint32_t> size_;
+};
+
+}  // namespace freecut::detail

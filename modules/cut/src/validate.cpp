@@ -1,0 +1,237 @@
+#include "freecut/cut/validate.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "freecut/cut/assert.h"
+#include "union_find.h"
+
+namespace freecut {
+
+double BoundingBox::diagonal() const { return valid ? glm::length(max - min) : 0.0; }
+
+void BoundingBox::expand(const glm::dvec3& p) {
+    if (!valid) {
+        min = max = p;
+        valid = true;
+        return;
+    }
+    min = glm::min(min, p);
+    max = glm::max(max, p);
+}
+
+BoundingBox boundingBox(const Mesh& mesh) {
+    BoundingBox box;
+    for (std::uint32_t index : mesh.indices) box.expand(mesh.positions[index]);
+    return box;
+}
+
+double degenerateAreaThreshold(const BoundingBox& bbox) {
+    const double diagonal = bbox.diagonal();
+    return kDegenerateAreaRelative * diagonal * diagonal;
+}
+
+double triangleArea(const Mesh& mesh, std::size_t triangle) {
+    const glm::dvec3& a = mesh.positions[mesh.indices[3 * triangle]];
+    const glm::dvec3& b = mesh.positions[mesh.indices[3 * triangle + 1]];
+    const glm::dvec3& c = mesh.positions[mesh.indices[3 * triangle + 2]];
+    return 0.5 * glm::length(glm::cross(b - a, c - a));
+}
+
+double surfaceArea(const Mesh& mesh) {
+    double area = 0.0;
+    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) area += triangleArea(mesh, t);
+    return area;
+}
+
+namespace {
+
+// Volume and first moments about a reference point near the mesh, which keeps
+// the sums well conditioned for meshes far from the origin.
+struct VolumeMoments {
+    double volume = 0.0;
+    glm::dvec3 firstMoment{0.0};
+    glm::dvec3 reference{0.0};
+};
+
+VolumeMoments volumeMoments(const Mesh& mesh) {
+    VolumeMoments m;
+    const BoundingBox box = boundingBox(mesh);
+    if (!box.valid) return m;
+    m.reference = 0.5 * (box.min + box.max);
+    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+        const glm::dvec3 a = mesh.positions[mesh.indices[3 * t]] - m.reference;
+        const glm::dvec3 b = mesh.positions[mesh.indices[3 * t + 1]] - m.reference;
+        const glm::dvec3 c = mesh.positions[mesh.indices[3 * t + 2]] - m.reference;
+        const double sixVolume = glm::dot(a, glm::cross(b, c));
+        m.volume += sixVolume;
+        m.firstMoment += sixVolume * (a + b + c);
+    }
+    m.firstMoment /= 24.0;
+    m.volume /= 6.0;
+    return m;
+}
+
+}  // namespace
+
+double signedVolume(const Mesh& mesh) { return volumeMoments(mesh).volume; }
+
+glm::dvec3 volumeCentroid(const Mesh& mesh) {
+    const VolumeMoments m = volumeMoments(mesh);
+    if (m.volume == 0.0) return m.reference;
+    return m.reference + m.firstMoment / m.volume;
+}
+
+std::size_t degenerateTriangleCount(const Mesh& mesh, double areaThreshold) {
+    std::size_t count = 0;
+    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+        if (triangleArea(mesh, t) < areaThreshold) ++count;
+    }
+    return count;
+}
+
+namespace {
+
+// One directed use of an undirected welded edge by a triangle.
+struct EdgeUse {
+    std::uint32_t low, high;  // welded vertex ids, low < high (or equal for a collapsed edge)
+    std::uint32_t triangle;
+    bool forward;             // the triangle walks low -> high
+    bool operator<(const EdgeUse& o) const {
+        return low != o.low ? low < o.low : (high != o.high ? high < o.high : triangle < o.triangle);
+    }
+};
+
+struct Topology {
+    Welding welding;
+    std::vector<EdgeUse> uses;  // sorted, grouped by undirected edge
+};
+
+Topology buildTopology(const Mesh& mesh) {
+    Topology topo;
+    topo.welding = weldByPosition(mesh.positions);
+    const std::size_t triangles = mesh.triangleCount();
+    topo.uses.reserve(3 * triangles);
+    for (std::size_t t = 0; t < triangles; ++t) {
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = topo.welding.canonical[mesh.indices[3 * t + k]];
+            const std::uint32_t b = topo.welding.canonical[mesh.indices[3 * t + (k + 1) % 3]];
+            topo.uses.push_back({std::min(a, b), std::max(a, b), static_cast<std::uint32_t>(t), a < b});
+        }
+    }
+    std::sort(topo.uses.begin(), topo.uses.end());
+    return topo;
+}
+
+template <typename Visit>
+void forEachEdgeGroup(const std::vector<EdgeUse>& uses, Visit&& visit) {
+    for (std::size_t begin = 0; begin < uses.size();) {
+        std::size_t end = begin + 1;
+        while (end < uses.size() && uses[end].low == uses[begin].low && uses[end].high == uses[begin].high) ++end;
+        visit(begin, end);
+        begin = end;
+    }
+}
+
+int cornerOf(const Mesh& mesh, const Welding& welding, std::uint32_t triangle, std::uint32_t weldedVertex) {
+    for (int k = 0; k < 3; ++k) {
+        if (welding.canonical[mesh.indices[3 * triangle + k]] == weldedVertex) return k;
+    }
+    FREECUT_ASSERT(false, "vertex is not a corner of the triangle");
+    return 0;
+}
+
+// A vertex is manifold when the triangles around it form one fan, i.e. their
+// corners at the vertex are connected through the two-triangle edges around it.
+std::size_t countNonManifoldVertices(const Mesh& mesh, const Topology& topo) {
+    const std::size_t triangles = mesh.triangleCount();
+    detail::UnionFind corners(3 * triangles);
+    forEachEdgeGroup(topo.uses, [&](std::size_t begin, std::size_t end) {
+        if (end - begin != 2 || topo.uses[begin].low == topo.uses[begin].high) return;
+        const std::uint32_t t1 = topo.uses[begin].triangle;
+        const std::uint32_t t2 = topo.uses[begin + 1].triangle;
+        for (std::uint32_t v : {topo.uses[begin].low, topo.uses[begin].high}) {
+            corners.unite(3 * t1 + cornerOf(mesh, topo.welding, t1, v), 3 * t2 + cornerOf(mesh, topo.welding, t2, v));
+        }
+    });
+    std::vector<std::int64_t> fanRoot(topo.welding.weldedCount, -1);
+    std::vector<bool> counted(topo.welding.weldedCount, false);
+    std::size_t nonManifold = 0;
+    for (std::uint32_t c = 0; c < 3 * triangles; ++c) {
+        const std::uint32_t v = topo.welding.canonical[mesh.indices[c]];
+        const std::uint32_t root = corners.find(c);
+        if (fanRoot[v] < 0) {
+            fanRoot[v] = root;
+        } else if (fanRoot[v] != root && !counted[v]) {
+            counted[v] = true;
+            ++nonManifold;
+        }
+    }
+    return nonManifold;
+}
+
+}  // namespace
+
+MeshReport analyzeMesh(const Mesh& mesh) {
+    FREECUT_ASSERT(checkMeshData(mesh) == MeshDataError::None, "analyzeMesh needs structurally valid mesh data");
+    MeshReport report;
+    report.storedVertices = mesh.positions.size();
+    report.triangles = mesh.triangleCount();
+    report.bbox = boundingBox(mesh);
+    if (mesh.empty()) {
+        report.unreferencedVertices = mesh.positions.size();
+        return report;
+    }
+    const Topology topo = buildTopology(mesh);
+
+    std::vector<bool> referenced(topo.welding.weldedCount, false);
+    for (std::uint32_t index : mesh.indices) referenced[topo.welding.canonical[index]] = true;
+    report.vertices = static_cast<std::size_t>(std::count(referenced.begin(), referenced.end(), true));
+    std::vector<bool> storedReferenced(mesh.positions.size(), false);
+    for (std::uint32_t index : mesh.indices) storedReferenced[index] = true;
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+        // A stored vertex is unreferenced when no triangle uses its welded position.
+        if (!referenced[topo.welding.canonical[v]]) ++report.unreferencedVertices;
+    }
+
+    detail::UnionFind components(report.triangles);
+    forEachEdgeGroup(topo.uses, [&](std::size_t begin, std::size_t end) {
+        ++report.edges;
+        const std::size_t count = end - begin;
+        if (count == 1) ++report.boundaryEdges;
+        if (count >= 3) ++report.nonManifoldEdges;
+        if (count == 2 && topo.uses[begin].forward == topo.uses[begin + 1].forward) ++report.misorientedEdges;
+        for (std::size_t i = begin + 1; i < end; ++i) components.unite(topo.uses[begin].triangle, topo.uses[i].triangle);
+    });
+    for (std::uint32_t t = 0; t < report.triangles; ++t) {
+        if (components.find(t) == t) ++report.components;
+    }
+    report.nonManifoldVertices = countNonManifoldVertices(mesh, topo);
+
+    report.closed = report.boundaryEdges == 0 && report.nonManifoldEdges == 0;
+    report.manifold = report.nonManifoldEdges == 0 && report.nonManifoldVertices == 0;
+    report.oriented = report.misorientedEdges == 0 && report.nonManifoldEdges == 0;
+    report.volume = signedVolume(mesh);
+    report.area = surfaceArea(mesh);
+    report.degenerateTriangles = degenerateTriangleCount(mesh, degenerateAreaThreshold(report.bbox));
+    report.eulerCharacteristic = static_cast<long>(report.vertices) - static_cast<long>(report.edges) +
+                                 static_cast<long>(report.triangles);
+    if (report.closed && report.manifold) {
+        report.genus = (2 * static_cast<long>(report.components) - report.eulerCharacteristic) / 2;
+    }
+    return report;
+}
+
+bool isClosed(const Mesh& mesh) { return analyzeMesh(mesh).closed; }
+bool isManifold(const Mesh& mesh) { return analyzeMesh(mesh).manifold; }
+bool isOriented(const Mesh& mesh) { return analyzeMesh(mesh).oriented; }
+std::size_t componentCount(const Mesh& mesh) { return analyzeMesh(mesh).components; }
+
+bool isValidSolid(const MeshReport& report) {
+    return report.closed && report.manifold && report.oriented && report.volume > 0.0 &&
+           report.degenerateTriangles == 0;
+}
+
+}  // namespace freecut
