@@ -43,6 +43,16 @@ struct PolynomialSpan {
 /// fewer than 2 points give an invalid (empty) curve.
 [[nodiscard]] BSpline makeUniformBSpline(const std::vector<glm::dvec3>& controlPoints, int degree = 3);
 
+/// Index i of the knot span with knots[i] <= u < knots[i+1] on a clamped knot
+/// vector of the given degree (the last non-empty span at the domain's end;
+/// u is clamped to the domain). Precondition: knots as isValid requires.
+[[nodiscard]] std::size_t findKnotSpan(const std::vector<double>& knots, int degree, double u);
+
+/// The degree+1 basis functions N_{span-degree..span} that are non-zero at u in
+/// that span (Cox-de Boor); entries beyond the degree are zero. They sum to 1.
+[[nodiscard]] std::array<double, 4> basisFunctions(const std::vector<double>& knots, int degree,
+                                                   std::size_t span, double u);
+
 /// The power basis of every non-empty span, in increasing u. Empty for an invalid curve.
 [[nodiscard]] std::vector<PolynomialSpan> toPowerBasis(const BSpline& curve);
 

@@ -13,9 +13,15 @@ struct FitOptions {
     int maxControlPoints = 256;  ///< cap on knot insertion; the fit stops there even above tolerance
 };
 
+/// Sum of the segment lengths of a polyline (0 for fewer than 2 points).
+[[nodiscard]] double polylineLength(const std::vector<glm::dvec3>& points);
+
 /// Least-squares cubic B-spline fit of `points` (resampled by arc length
 /// first), inserting knots until every sample is within `tolerance`; or exact
 /// interpolation through every point. Precondition: >= 2 finite points, not all equal.
+/// Two distinct points (after merging coincident neighbours) give a degree-1
+/// line; interpolating three gives a quadratic. maxControlPoints bounds the
+/// approximation only (interpolation needs one control point per point).
 struct CurveFitResult {
     BSpline curve;
     double maxError = 0.0;
