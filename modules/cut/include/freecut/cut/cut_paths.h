@@ -1,0 +1,95 @@
+#pragma once
+// Stage 4–6 on the mesh: edge crossings (PCI+LLI once per mesh edge), the
+// cut inside each crossed triangle (following the surface, not a chord), and
+// the cut loops.
+//
+// Per candidate triangle the crossings on its three edges are events sorted
+// by the curve parameter u. Between two consecutive events the generators
+// either all pass through the triangle or none do, so one inside test at the
+// interval's middle decides whether that stretch of the curve cuts the
+// triangle; this also handles a curve entering and leaving through the same
+// edge. A stretch that reaches the curve's start or end inside a triangle
+// means the stroke ends inside the silhouette: the path is open and nothing
+// is cut.
+//
+// Tie-break rule for a vertex on the surface (written once, here): a crossing
+// within kSnapRelative * diagonal of an edge's end vertex *is* that vertex;
+// every triangle around the vertex sees the same vertex node, and each
+// triangle's inside tests decide on their own whether the cut passes through
+// its interior there.
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "freecut/cut/candidates.h"
+#include "freecut/cut/intersect.h"
+#include "freecut/cut/mesh.h"
+#include "freecut/cut/ruled_surface.h"
+
+namespace freecut {
+
+/// A crossing on the mesh edge between welded vertices low < high; hit.t runs low -> high.
+struct EdgeCrossing {
+    std::uint32_t low = 0, high = 0;
+    LineHit hit;
+};
+
+/// A point of a cut path: a crossing on an edge, a mesh vertex the surface
+/// passes through (snapped), or a point the cut follows inside a triangle.
+struct PathNode {
+    enum class Kind : std::uint8_t { Edge, Vertex, Interior };
+    Kind kind = Kind::Edge;
+    std::uint32_t id = 0;  ///< Edge: index into crossings; Vertex: welded id; Interior: index into interior
+    bool operator==(const PathNode&) const = default;
+};
+
+struct InteriorPoint {
+    glm::dvec3 position{0.0};
+    double u = 0.0, v = 0.0;
+    std::uint32_t triangle = 0;
+    glm::dvec3 barycentric{0.0};  ///< weights of the triangle's corners 0, 1, 2
+};
+
+/// The cut across one triangle: from one boundary node to another, through
+/// interior points in order.
+struct TriangleChord {
+    std::uint32_t triangle = 0;
+    PathNode start, end;
+    std::uint32_t interiorBegin = 0, interiorEnd = 0;  ///< range in CutPaths::interior
+};
+
+/// A closed cut loop: nodes in order (the first is not repeated at the end).
+struct CutLoopNodes {
+    std::vector<PathNode> nodes;
+};
+
+enum class CutPathStatus {
+    Ok,
+    NoCrossing,        ///< the surface crosses no triangle
+    OpenPath,          ///< the stroke ends inside the silhouette (or a path could not be closed)
+};
+
+struct CutPaths {
+    CutPathStatus status = CutPathStatus::Ok;
+    std::vector<EdgeCrossing> crossings;
+    std::vector<InteriorPoint> interior;
+    std::vector<TriangleChord> chords;        ///< grouped by triangle, triangles increasing
+    std::vector<std::uint32_t> snappedVertices;  ///< welded ids the surface passes through (sorted)
+    std::vector<LineHit> snappedHits;         ///< per snapped vertex: (u, v), point = the vertex
+    std::vector<CutLoopNodes> loops;
+    std::size_t candidateEdges = 0;
+};
+
+struct CutPathOptions {
+    double snapDistance = 0.0;     ///< world units; crossings this close to a vertex become the vertex
+    double chordTolerance = 0.0;   ///< world units; max distance of the in-triangle cut from the true curve
+};
+
+/// Preconditions: welding = weldByPosition(mesh.positions); surface.spans filled.
+/// Empty candidates give NoCrossing.
+[[nodiscard]] CutPaths traceCutPaths(const Mesh& mesh, const Welding& welding, const CandidateResult& candidates,
+                                     const RuledSurface& surface, const CutPathOptions& options);
+
+}  // namespace freecut

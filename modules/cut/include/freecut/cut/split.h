@@ -1,0 +1,48 @@
+#pragma once
+// Stage 7: split. Every crossed triangle is re-triangulated so that the cut
+// paths run along mesh edges; the mesh is then opened along those edges
+// (each vertex on a path gets one copy per side, decided by walking the
+// triangle fan around it) and taken apart into its connected components.
+// Attributes are interpolated onto new vertices (normals renormalised).
+
+#include <cstdint>
+#include <vector>
+
+#include "freecut/cut/cut_paths.h"
+#include "freecut/cut/mesh.h"
+
+namespace freecut {
+
+enum class SplitStatus {
+    Ok,
+    SelfIntersecting,   ///< two cut paths cross inside a triangle (a self-intersecting stroke)
+    TopologyFailure,    ///< a crossed triangle could not be subdivided consistently
+};
+
+/// One side of a cut loop as it appears on a piece: the piece's vertex for
+/// each node of CutPaths::loops[loop], in loop order.
+struct PieceLoop {
+    std::uint32_t loop = 0;
+    std::vector<std::uint32_t> vertices;
+};
+
+struct SplitPiece {
+    Mesh mesh;
+    std::vector<PieceLoop> loops;  ///< the cut loops this piece is bounded by (one entry per side it touches)
+};
+
+struct SplitResult {
+    SplitStatus status = SplitStatus::Ok;
+    std::vector<SplitPiece> pieces;
+    std::size_t newTriangles = 0;          ///< triangles made by re-triangulating crossed ones
+    std::size_t degenerateTriangles = 0;   ///< of those, below the degenerate area threshold
+    std::size_t splitTriangles = 0;        ///< input triangles that were subdivided
+};
+
+/// Preconditions: paths.status == Ok (loops closed), welding = weldByPosition(mesh.positions).
+/// `degenerateArea` is the absolute area threshold (degenerateAreaThreshold()).
+/// The input mesh is never modified; on failure the result holds no pieces.
+[[nodiscard]] SplitResult splitMesh(const Mesh& mesh, const Welding& welding, const CutPaths& paths,
+                                    double degenerateArea);
+
+}  // namespace freecut

@@ -1,0 +1,32 @@
+#pragma once
+// Every tolerance of the cutting core, in one place, with the reason for its value.
+
+namespace freecut {
+
+/// A crossing closer than this (relative to the mesh's bounding-box diagonal)
+/// to an edge's end vertex snaps to that vertex. 1e-8 of the diagonal keeps
+/// the smallest triangle a split can create (about 1e-8 diag times a short
+/// edge) several orders above the degenerate threshold, while a snapped cut
+/// vertex is still within 1e-8 of the ruled surface.
+inline constexpr double kSnapRelative = 1e-8;
+
+/// Default bound on the distance between the cut polyline inside one triangle
+/// and the true triangle/surface intersection curve, relative to the mesh's
+/// bounding-box diagonal (issue: the cut follows the surface, not a chord).
+inline constexpr double kDefaultChordToleranceRelative = 1e-3;
+
+/// The generator at a parameter counts as inside a triangle when every edge
+/// orientation is at least -kInsideRelative times the scale of the products.
+/// A small positive slack makes a curve running exactly along a mesh edge
+/// count as inside both neighbours (the edge becomes a cut edge) instead of
+/// inside neither (which would break the loop).
+inline constexpr double kInsideRelative = 1e-12;
+
+/// Newton/bisection on a span's cubic stops when the bracket is this small
+/// in the span's local parameter: about 8 ulps of a double on [0, 1].
+inline constexpr double kRootParameterTolerance = 1e-15;
+
+/// Upper bound on extra points inserted along one chord inside a triangle.
+inline constexpr int kMaxChordPointsPerTriangle = 256;
+
+}  // namespace freecut

@@ -1,0 +1,364 @@
+#include "freecut/cut/cut_paths.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include <glm/geometric.hpp>
+
+#include "freecut/cut/assert.h"
+#include "freecut/cut/tolerances.h"
+
+namespace freecut {
+
+namespace {
+
+std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) {
+    const std::uint32_t low = std::min(a, b), high = std::max(a, b);
+    return (static_cast<std::uint64_t>(low) << 32) | high;
+}
+
+// Crossings of every candidate edge, computed once per undirected welded edge.
+class EdgeCrossingTable {
+public:
+    struct Range {
+        std::uint32_t begin = 0, end = 0;
+    };
+
+    void build(const Mesh& mesh, const Welding& welding, const CandidateResult& candidates,
+               const RuledSurface& surface, double snapDistance, CutPaths& paths) {
+        ranges_.reserve(candidates.triangles.size() * 2);
+        for (std::uint32_t t : candidates.triangles) {
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t ia = mesh.indices[3 * t + k];
+                const std::uint32_t ib = mesh.indices[3 * t + (k + 1) % 3];
+                const std::uint32_t a = welding.canonical[ia], b = welding.canonical[ib];
+                if (a == b) continue;
+                auto [it, inserted] = ranges_.try_emplace(edgeKey(a, b));
+                if (!inserted) continue;
+                const bool aLow = a < b;
+                const glm::dvec3& p = mesh.positions[aLow ? ia : ib];
+                const glm::dvec3& q = mesh.positions[aLow ? ib : ia];
+                it->second = crossEdge(std::min(a, b), std::max(a, b), p, q, surface, snapDistance, paths);
+            }
+        }
+        paths.candidateEdges = ranges_.size();
+    }
+
+    [[nodiscard]] Range find(std::uint32_t a, std::uint32_t b) const {
+        const auto it = ranges_.find(edgeKey(a, b));
+        return it == ranges_.end() ? Range{} : it->second;
+    }
+
+private:
+    static Range crossEdge(std::uint32_t low, std::uint32_t high, const glm::dvec3& p, const glm::dvec3& q,
+                           const RuledSurface& surface, double snapDistance, CutPaths& paths) {
+        const glm::dvec3 d = q - p;
+        const double length = glm::length(d);
+        const double snapT = length > 0.0 ? snapDistance / length : 0.0;
+        Range range;
+        range.begin = static_cast<std::uint32_t>(paths.crossings.size());
+        for (LineHit hit : intersectLine(surface, p, d)) {
+            if (hit.t < -snapT || hit.t > 1.0 + snapT) continue;
+            if (hit.t <= snapT) {
+                hit.t = 0.0;
+                hit.point = p;
+            } else if (hit.t >= 1.0 - snapT) {
+                hit.t = 1.0;
+                hit.point = q;
+            }
+            paths.crossings.push_back({low, high, hit});
+        }
+        range.end = static_cast<std::uint32_t>(paths.crossings.size());
+        return range;
+    }
+
+    std::unordered_map<std::uint64_t, Range> ranges_;
+};
+
+struct Event {
+    double u = 0.0;
+    PathNode node;
+    glm::dvec3 point{0.0};
+};
+
+struct TriangleFrame {
+    glm::dvec3 corner[3];
+    glm::dvec3 normal{0.0};  // not normalised
+    std::uint32_t welded[3]{};
+};
+
+// Does the generator at u pass through the triangle (and, for a cone, in front of the apex)?
+bool generatorInside(const RuledSurface& surface, double u, const TriangleFrame& tri) {
+    const glm::dvec3 c = evaluate(surface.curve, u);
+    const glm::dvec3 o = surface.generatorOrigin(c);
+    const glm::dvec3 g = surface.generatorDirection(c);
+    int positive = 0, negative = 0;
+    for (int k = 0; k < 3; ++k) {
+        const glm::dvec3 a = tri.corner[k] - o, b = tri.corner[(k + 1) % 3] - o;
+        const double orientation = glm::dot(g, glm::cross(a, b));
+        const double slack = kInsideRelative * glm::length(g) * glm::length(a) * glm::length(b);
+        if (orientation > slack) ++positive;
+        if (orientation < -slack) ++negative;
+    }
+    if (positive > 0 && negative > 0) return false;
+    if (surface.kind == SurfaceKind::Cone) {
+        const double facing = glm::dot(g, tri.normal);
+        if (facing != 0.0 && glm::dot(tri.corner[0] - o, tri.normal) / facing <= 0.0) return false;
+    }
+    return true;
+}
+
+// The point where the generator at u meets the triangle's plane.
+bool generatorOnPlane(const RuledSurface& surface, double u, const TriangleFrame& tri, LineHit& hit) {
+    const glm::dvec3 c = evaluate(surface.curve, u);
+    const glm::dvec3 o = surface.generatorOrigin(c);
+    const glm::dvec3 g = surface.generatorDirection(c);
+    const double facing = glm::dot(g, tri.normal);
+    // Nearly edge-on: the meeting point is ill-conditioned; the chord stays straight.
+    constexpr double kMinFacing = 1e-6;
+    if (std::abs(facing) <= kMinFacing * glm::length(g) * glm::length(tri.normal)) return false;
+    hit.u = u;
+    hit.v = glm::dot(tri.corner[0] - o, tri.normal) / facing;
+    hit.point = o + hit.v * g;
+    return true;
+}
+
+glm::dvec3 barycentricOf(const TriangleFrame& tri, const glm::dvec3& p) {
+    const glm::dvec3 e1 = tri.corner[1] - tri.corner[0], e2 = tri.corner[2] - tri.corner[0], w = p - tri.corner[0];
+    const double nn = glm::dot(tri.normal, tri.normal);
+    const double b1 = glm::dot(glm::cross(w, e2), tri.normal) / nn;
+    const double b2 = glm::dot(glm::cross(e1, w), tri.normal) / nn;
+    return {1.0 - b1 - b2, b1, b2};
+}
+
+double distanceToSegment(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b) {
+    const glm::dvec3 ab = b - a;
+    const double len2 = glm::dot(ab, ab);
+    const double s = len2 > 0.0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+    return glm::length(p - (a + s * ab));
+}
+
+class PathTracer {
+public:
+    PathTracer(const Mesh& mesh, const Welding& welding, const RuledSurface& surface, const CutPathOptions& options,
+               CutPaths& paths)
+        : mesh_(mesh), welding_(welding), surface_(surface), options_(options), paths_(paths) {}
+
+    void traceTriangle(std::uint32_t t, const EdgeCrossingTable& table) {
+        TriangleFrame tri;
+        for (int k = 0; k < 3; ++k) {
+            tri.corner[k] = mesh_.positions[mesh_.indices[3 * t + k]];
+            tri.welded[k] = welding_.canonical[mesh_.indices[3 * t + k]];
+        }
+        tri.normal = glm::cross(tri.corner[1] - tri.corner[0], tri.corner[2] - tri.corner[0]);
+        collectEvents(tri, table);
+        const double uStart = domainStart(surface_.curve), uEnd = domainEnd(surface_.curve);
+        if (events_.empty()) {
+            if (generatorInside(surface_, 0.5 * (uStart + uEnd), tri)) paths_.status = CutPathStatus::OpenPath;
+            return;
+        }
+        if (generatorInside(surface_, 0.5 * (uStart + events_.front().u), tri) ||
+            generatorInside(surface_, 0.5 * (events_.back().u + uEnd), tri)) {
+            paths_.status = CutPathStatus::OpenPath;
+            return;
+        }
+        for (std::size_t i = 0; i + 1 < events_.size(); ++i) {
+            const Event& a = events_[i];
+            const Event& b = events_[i + 1];
+            if (a.node == b.node) continue;
+            if (!generatorInside(surface_, 0.5 * (a.u + b.u), tri)) continue;
+            addChord(t, tri, a, b);
+        }
+    }
+
+private:
+    void collectEvents(const TriangleFrame& tri, const EdgeCrossingTable& table) {
+        events_.clear();
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = tri.welded[k], b = tri.welded[(k + 1) % 3];
+            if (a == b) continue;
+            const EdgeCrossingTable::Range range = table.find(a, b);
+            for (std::uint32_t c = range.begin; c < range.end; ++c) {
+                const EdgeCrossing& crossing = paths_.crossings[c];
+                Event event;
+                event.u = crossing.hit.u;
+                event.point = crossing.hit.point;
+                if (crossing.hit.t == 0.0 || crossing.hit.t == 1.0) {
+                    const std::uint32_t vertex = crossing.hit.t == 0.0 ? crossing.low : crossing.high;
+                    event.node = {PathNode::Kind::Vertex, vertex};
+                    noteSnapped(vertex, crossing.hit);
+                } else {
+                    event.node = {PathNode::Kind::Edge, c};
+                }
+                events_.push_back(event);
+            }
+        }
+        std::sort(events_.begin(), events_.end(), [](const Event& x, const Event& y) { return x.u < y.u; });
+        // A vertex node reached from both of its edges in this triangle is one event.
+        events_.erase(std::unique(events_.begin(), events_.end(),
+                                  [](const Event& x, const Event& y) {
+                                      return x.node == y.node && x.node.kind == PathNode::Kind::Vertex;
+                                  }),
+                      events_.end());
+    }
+
+    void noteSnapped(std::uint32_t vertex, const LineHit& hit) {
+        auto it = snappedIndex_.find(vertex);
+        if (it != snappedIndex_.end()) return;
+        snappedIndex_.emplace(vertex, paths_.snappedVertices.size());
+        paths_.snappedVertices.push_back(vertex);
+        paths_.snappedHits.push_back(hit);
+    }
+
+    void addChord(std::uint32_t t, const TriangleFrame& tri, const Event& a, const Event& b) {
+        TriangleChord chord;
+        chord.triangle = t;
+        chord.start = a.node;
+        chord.end = b.node;
+        chord.interiorBegin = static_cast<std::uint32_t>(paths_.interior.size());
+        chordInteriorBegin_ = paths_.interior.size();
+        if (surface_.curve.degree > 1) refine(tri, t, a.u, a.point, b.u, b.point, 0);
+        chord.interiorEnd = static_cast<std::uint32_t>(paths_.interior.size());
+        paths_.chords.push_back(chord);
+    }
+
+    // Inserts points where the triangle's plane meets the surface until the
+    // polyline is within the chord tolerance; quarter points are checked at
+    // the top level so that an S-shaped stretch is not mistaken for straight.
+    void refine(const TriangleFrame& tri, std::uint32_t t, double ua, const glm::dvec3& pa, double ub,
+                const glm::dvec3& pb, int depth) {
+        constexpr int kMaxDepth = 12;
+        if (depth >= kMaxDepth || paths_.interior.size() - chordInteriorBegin_ >= kMaxChordPointsPerTriangle) return;
+        const double um = 0.5 * (ua + ub);
+        LineHit mid;
+        if (!generatorOnPlane(surface_, um, tri, mid)) return;
+        bool needsSplit = distanceToSegment(mid.point, pa, pb) > options_.chordTolerance;
+        if (!needsSplit && depth == 0) {
+            for (double f : {0.25, 0.75}) {
+                LineHit quarter;
+                if (generatorOnPlane(surface_, ua + f * (ub - ua), tri, quarter) &&
+                    distanceToSegment(quarter.point, pa, pb) > options_.chordTolerance) {
+                    needsSplit = true;
+                }
+            }
+        }
+        if (!needsSplit) return;
+        refine(tri, t, ua, pa, um, mid.point, depth + 1);
+        addInterior(tri, t, mid, pa, pb);
+        refine(tri, t, um, mid.point, ub, pb, depth + 1);
+    }
+
+    void addInterior(const TriangleFrame& tri, std::uint32_t t, const LineHit& hit, const glm::dvec3& pa,
+                     const glm::dvec3& pb) {
+        const glm::dvec3 bary = barycentricOf(tri, hit.point);
+        // Points on or next to the triangle's boundary would make slivers: the
+        // chord simply stays straight there.
+        const double size = std::sqrt(glm::length(tri.normal));
+        const double margin = options_.snapDistance / std::max(size, 1e-300);
+        if (bary.x <= margin || bary.y <= margin || bary.z <= margin) return;
+        if (glm::length(hit.point - pa) <= options_.snapDistance || glm::length(hit.point - pb) <= options_.snapDistance) return;
+        paths_.interior.push_back({hit.point, hit.u, hit.v, t, bary});
+    }
+
+    const Mesh& mesh_;
+    const Welding& welding_;
+    const RuledSurface& surface_;
+    const CutPathOptions& options_;
+    CutPaths& paths_;
+    std::vector<Event> events_;
+    std::size_t chordInteriorBegin_ = 0;
+    std::unordered_map<std::uint32_t, std::size_t> snappedIndex_;
+};
+
+std::uint64_t nodeKey(const PathNode& node) {
+    return (static_cast<std::uint64_t>(node.kind) << 32) | node.id;
+}
+
+// Removes a chord that repeats another's endpoints with no interior point:
+// a cut running along a mesh edge is seen by both triangles of that edge.
+void dropRepeatedEdgeChords(CutPaths& paths) {
+    std::unordered_map<std::uint64_t, std::size_t> seen;
+    std::vector<TriangleChord> kept;
+    kept.reserve(paths.chords.size());
+    for (const TriangleChord& chord : paths.chords) {
+        if (chord.interiorBegin == chord.interiorEnd && chord.start.kind == PathNode::Kind::Vertex &&
+            chord.end.kind == PathNode::Kind::Vertex) {
+            const std::uint64_t key = edgeKey(chord.start.id, chord.end.id);
+            if (!seen.emplace(key, kept.size()).second) continue;
+        }
+        kept.push_back(chord);
+    }
+    paths.chords = std::move(kept);
+}
+
+// Chains chords into closed loops through their shared end nodes. Every end
+// node must be shared by an even number of chords, else the path is open.
+void chainLoops(CutPaths& paths) {
+    std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> chordsAt;
+    for (std::uint32_t c = 0; c < paths.chords.size(); ++c) {
+        chordsAt[nodeKey(paths.chords[c].start)].push_back(c);
+        chordsAt[nodeKey(paths.chords[c].end)].push_back(c);
+    }
+    for (const auto& [key, list] : chordsAt) {
+        if (list.size() % 2 != 0) {
+            paths.status = CutPathStatus::OpenPath;
+            return;
+        }
+    }
+    std::vector<bool> used(paths.chords.size(), false);
+    for (std::uint32_t first = 0; first < paths.chords.size(); ++first) {
+        if (used[first]) continue;
+        CutLoopNodes loop;
+        std::uint32_t current = first;
+        PathNode at = paths.chords[first].start;
+        while (true) {
+            used[current] = true;
+            const TriangleChord& chord = paths.chords[current];
+            const bool forward = chord.start == at;
+            loop.nodes.push_back(at);
+            if (forward) {
+                for (std::uint32_t i = chord.interiorBegin; i < chord.interiorEnd; ++i)
+                    loop.nodes.push_back({PathNode::Kind::Interior, i});
+            } else {
+                for (std::uint32_t i = chord.interiorEnd; i-- > chord.interiorBegin;)
+                    loop.nodes.push_back({PathNode::Kind::Interior, i});
+            }
+            at = forward ? chord.end : chord.start;
+            std::uint32_t next = current;
+            for (std::uint32_t candidate : chordsAt[nodeKey(at)]) {
+                if (!used[candidate]) {
+                    next = candidate;
+                    break;
+                }
+            }
+            if (next == current) break;
+            current = next;
+        }
+        FREECUT_ASSERT(at == loop.nodes.front(), "an even-degree chord graph chains into closed loops");
+        paths.loops.push_back(std::move(loop));
+    }
+}
+
+}  // namespace
+
+CutPaths traceCutPaths(const Mesh& mesh, const Welding& welding, const CandidateResult& candidates,
+                       const RuledSurface& surface, const CutPathOptions& options) {
+    CutPaths paths;
+    EdgeCrossingTable table;
+    table.build(mesh, welding, candidates, surface, options.snapDistance, paths);
+    PathTracer tracer(mesh, welding, surface, options, paths);
+    for (std::uint32_t t : candidates.triangles) {
+        tracer.traceTriangle(t, table);
+        if (paths.status != CutPathStatus::Ok) return paths;
+    }
+    dropRepeatedEdgeChords(paths);
+    if (paths.chords.empty()) {
+        paths.status = CutPathStatus::NoCrossing;
+        return paths;
+    }
+    chainLoops(paths);
+    return paths;
+}
+
+}  // namespace freecut

@@ -1,0 +1,89 @@
+#include "polygon_triangulate.h"
+
+#include <cmath>
+
+namespace freecut::detail {
+
+namespace {
+
+double cross(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
+    return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
+
+double squaredLength(const glm::dvec2& a, const glm::dvec2& b) {
+    const glm::dvec2 d = b - a;
+    return d.x * d.x + d.y * d.y;
+}
+
+// 1 for an equilateral triangle, 0 for a degenerate one.
+double shapeQuality(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
+    const double edges = squaredLength(a, b) + squaredLength(b, c) + squaredLength(c, a);
+    return edges > 0.0 ? 2.0 * std::sqrt(3.0) * cross(a, b, c) / edges : 0.0;
+}
+
+bool insideOrOn(const glm::dvec2& p, const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
+    return cross(a, b, p) >= 0.0 && cross(b, c, p) >= 0.0 && cross(c, a, p) >= 0.0;
+}
+
+double signedArea(const std::vector<glm::dvec2>& points, const std::vector<int>& polygon) {
+    double area = 0.0;
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+        const glm::dvec2& a = points[polygon[i]];
+        const glm::dvec2& b = points[polygon[(i + 1) % polygon.size()]];
+        area += a.x * b.y - a.y * b.x;
+    }
+    return 0.5 * area;
+}
+
+}  // namespace
+
+bool triangulatePolygon(const std::vector<glm::dvec2>& points, const std::vector<int>& polygon,
+                        std::vector<std::array<int, 3>>& triangles) {
+    std::vector<int> ring;
+    for (int index : polygon) {
+        if (ring.empty() || ring.back() != index) ring.push_back(index);
+    }
+    while (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
+    if (ring.size() < 3 || !(signedArea(points, ring) > 0.0)) return false;
+
+    while (ring.size() > 3) {
+        const std::size_t n = ring.size();
+        std::size_t best = n;
+        double bestQuality = 0.0;
+        std::size_t fallback = 0;
+        double fallbackArea = -1.0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const int prev = ring[(i + n - 1) % n], cur = ring[i], next = ring[(i + 1) % n];
+            const glm::dvec2 &a = points[prev], &b = points[cur], &c = points[next];
+            const double area = cross(a, b, c);
+            if (area > fallbackArea) {
+                fallbackArea = area;
+                fallback = i;
+            }
+            if (!(area > 0.0)) continue;
+            bool blocked = false;
+            for (std::size_t j = 0; j < n && !blocked; ++j) {
+                const int other = ring[j];
+                if (other == prev || other == cur || other == next) continue;
+                const glm::dvec2& p = points[other];
+                if (p == a || p == b || p == c) continue;
+                blocked = insideOrOn(p, a, b, c);
+            }
+            if (blocked) continue;
+            const double quality = shapeQuality(a, b, c);
+            if (best == n || quality > bestQuality) {
+                best = i;
+                bestQuality = quality;
+            }
+        }
+        // No clean ear only happens through rounding on nearly degenerate
+        // input; the largest convex corner keeps the fan going.
+        const std::size_t ear = best < n ? best : fallback;
+        triangles.push_back({ring[(ear + n - 1) % n], ring[ear], ring[(ear + 1) % n]});
+        ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(ear));
+    }
+    triangles.push_back({ring[0], ring[1], ring[2]});
+    return true;
+}
+
+}  // namespace freecut::detail

@@ -1,0 +1,18 @@
+#pragma once
+// Ear clipping of one simple polygon in the plane, preferring well-shaped ears
+// (used for the pieces of a crossed triangle, which are small polygons).
+
+#include <array>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+namespace freecut::detail {
+
+/// `polygon` lists indices into `points`, counter-clockwise. Appends
+/// polygon.size() - 2 triangles (counter-clockwise). Returns false for fewer
+/// than 3 distinct vertices or a clockwise polygon.
+bool triangulatePolygon(const std::vector<glm::dvec2>& points, const std::vector<int>& polygon,
+                        std::vector<std::array<int, 3>>& triangles);
+
+}  // namespace freecut::detail

@@ -1,0 +1,672 @@
+#include "freecut/cut/split.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <unordered_map>
+
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+
+#include "freecut/cut/assert.h"
+#include "polygon_triangulate.h"
+#include "union_find.h"
+
+namespace freecut {
+
+namespace {
+
+std::uint64_t pairKey(std::uint32_t a, std::uint32_t b) {
+    return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+}
+
+// The mesh being built: the input's vertices plus new ones, with a
+// topological (welded) id per vertex.
+class RefinedMesh {
+public:
+    RefinedMesh(const Mesh& input, const Welding& welding, const CutPaths& paths) : paths_(paths) {
+        mesh.positions = input.positions;
+        mesh.normals = input.normals;
+        mesh.uvs = input.uvs;
+        mesh.tangents = input.tangents;
+        mesh.colors = input.colors;
+        welded = welding.canonical;
+        crossingWeldedBase_ = welding.weldedCount;
+        interiorWeldedBase_ = crossingWeldedBase_ + static_cast<std::uint32_t>(paths.crossings.size());
+        weldedCount = interiorWeldedBase_ + static_cast<std::uint32_t>(paths.interior.size());
+    }
+
+    [[nodiscard]] std::uint32_t weldedOf(const PathNode& node) const {
+        switch (node.kind) {
+            case PathNode::Kind::Vertex: return node.id;
+            case PathNode::Kind::Edge: return crossingWeldedBase_ + node.id;
+            case PathNode::Kind::Interior: return interiorWeldedBase_ + node.id;
+        }
+        return 0;
+    }
+
+    /// The vertex for an edge crossing as seen from one triangle, whose
+    /// corners on that edge are the stored vertices `fromLow`, `fromHigh`
+    /// (at the crossing's low and high welded ends). Seams get one vertex per
+    /// attribute pair; all share the crossing's exact position.
+    std::uint32_t crossingVertex(std::uint32_t crossing, std::uint32_t fromLow, std::uint32_t fromHigh) {
+        std::vector<SeamCopy>& copies = crossingVertices_[crossing];
+        for (const SeamCopy& copy : copies) {
+            if (copy.fromLow == fromLow && copy.fromHigh == fromHigh) return copy.vertex;
+        }
+        const EdgeCrossing& c = paths_.crossings[crossing];
+        const double t = c.hit.t;
+        const std::uint32_t v = addVertex(c.hit.point, weldedOf({PathNode::Kind::Edge, crossing}));
+        interpolate(v, {fromLow, fromHigh}, {1.0 - t, t});
+        copies.push_back({fromLow, fromHigh, v});
+        return v;
+    }
+
+    std::uint32_t interiorVertex(std::uint32_t interior, const std::uint32_t corners[3]) {
+        const InteriorPoint& p = paths_.interior[interior];
+        const std::uint32_t v = addVertex(p.position, weldedOf({PathNode::Kind::Interior, interior}));
+        interpolate3(v, corners, p.barycentric);
+        return v;
+    }
+
+    /// A copy of vertex v with the same attributes and a new topological id.
+    std::uint32_t cloneVertex(std::uint32_t v, std::uint32_t topologicalId) {
+        const std::uint32_t copy = addVertex(mesh.positions[v], topologicalId);
+        copyAttributes(copy, v);
+        return copy;
+    }
+
+    Mesh mesh;
+    std::vector<std::uint32_t> welded;
+    std::uint32_t weldedCount = 0;
+
+private:
+    std::uint32_t addVertex(const glm::dvec3& position, std::uint32_t topologicalId) {
+        const auto v = static_cast<std::uint32_t>(mesh.positions.size());
+        mesh.positions.push_back(position);
+        welded.push_back(topologicalId);
+        if (!mesh.normals.empty()) mesh.normals.emplace_back(0.0f);
+        if (!mesh.uvs.empty()) mesh.uvs.emplace_back(0.0f);
+        if (!mesh.tangents.empty()) mesh.tangents.emplace_back(0.0f);
+        if (!mesh.colors.empty()) mesh.colors.emplace_back(0.0f);
+        return v;
+    }
+
+    void copyAttributes(std::uint32_t to, std::uint32_t from) {
+        if (!mesh.normals.empty()) mesh.normals[to] = mesh.normals[from];
+        if (!mesh.uvs.empty()) mesh.uvs[to] = mesh.uvs[from];
+        if (!mesh.tangents.empty()) mesh.tangents[to] = mesh.tangents[from];
+        if (!mesh.colors.empty()) mesh.colors[to] = mesh.colors[from];
+    }
+
+    void interpolate(std::uint32_t v, std::pair<std::uint32_t, std::uint32_t> from, std::pair<double, double> w) {
+        const std::uint32_t corners[3] = {from.first, from.second, from.second};
+        interpolate3(v, corners, {w.first, w.second, 0.0});
+    }
+
+    template <typename T>
+    static T blend(const std::vector<T>& values, const std::uint32_t corners[3], const glm::dvec3& w) {
+        return static_cast<float>(w.x) * values[corners[0]] + static_cast<float>(w.y) * values[corners[1]] +
+               static_cast<float>(w.z) * values[corners[2]];
+    }
+
+    void interpolate3(std::uint32_t v, const std::uint32_t corners[3], const glm::dvec3& w) {
+        if (!mesh.normals.empty()) {
+            const glm::vec3 n = blend(mesh.normals, corners, w);
+            const float length = glm::length(n);
+            mesh.normals[v] = length > 0.0f ? n / length : mesh.normals[corners[0]];
+        }
+        if (!mesh.uvs.empty()) mesh.uvs[v] = blend(mesh.uvs, corners, w);
+        if (!mesh.colors.empty()) mesh.colors[v] = blend(mesh.colors, corners, w);
+        if (!mesh.tangents.empty()) {
+            glm::vec4 tangent = blend(mesh.tangents, corners, w);
+            const glm::vec3 xyz(tangent);
+            const float length = glm::length(xyz);
+            const glm::vec4& fallback = mesh.tangents[corners[0]];
+            mesh.tangents[v] = length > 0.0f ? glm::vec4(xyz / length, fallback.w) : fallback;
+        }
+    }
+
+    const CutPaths& paths_;
+    std::uint32_t crossingWeldedBase_ = 0;
+    std::uint32_t interiorWeldedBase_ = 0;
+    struct SeamCopy {
+        std::uint32_t fromLow, fromHigh, vertex;
+    };
+    std::unordered_map<std::uint32_t, std::vector<SeamCopy>> crossingVertices_;
+};
+
+// Crossings on each edge, found by their (low, high) pair: crossings of one
+// edge are stored contiguously by the intersection stage.
+class CrossingsByEdge {
+public:
+    explicit CrossingsByEdge(const CutPaths& paths) {
+        for (std::uint32_t c = 0; c < paths.crossings.size();) {
+            std::uint32_t end = c + 1;
+            while (end < paths.crossings.size() && paths.crossings[end].low == paths.crossings[c].low &&
+                   paths.crossings[end].high == paths.crossings[c].high) {
+                ++end;
+            }
+            ranges_.emplace(pairKey(paths.crossings[c].low, paths.crossings[c].high), std::pair{c, end});
+            c = end;
+        }
+    }
+    [[nodiscard]] std::pair<std::uint32_t, std::uint32_t> find(std::uint32_t a, std::uint32_t b) const {
+        const auto it = ranges_.find(pairKey(a, b));
+        return it == ranges_.end() ? std::pair{0u, 0u} : it->second;
+    }
+
+private:
+    std::unordered_map<std::uint64_t, std::pair<std::uint32_t, std::uint32_t>> ranges_;
+};
+
+// One crossed triangle, subdivided along its chords.
+class TriangleSubdivision {
+public:
+    struct LocalNode {
+        PathNode node;
+        glm::dvec2 planar{0.0};
+        glm::dvec3 position{0.0};
+        int corner = -1;  // 0..2 for the triangle's corners
+    };
+
+    TriangleSubdivision(const Mesh& mesh, const Welding& welding, const CutPaths& paths,
+                        const CrossingsByEdge& byEdge, std::uint32_t triangle)
+        : paths_(paths) {
+        for (int k = 0; k < 3; ++k) {
+            stored_[k] = mesh.indices[3 * triangle + k];
+            welded_[k] = welding.canonical[stored_[k]];
+            corner_[k] = mesh.positions[stored_[k]];
+        }
+        origin_ = corner_[0];
+        const glm::dvec3 normal = glm::cross(corner_[1] - corner_[0], corner_[2] - corner_[0]);
+        axisX_ = glm::normalize(corner_[1] - corner_[0]);
+        axisY_ = glm::normalize(glm::cross(normal, axisX_));
+        buildRing(byEdge);
+    }
+
+    /// Adds the chords [begin, end) of this triangle; false if a chord end is not on the ring.
+    bool addChords(std::size_t begin, std::size_t end) {
+        for (std::size_t c = begin; c < end; ++c) {
+            const TriangleChord& chord = paths_.chords[c];
+            const int from = ringIndexOf(chord.start), to = ringIndexOf(chord.end);
+            if (from < 0 || to < 0) return false;
+            std::vector<int> sequence{from};
+            for (std::uint32_t i = chord.interiorBegin; i < chord.interiorEnd; ++i) {
+                const InteriorPoint& p = paths_.interior[i];
+                sequence.push_back(addNode({PathNode::Kind::Interior, i}, p.position, -1));
+            }
+            sequence.push_back(to);
+            chords_.push_back(std::move(sequence));
+        }
+        return true;
+    }
+
+    /// Two chords crossing each other (other than at shared nodes).
+    [[nodiscard]] bool chordsCross() const {
+        for (std::size_t a = 0; a < chords_.size(); ++a) {
+            for (std::size_t b = a + 1; b < chords_.size(); ++b) {
+                if (polylinesCross(chords_[a], chords_[b])) return true;
+            }
+        }
+        return false;
+    }
+
+    /// Regions as node cycles (counter-clockwise), triangulated into `triangles` (local node indices).
+    bool triangulate(std::vector<std::array<int, 3>>& triangles) const {
+        std::vector<std::vector<int>> regions;
+        if (!traceRegions(regions)) return false;
+        std::vector<glm::dvec2> planar(nodes_.size());
+        for (std::size_t i = 0; i < nodes_.size(); ++i) planar[i] = nodes_[i].planar;
+        for (const std::vector<int>& region : regions) {
+            if (!detail::triangulatePolygon(planar, region, triangles)) return false;
+        }
+        return true;
+    }
+
+    [[nodiscard]] const std::vector<LocalNode>& nodes() const { return nodes_; }
+    [[nodiscard]] const std::vector<std::vector<int>>& chords() const { return chords_; }
+    [[nodiscard]] std::uint32_t storedCorner(int k) const { return stored_[k]; }
+    [[nodiscard]] std::uint32_t weldedCorner(int k) const { return welded_[k]; }
+    [[nodiscard]] const std::uint32_t* storedCorners() const { return stored_; }
+    /// For an edge node: the stored vertices of this triangle at the crossing's low and high ends.
+    [[nodiscard]] std::pair<std::uint32_t, std::uint32_t> edgeEnds(const LocalNode& node) const {
+        const EdgeCrossing& c = paths_.crossings[node.node.id];
+        std::uint32_t low = stored_[0], high = stored_[0];
+        for (int k = 0; k < 3; ++k) {
+            if (welded_[k] == c.low) low = stored_[k];
+            if (welded_[k] == c.high) high = stored_[k];
+        }
+        return {low, high};
+    }
+
+private:
+    int addNode(const PathNode& node, const glm::dvec3& position, int corner) {
+        const glm::dvec3 r = position - origin_;
+        nodes_.push_back({node, {glm::dot(r, axisX_), glm::dot(r, axisY_)}, position, corner});
+        return static_cast<int>(nodes_.size()) - 1;
+    }
+
+    void buildRing(const CrossingsByEdge& byEdge) {
+        for (int k = 0; k < 3; ++k) {
+            addNode({PathNode::Kind::Vertex, welded_[k]}, corner_[k], k);
+            const std::uint32_t a = welded_[k], b = welded_[(k + 1) % 3];
+            if (a == b) continue;
+            const auto [begin, end] = byEdge.find(a, b);
+            std::vector<std::pair<double, std::uint32_t>> along;  // position along a -> b
+            for (std::uint32_t c = begin; c < end; ++c) {
+                const double t = paths_.crossings[c].hit.t;
+                if (t == 0.0 || t == 1.0) continue;  // snapped: that is the corner itself
+                along.emplace_back(a < b ? t : 1.0 - t, c);
+            }
+            std::sort(along.begin(), along.end());
+            for (const auto& [s, c] : along) addNode({PathNode::Kind::Edge, c}, paths_.crossings[c].hit.point, -1);
+        }
+        ringSize_ = static_cast<int>(nodes_.size());
+    }
+
+    int ringIndexOf(const PathNode& node) const {
+        for (int i = 0; i < ringSize_; ++i) {
+            if (nodes_[i].node == node) return i;
+        }
+        return -1;
+    }
+
+    static double cross2(const glm::dvec2& a, const glm::dvec2& b) { return a.x * b.y - a.y * b.x; }
+
+    bool segmentsCross(int a0, int a1, int b0, int b1) const {
+        if (a0 == b0 || a0 == b1 || a1 == b0 || a1 == b1) return false;
+        const glm::dvec2 p = nodes_[a0].planar, q = nodes_[a1].planar, r = nodes_[b0].planar, s = nodes_[b1].planar;
+        const double d1 = cross2(q - p, r - p), d2 = cross2(q - p, s - p);
+        const double d3 = cross2(s - r, p - r), d4 = cross2(s - r, q - r);
+        return ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0));
+    }
+
+    bool polylinesCross(const std::vector<int>& a, const std::vector<int>& b) const {
+        for (std::size_t i = 0; i + 1 < a.size(); ++i) {
+            for (std::size_t j = 0; j + 1 < b.size(); ++j) {
+                if (segmentsCross(a[i], a[i + 1], b[j], b[j + 1])) return true;
+            }
+        }
+        return false;
+    }
+
+    struct HalfEdge {
+        int from, to;
+    };
+
+    // Face walk: with every face on the left of its boundary, the next
+    // half-edge at a node is the first one clockwise from the way back.
+    bool traceRegions(std::vector<std::vector<int>>& regions) const {
+        std::vector<HalfEdge> halfEdges;
+        for (int i = 0; i < ringSize_; ++i) halfEdges.push_back({i, (i + 1) % ringSize_});
+        for (const std::vector<int>& chord : chords_) {
+            for (std::size_t i = 0; i + 1 < chord.size(); ++i) {
+                halfEdges.push_back({chord[i], chord[i + 1]});
+                halfEdges.push_back({chord[i + 1], chord[i]});
+            }
+        }
+        std::vector<std::vector<int>> outgoing(nodes_.size());
+        for (int h = 0; h < static_cast<int>(halfEdges.size()); ++h) outgoing[halfEdges[h].from].push_back(h);
+        std::vector<bool> used(halfEdges.size(), false);
+        for (int start = 0; start < static_cast<int>(halfEdges.size()); ++start) {
+            if (used[start]) continue;
+            std::vector<int> region;
+            int h = start;
+            for (std::size_t steps = 0; !used[h]; ++steps) {
+                if (steps > halfEdges.size()) return false;
+                used[h] = true;
+                region.push_back(halfEdges[h].from);
+                h = nextHalfEdge(halfEdges, outgoing, h);
+                if (h < 0) return false;
+            }
+            if (h != start) return false;
+            if (region.size() >= 3) regions.push_back(std::move(region));
+        }
+        return true;
+    }
+
+    int nextHalfEdge(const std::vector<HalfEdge>& halfEdges, const std::vector<std::vector<int>>& outgoing,
+                     int h) const {
+        const int at = halfEdges[h].to;
+        const glm::dvec2 back = nodes_[halfEdges[h].from].planar - nodes_[at].planar;
+        int best = -1;
+        double bestAngle = 0.0;
+        for (int candidate : outgoing[at]) {
+            const glm::dvec2 out = nodes_[halfEdges[candidate].to].planar - nodes_[at].planar;
+            double clockwise = std::atan2(cross2(out, back), glm::dot(out, back));
+            if (halfEdges[candidate].to == halfEdges[h].from) clockwise = 4.0 * std::numbers::pi;  // the way back: last
+            if (clockwise <= 0.0) clockwise += 2.0 * std::numbers::pi;
+            if (best < 0 || clockwise < bestAngle) {
+                best = candidate;
+                bestAngle = clockwise;
+            }
+        }
+        return best;
+    }
+
+    const CutPaths& paths_;
+    std::uint32_t stored_[3]{};
+    std::uint32_t welded_[3]{};
+    glm::dvec3 corner_[3];
+    glm::dvec3 origin_{0.0}, axisX_{1.0, 0.0, 0.0}, axisY_{0.0, 1.0, 0.0};
+    std::vector<LocalNode> nodes_;
+    int ringSize_ = 0;
+    std::vector<std::vector<int>> chords_;
+};
+
+}  // namespace
+
+namespace {
+
+struct SplitContext {
+    const Mesh& input;
+    const CutPaths& paths;
+    RefinedMesh refined;
+    std::vector<std::uint8_t> replaced;       // per input triangle
+    std::vector<std::uint32_t> newIndices;     // triangles from subdivisions
+    std::vector<MaterialSlot> newMaterials;
+    std::vector<std::uint64_t> markedEdges;    // welded pairs along the cut (sorted, unique at the end)
+};
+
+std::uint32_t outputVertex(SplitContext& ctx, const TriangleSubdivision& sub,
+                           const TriangleSubdivision::LocalNode& node) {
+    switch (node.node.kind) {
+        case PathNode::Kind::Vertex: return sub.storedCorner(node.corner);
+        case PathNode::Kind::Edge: {
+            const auto [low, high] = sub.edgeEnds(node);
+            return ctx.refined.crossingVertex(node.node.id, low, high);
+        }
+        case PathNode::Kind::Interior: return ctx.refined.interiorVertex(node.node.id, sub.storedCorners());
+    }
+    return 0;
+}
+
+SplitStatus subdivideTriangle(SplitContext& ctx, const Welding& welding, const CrossingsByEdge& byEdge,
+                              std::size_t chordBegin, std::size_t chordEnd, double degenerateArea,
+                              SplitResult& result) {
+    const std::uint32_t t = ctx.paths.chords[chordBegin].triangle;
+    TriangleSubdivision sub(ctx.input, welding, ctx.paths, byEdge, t);
+    if (!sub.addChords(chordBegin, chordEnd)) return SplitStatus::TopologyFailure;
+    if (sub.chordsCross()) return SplitStatus::SelfIntersecting;
+    std::vector<std::array<int, 3>> local;
+    if (!sub.triangulate(local)) return SplitStatus::TopologyFailure;
+
+    std::vector<std::int64_t> vertexOf(sub.nodes().size(), -1);
+    auto vertexFor = [&](int n) {
+        if (vertexOf[n] < 0) vertexOf[n] = outputVertex(ctx, sub, sub.nodes()[n]);
+        return static_cast<std::uint32_t>(vertexOf[n]);
+    };
+    const MaterialSlot material = ctx.input.material(t);
+    const std::vector<glm::dvec3>& positions = ctx.refined.mesh.positions;
+    for (const auto& tri : local) {
+        const std::uint32_t a = vertexFor(tri[0]), b = vertexFor(tri[1]), c = vertexFor(tri[2]);
+        ctx.newIndices.insert(ctx.newIndices.end(), {a, b, c});
+        ctx.newMaterials.push_back(material);
+        const double area = 0.5 * glm::length(glm::cross(positions[b] - positions[a], positions[c] - positions[a]));
+        if (area < degenerateArea) ++result.degenerateTriangles;
+    }
+    for (const std::vector<int>& chord : sub.chords()) {
+        for (std::size_t i = 0; i + 1 < chord.size(); ++i) {
+            const std::uint32_t wa = ctx.refined.weldedOf(sub.nodes()[chord[i]].node);
+            const std::uint32_t wb = ctx.refined.weldedOf(sub.nodes()[chord[i + 1]].node);
+            ctx.markedEdges.push_back(pairKey(wa, wb));
+        }
+    }
+    ctx.replaced[t] = 1;
+    result.newTriangles += local.size();
+    ++result.splitTriangles;
+    return SplitStatus::Ok;
+}
+
+// Opens the refined mesh along the marked edges and takes it apart.
+class PieceSeparator {
+public:
+    PieceSeparator(RefinedMesh& refined, std::vector<std::uint32_t>& indices, std::vector<MaterialSlot>& materials,
+                   const std::vector<std::uint64_t>& marked)
+        : refined_(refined), indices_(indices), materials_(materials), marked_(marked) {}
+
+    void run(const CutPaths& paths, SplitResult& result) {
+        findLoopTriangles();
+        collectFanEdges();
+        splitFans();
+        findComponents();
+        buildPieces(result);
+        attachLoops(paths, result);
+    }
+
+private:
+    struct FanEdge {
+        std::uint64_t key;
+        std::uint32_t localTriangle;
+        std::uint8_t corner;  // the edge runs from this corner to the next
+        std::uint32_t from;   // welded id at that corner (before any vertex is cloned)
+        bool operator<(const FanEdge& o) const { return key != o.key ? key < o.key : localTriangle < o.localTriangle; }
+    };
+
+    [[nodiscard]] bool isMarked(std::uint64_t key) const { return std::binary_search(marked_.begin(), marked_.end(), key); }
+    [[nodiscard]] std::uint32_t weldedAt(std::uint32_t triangle, int k) const {
+        return refined_.welded[indices_[3 * triangle + k]];
+    }
+
+    void findLoopTriangles() {
+        onLoop_.assign(refined_.weldedCount, 0);
+        for (std::uint64_t key : marked_) {
+            onLoop_[static_cast<std::uint32_t>(key >> 32)] = 1;
+            onLoop_[static_cast<std::uint32_t>(key)] = 1;
+        }
+        const std::size_t triangles = indices_.size() / 3;
+        for (std::uint32_t t = 0; t < triangles; ++t) {
+            if (onLoop_[weldedAt(t, 0)] || onLoop_[weldedAt(t, 1)] || onLoop_[weldedAt(t, 2)]) loopTriangles_.push_back(t);
+        }
+    }
+
+    void collectFanEdges() {
+        for (std::uint32_t local = 0; local < loopTriangles_.size(); ++local) {
+            const std::uint32_t t = loopTriangles_[local];
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t a = weldedAt(t, k), b = weldedAt(t, (k + 1) % 3);
+                if (onLoop_[a] || onLoop_[b]) fanEdges_.push_back({pairKey(a, b), local, static_cast<std::uint8_t>(k), a});
+            }
+        }
+        std::sort(fanEdges_.begin(), fanEdges_.end());
+    }
+
+    // Corners around a path vertex stay together across every unmarked
+    // manifold edge; each resulting group is one side of the cut there.
+    void splitFans() {
+        detail::UnionFind corners(3 * loopTriangles_.size());
+        for (std::size_t i = 0; i + 1 < fanEdges_.size(); ++i) {
+            const FanEdge& e1 = fanEdges_[i];
+            const FanEdge& e2 = fanEdges_[i + 1];
+            if (e1.key != e2.key || (i + 2 < fanEdges_.size() && fanEdges_[i + 2].key == e1.key) ||
+                (i > 0 && fanEdges_[i - 1].key == e1.key) || isMarked(e1.key)) {
+                continue;
+            }
+            const std::uint32_t t1 = loopTriangles_[e1.localTriangle], t2 = loopTriangles_[e2.localTriangle];
+            for (int end = 0; end < 2; ++end) {
+                const std::uint32_t vertex = weldedAt(t1, (e1.corner + end) % 3);
+                if (!onLoop_[vertex]) continue;
+                const int k2 = weldedAt(t2, e2.corner) == vertex ? e2.corner : (e2.corner + 1) % 3;
+                corners.unite(3 * e1.localTriangle + (e1.corner + end) % 3, 3 * e2.localTriangle + k2);
+            }
+        }
+        // One topological id per group; a stored vertex used by several groups is cloned.
+        std::unordered_map<std::uint32_t, std::uint32_t> groupId;
+        std::unordered_map<std::uint64_t, std::uint32_t> cloneOf;
+        std::unordered_map<std::uint32_t, std::uint32_t> ownerGroup;
+        cornerTopology_.assign(3 * loopTriangles_.size(), ~0u);
+        std::uint32_t nextId = refined_.weldedCount;
+        for (std::uint32_t local = 0; local < loopTriangles_.size(); ++local) {
+            const std::uint32_t t = loopTriangles_[local];
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t vertex = indices_[3 * t + k];
+                if (!onLoop_[refined_.welded[vertex]]) continue;
+                const std::uint32_t root = corners.find(3 * local + k);
+                const auto [group, fresh] = groupId.try_emplace(root, nextId);
+                if (fresh) ++nextId;
+                cornerTopology_[3 * local + k] = group->second;
+                const auto [owner, first] = ownerGroup.try_emplace(vertex, group->second);
+                if (first || owner->second == group->second) continue;
+                const std::uint64_t cloneKey = (static_cast<std::uint64_t>(vertex) << 32) | group->second;
+                auto [clone, made] = cloneOf.try_emplace(cloneKey, 0u);
+                if (made) clone->second = refined_.cloneVertex(vertex, group->second);
+                indices_[3 * t + k] = clone->second;
+            }
+        }
+        topologyCount_ = nextId;
+    }
+
+    [[nodiscard]] std::uint32_t topologyOf(std::uint32_t triangle, int k, std::int64_t local) const {
+        if (local >= 0 && cornerTopology_[3 * local + k] != ~0u) return cornerTopology_[3 * local + k];
+        return refined_.welded[indices_[3 * triangle + k]];
+    }
+
+    void findComponents() {
+        detail::UnionFind ids(topologyCount_);
+        const std::size_t triangles = indices_.size() / 3;
+        std::size_t next = 0;
+        for (std::uint32_t t = 0; t < triangles; ++t) {
+            const std::int64_t local = next < loopTriangles_.size() && loopTriangles_[next] == t ? next++ : -1;
+            ids.unite(topologyOf(t, 0, local), topologyOf(t, 1, local));
+            ids.unite(topologyOf(t, 0, local), topologyOf(t, 2, local));
+        }
+        pieceOfTriangle_.resize(triangles);
+        std::unordered_map<std::uint32_t, std::uint32_t> pieceOfRoot;
+        next = 0;
+        for (std::uint32_t t = 0; t < triangles; ++t) {
+            const std::int64_t local = next < loopTriangles_.size() && loopTriangles_[next] == t ? next++ : -1;
+            const std::uint32_t root = ids.find(topologyOf(t, 0, local));
+            const auto [it, fresh] = pieceOfRoot.try_emplace(root, static_cast<std::uint32_t>(pieceOfRoot.size()));
+            pieceOfTriangle_[t] = it->second;
+        }
+        pieceCount_ = pieceOfRoot.size();
+    }
+
+    void buildPieces(SplitResult& result) {
+        result.pieces.resize(pieceCount_);
+        localVertex_.assign(refined_.mesh.positions.size(), ~0u);
+        std::vector<std::vector<std::uint32_t>> trianglesOf(pieceCount_);
+        for (std::uint32_t t = 0; t < pieceOfTriangle_.size(); ++t) trianglesOf[pieceOfTriangle_[t]].push_back(t);
+        for (std::size_t p = 0; p < pieceCount_; ++p) {
+            Mesh& piece = result.pieces[p].mesh;
+            const bool anyInterior = std::any_of(materials_.begin(), materials_.end(),
+                                                 [](MaterialSlot m) { return m != MaterialSlot::Surface; });
+            for (std::uint32_t t : trianglesOf[p]) {
+                for (int k = 0; k < 3; ++k) piece.indices.push_back(localIndex(piece, indices_[3 * t + k]));
+                if (anyInterior) piece.materials.push_back(materials_[t]);
+            }
+            for (std::uint32_t v : usedVertices_) localVertex_[v] = ~0u;
+            pieceVertices_.push_back(std::move(usedVertices_));
+            usedVertices_.clear();
+        }
+    }
+
+    std::uint32_t localIndex(Mesh& piece, std::uint32_t v) {
+        if (localVertex_[v] != ~0u) return localVertex_[v];
+        const Mesh& all = refined_.mesh;
+        localVertex_[v] = static_cast<std::uint32_t>(piece.positions.size());
+        usedVertices_.push_back(v);
+        piece.positions.push_back(all.positions[v]);
+        if (!all.normals.empty()) piece.normals.push_back(all.normals[v]);
+        if (!all.uvs.empty()) piece.uvs.push_back(all.uvs[v]);
+        if (!all.tangents.empty()) piece.tangents.push_back(all.tangents[v]);
+        if (!all.colors.empty()) piece.colors.push_back(all.colors[v]);
+        return localVertex_[v];
+    }
+
+    // For every loop and each side of it: the piece on that side and its vertex per node.
+    void attachLoops(const CutPaths& paths, SplitResult& result) {
+        for (std::uint32_t l = 0; l < paths.loops.size(); ++l) {
+            const std::vector<PathNode>& nodes = paths.loops[l].nodes;
+            const std::size_t n = nodes.size();
+            std::array<PieceLoop, 2> sides;
+            std::array<std::int64_t, 2> piece{-1, -1};
+            bool consistent = true;
+            for (std::size_t i = 0; i < n && consistent; ++i) {
+                const std::uint32_t wa = refined_.weldedOf(nodes[i]), wb = refined_.weldedOf(nodes[(i + 1) % n]);
+                const auto range = std::equal_range(fanEdges_.begin(), fanEdges_.end(), FanEdge{pairKey(wa, wb), 0, 0, 0},
+                                                    [](const FanEdge& x, const FanEdge& y) { return x.key < y.key; });
+                if (range.second - range.first != 2) {
+                    consistent = false;
+                    break;
+                }
+                for (auto it = range.first; it != range.second; ++it) {
+                    const std::uint32_t t = loopTriangles_[it->localTriangle];
+                    const bool forward = it->from == wa;
+                    const int side = forward ? 0 : 1;
+                    const int cornerA = forward ? it->corner : (it->corner + 1) % 3;
+                    const std::int64_t p = pieceOfTriangle_[t];
+                    if (piece[side] < 0) piece[side] = p;
+                    if (piece[side] != p) consistent = false;
+                    sides[side].vertices.push_back(indices_[3 * t + cornerA]);
+                }
+            }
+            if (!consistent) continue;
+            for (int side = 0; side < 2; ++side) {
+                PieceLoop loop;
+                loop.loop = l;
+                const std::vector<std::uint32_t>& used = pieceVertices_[piece[side]];
+                std::unordered_map<std::uint32_t, std::uint32_t> toLocal;
+                for (std::uint32_t i = 0; i < used.size(); ++i) toLocal.emplace(used[i], i);
+                for (std::uint32_t v : sides[side].vertices) loop.vertices.push_back(toLocal.at(v));
+                result.pieces[piece[side]].loops.push_back(std::move(loop));
+            }
+        }
+    }
+
+    RefinedMesh& refined_;
+    std::vector<std::uint32_t>& indices_;
+    std::vector<MaterialSlot>& materials_;
+    const std::vector<std::uint64_t>& marked_;
+    std::vector<std::uint8_t> onLoop_;
+    std::vector<std::uint32_t> loopTriangles_;
+    std::vector<FanEdge> fanEdges_;
+    std::vector<std::uint32_t> cornerTopology_;
+    std::uint32_t topologyCount_ = 0;
+    std::vector<std::uint32_t> pieceOfTriangle_;
+    std::size_t pieceCount_ = 0;
+    std::vector<std::uint32_t> localVertex_;
+    std::vector<std::uint32_t> usedVertices_;
+    std::vector<std::vector<std::uint32_t>> pieceVertices_;
+};
+
+}  // namespace
+
+SplitResult splitMesh(const Mesh& mesh, const Welding& welding, const CutPaths& paths, double degenerateArea) {
+    FREECUT_ASSERT(paths.status == CutPathStatus::Ok, "splitMesh needs closed cut paths");
+    SplitResult result;
+    SplitContext ctx{mesh, paths, RefinedMesh(mesh, welding, paths),
+                     std::vector<std::uint8_t>(mesh.triangleCount(), 0), {}, {}, {}};
+    const CrossingsByEdge byEdge(paths);
+    for (std::size_t begin = 0; begin < paths.chords.size();) {
+        std::size_t end = begin + 1;
+        while (end < paths.chords.size() && paths.chords[end].triangle == paths.chords[begin].triangle) ++end;
+        const SplitStatus status = subdivideTriangle(ctx, welding, byEdge, begin, end, degenerateArea, result);
+        if (status != SplitStatus::Ok) {
+            result = SplitResult{};
+            result.status = status;
+            return result;
+        }
+        begin = end;
+    }
+    std::sort(ctx.markedEdges.begin(), ctx.markedEdges.end());
+    ctx.markedEdges.erase(std::unique(ctx.markedEdges.begin(), ctx.markedEdges.end()), ctx.markedEdges.end());
+
+    // Untouched triangles first, in input order, then the subdivisions.
+    std::vector<std::uint32_t> indices;
+    std::vector<MaterialSlot> materials;
+    indices.reserve(mesh.indices.size() + ctx.newIndices.size());
+    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+        if (ctx.replaced[t]) continue;
+        indices.insert(indices.end(), mesh.indices.begin() + 3 * t, mesh.indices.begin() + 3 * t + 3);
+        materials.push_back(mesh.material(t));
+    }
+    indices.insert(indices.end(), ctx.newIndices.begin(), ctx.newIndices.end());
+    materials.insert(materials.end(), ctx.newMaterials.begin(), ctx.newMaterials.end());
+    PieceSeparator separator(ctx.refined, indices, materials, ctx.markedEdges);
+    separator.run(paths, result);
+    return result;
+}
+
+}  // namespace freecut
