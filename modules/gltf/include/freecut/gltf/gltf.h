@@ -17,13 +17,18 @@ struct ReadResult {
     bool ok = false;
     Mesh mesh;            ///< every triangle primitive of the default scene, node transforms applied
     std::string error;    ///< when !ok: names the file and the reason
+    std::vector<std::string> warnings;  ///< tinygltf's warnings and ours (skipped primitives, ...); also when ok
 };
 
 /// Reads a .gltf or .glb file (Draco-compressed primitives included). Node
 /// transforms (TRS or matrix, through the hierarchy) are applied to positions,
 /// normals and tangents. Primitives in TRIANGLES, TRIANGLE_STRIP or
 /// TRIANGLE_FAN mode are read; points and lines are ignored. A file with no
-/// triangles is an error. A material named "interior" maps to MaterialSlot::Interior.
+/// triangles is an error. A material named "interior" (or one that writeGlb
+/// tagged as the interior slot, whatever its name) maps to MaterialSlot::Interior.
+/// Vertices stay split per primitive and per corner as stored; a transform
+/// with negative determinant flips the triangles' winding so they stay
+/// counter-clockwise seen from outside.
 [[nodiscard]] ReadResult readGltfFile(const std::string& path);
 /// Same from memory; `name` is used in error messages; `baseDir` resolves external URIs.
 [[nodiscard]] ReadResult readGltfMemory(const std::vector<unsigned char>& bytes, const std::string& name,
@@ -60,5 +65,19 @@ struct WriteResult {
 /// NORMAL, TEXCOORD_0, TANGENT, COLOR_0 when present; uint32 indices.
 [[nodiscard]] WriteResult writeGlb(const std::string& path, const std::vector<ExportNode>& nodes,
                                    const WriteOptions& options = {});
+
+struct EncodeResult {
+    bool ok = false;
+    std::vector<unsigned char> bytes;  ///< the .glb file's content
+    std::string error;
+};
+
+/// writeGlb without the file: the .glb bytes in memory (same content, byte for byte).
+[[nodiscard]] EncodeResult encodeGlb(const std::vector<ExportNode>& nodes, const WriteOptions& options = {});
+
+/// Encodes 8-bit pixels (rows top to bottom, `channels` 1..4 interleaved) as
+/// PNG, e.g. for MaterialDesc::pngTexture. Deterministic; empty on bad input.
+[[nodiscard]] std::vector<unsigned char> encodePng(int width, int height, int channels,
+                                                   const std::vector<unsigned char>& pixels);
 
 }  // namespace freecut::gltf
