@@ -8,7 +8,8 @@ function(freecut_add_test_suite name dir)
   if(NOT sources)
     return()
   endif()
-  add_executable(${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
+  add_executable(${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/primitives.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/cut_checks.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main freecut_warnings ${ARGN})
   target_compile_definitions(${name} PRIVATE
@@ -23,3 +24,11 @@ freecut_add_test_suite(freecut_cut_tests cut freecut_cut freecut_io)
 freecut_add_test_suite(freecut_io_tests io freecut_io freecut_cut)
 freecut_add_test_suite(freecut_gltf_tests gltf freecut_gltf freecut_io freecut_cut)
 freecut_add_test_suite(freecut_tools_tests tools freecut_io freecut_cut)
+
+# The meshinfo tests run the built tool and parse its JSON line.
+if(TARGET meshinfo AND TARGET freecut_tools_tests)
+  find_package(nlohmann_json REQUIRED)
+  target_link_libraries(freecut_tools_tests PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_definitions(freecut_tools_tests PRIVATE FREECUT_MESHINFO_EXE="$<TARGET_FILE:meshinfo>")
+  add_dependencies(freecut_tools_tests meshinfo)
+endif()

@@ -197,6 +197,10 @@ public:
                 sequence.push_back(addNode({PathNode::Kind::Interior, i}, p.position, -1));
             }
             sequence.push_back(to);
+            // A cut along one of the triangle's own edges marks that edge but
+            // does not subdivide the triangle.
+            const bool alongEdge = sequence.size() == 2 && (to == (from + 1) % ringSize_ || from == (to + 1) % ringSize_);
+            if (!alongEdge) walkChords_.push_back(chords_.size());
             chords_.push_back(std::move(sequence));
         }
         return true;
@@ -300,7 +304,8 @@ private:
     bool traceRegions(std::vector<std::vector<int>>& regions) const {
         std::vector<HalfEdge> halfEdges;
         for (int i = 0; i < ringSize_; ++i) halfEdges.push_back({i, (i + 1) % ringSize_});
-        for (const std::vector<int>& chord : chords_) {
+        for (std::size_t c : walkChords_) {
+            const std::vector<int>& chord = chords_[c];
             for (std::size_t i = 0; i + 1 < chord.size(); ++i) {
                 halfEdges.push_back({chord[i], chord[i + 1]});
                 halfEdges.push_back({chord[i + 1], chord[i]});
@@ -353,6 +358,7 @@ private:
     std::vector<LocalNode> nodes_;
     int ringSize_ = 0;
     std::vector<std::vector<int>> chords_;
+    std::vector<std::size_t> walkChords_;  // chords that subdivide (not along an edge)
 };
 
 }  // namespace

@@ -1,0 +1,93 @@
+#pragma once
+// The whole cut: stroke -> ruled surface -> candidates -> intersections and
+// cut paths -> split into pieces (caps and merge come with the caps stage).
+// Each stage is also callable alone (see the stage headers); this runs them
+// in order, times each one and says in a status why nothing was cut.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "freecut/cut/cut_paths.h"
+#include "freecut/cut/mesh.h"
+#include "freecut/cut/ruled_surface.h"
+#include "freecut/cut/split.h"
+#include "freecut/cut/stroke.h"
+#include "freecut/cut/tolerances.h"
+#include "freecut/cut/validate.h"
+
+namespace freecut {
+
+enum class CutStatus {
+    Cut,                     ///< at least one closed loop; pieces are in the result
+    InvalidStroke,           ///< the stroke could not make a surface (see strokeStatus)
+    InvalidMesh,             ///< structurally broken mesh data (indices, NaN, attribute sizes)
+    EmptyMesh,               ///< no triangles
+    NotClosed,               ///< the input has boundary or non-manifold edges (options.requireClosed)
+    MissesMesh,              ///< the surface crosses no triangle
+    EndsInsideMesh,          ///< the stroke ends inside the silhouette: an open path, nothing cut
+    SelfIntersectingStroke,  ///< the surface crosses itself inside a triangle
+    GeometryFailure,         ///< a crossed triangle could not be subdivided consistently
+};
+[[nodiscard]] const char* toString(CutStatus status);
+
+struct CutOptions {
+    /// Max distance between the cut inside a triangle and the true surface
+    /// curve, relative to the mesh's bounding-box diagonal.
+    double chordTolerance = kDefaultChordToleranceRelative;
+    /// Crossings this close to a vertex snap to it, relative to the diagonal.
+    double snapTolerance = kSnapRelative;
+    /// Refuse open or non-manifold input with NotClosed (pieces of an open
+    /// mesh cannot be closed by caps). false cuts it anyway.
+    bool requireClosed = true;
+    FitOptions fit;  ///< B-spline fitting limits
+};
+
+/// Milliseconds per stage, as in the paper's Table 2.
+struct StageTimings {
+    double ruledSurface = 0.0;
+    double candidates = 0.0;
+    double intersection = 0.0;
+    double split = 0.0;
+    double caps = 0.0;
+    double merge = 0.0;
+    double total = 0.0;
+};
+
+struct CutStats {
+    std::size_t candidateFaces = 0;
+    std::size_t candidateEdges = 0;
+    std::size_t intersectionPoints = 0;   ///< distinct points on the cut loops
+    std::size_t degenerateFaces = 0;      ///< created triangles below the degenerate threshold
+    std::size_t splitTriangles = 0;       ///< input triangles that were subdivided
+    std::size_t loops = 0;
+    StageTimings ms;
+};
+
+struct Piece {
+    Mesh mesh;
+    std::vector<PieceLoop> loops;   ///< cut loops on this piece's boundary (one per side touched)
+    std::size_t capTriangles = 0;   ///< triangles in the Interior slot made by this cut
+    double volume = 0.0;            ///< signed volume (meaningful once closed)
+    glm::dvec3 centroid{0.0};       ///< volume centroid
+};
+
+struct CutResult {
+    CutStatus status = CutStatus::MissesMesh;
+    StrokeStatus strokeStatus = StrokeStatus::Ok;
+    std::vector<Piece> pieces;          ///< empty unless status == Cut
+    std::vector<CutLoopNodes> loops;    ///< cut loops (node form, see cut_paths.h)
+    std::vector<std::vector<glm::dvec3>> loopPoints;  ///< the same loops as world points
+    std::vector<std::vector<glm::dvec2>> loopParameters;  ///< and as (u, v) on the surface
+    CutStats stats;
+    std::string message;                ///< a human sentence for a status other than Cut
+};
+
+/// Cuts `mesh` along `surface`. The mesh is never modified; on any status
+/// other than Cut the result holds no pieces. Empty mesh: EmptyMesh.
+[[nodiscard]] CutResult cutMesh(const Mesh& mesh, const RuledSurface& surface, const CutOptions& options = {});
+
+/// Same, building the surface from a stroke first (its time is ms.ruledSurface).
+[[nodiscard]] CutResult cutMesh(const Mesh& mesh, const Stroke& stroke, const CutOptions& options = {});
+
+}  // namespace freecut

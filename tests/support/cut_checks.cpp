@@ -1,0 +1,65 @@
+#include "cut_checks.h"
+
+#include <algorithm>
+
+#include <glm/geometric.hpp>
+
+namespace freecut::test {
+
+double maxLoopDistanceToSurface(const RuledSurface& surface, const CutResult& result) {
+    double worst = 0.0;
+    for (std::size_t l = 0; l < result.loopPoints.size(); ++l) {
+        for (std::size_t i = 0; i < result.loopPoints[l].size(); ++i) {
+            const glm::dvec2 uv = result.loopParameters[l][i];
+            worst = std::max(worst, glm::length(surface.point(uv.x, uv.y) - result.loopPoints[l][i]));
+        }
+    }
+    return worst;
+}
+
+void expectValidOpenCut(const Mesh& input, const RuledSurface& surface, const CutResult& result,
+                        const std::string& label) {
+    SCOPED_TRACE(label);
+    ASSERT_EQ(result.status, CutStatus::Cut) << result.message;
+    const MeshReport inputReport = analyzeMesh(input);
+    double area = 0.0;
+    std::vector<int> sidesPerLoop(result.loops.size(), 0);
+    for (std::size_t p = 0; p < result.pieces.size(); ++p) {
+        const Piece& piece = result.pieces[p];
+        const MeshReport report = analyzeMesh(piece.mesh);
+        EXPECT_EQ(report.nonManifoldEdges, 0u) << "piece " << p;
+        EXPECT_EQ(report.misorientedEdges, 0u) << "piece " << p;
+        EXPECT_EQ(report.degenerateTriangles, 0u) << "piece " << p;
+        std::size_t loopEdges = 0;
+        std::vector<int> sidesHere(result.loops.size(), 0);
+        for (const PieceLoop& loop : piece.loops) {
+            ASSERT_LT(loop.loop, result.loops.size());
+            ++sidesPerLoop[loop.loop];
+            ++sidesHere[loop.loop];
+            loopEdges += loop.vertices.size();
+            EXPECT_EQ(loop.vertices.size(), result.loops[loop.loop].nodes.size());
+        }
+        const bool bothSidesOfOneLoop = std::any_of(sidesHere.begin(), sidesHere.end(), [](int n) { return n > 1; });
+        if (bothSidesOfOneLoop) {
+            // A piece bounded by both sides of one loop (a ring cut once) has
+            // the two sides at the same positions, which welding would join:
+            // check instead that the sides use distinct vertices.
+            for (std::size_t a = 0; a < piece.loops.size(); ++a) {
+                for (std::size_t b = a + 1; b < piece.loops.size(); ++b) {
+                    if (piece.loops[a].loop != piece.loops[b].loop) continue;
+                    for (std::uint32_t va : piece.loops[a].vertices) {
+                        EXPECT_EQ(std::count(piece.loops[b].vertices.begin(), piece.loops[b].vertices.end(), va), 0);
+                    }
+                }
+            }
+        } else {
+            EXPECT_EQ(report.boundaryEdges, loopEdges) << "piece " << p << ": its open boundary is its cut loops";
+        }
+        area += report.area;
+    }
+    for (std::size_t l = 0; l < sidesPerLoop.size(); ++l) EXPECT_EQ(sidesPerLoop[l], 2) << "loop " << l;
+    EXPECT_NEAR(area, inputReport.area, 1e-9 * inputReport.area);
+    EXPECT_LE(maxLoopDistanceToSurface(surface, result), 1e-8 * inputReport.bbox.diagonal());
+}
+
+}  // namespace freecut::test
