@@ -9,7 +9,8 @@ function(freecut_add_test_suite name dir)
     return()
   endif()
   add_executable(${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/support/primitives.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/cut_checks.cpp)
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/primitives.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/cut_checks.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/random_strokes.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main freecut_warnings ${ARGN})
   target_compile_definitions(${name} PRIVATE

@@ -6,10 +6,11 @@
 
 namespace freecut::test {
 
-double maxLoopDistanceToSurface(const RuledSurface& surface, const CutResult& result) {
+double maxLoopDistanceToSurface(const RuledSurface& surface, const CutResult& result, bool snapped) {
     double worst = 0.0;
     for (std::size_t l = 0; l < result.loopPoints.size(); ++l) {
         for (std::size_t i = 0; i < result.loopPoints[l].size(); ++i) {
+            if ((result.loops[l].nodes[i].kind == PathNode::Kind::Vertex) != snapped) continue;
             const glm::dvec2 uv = result.loopParameters[l][i];
             worst = std::max(worst, glm::length(surface.point(uv.x, uv.y) - result.loopPoints[l][i]));
         }
@@ -59,7 +60,10 @@ void expectValidOpenCut(const Mesh& input, const RuledSurface& surface, const Cu
     }
     for (std::size_t l = 0; l < sidesPerLoop.size(); ++l) EXPECT_EQ(sidesPerLoop[l], 2) << "loop " << l;
     EXPECT_NEAR(area, inputReport.area, 1e-9 * inputReport.area);
-    EXPECT_LE(maxLoopDistanceToSurface(surface, result), 1e-8 * inputReport.bbox.diagonal());
+    const double diagonal = inputReport.bbox.diagonal();
+    EXPECT_LE(maxLoopDistanceToSurface(surface, result, false), 1e-9 * diagonal) << "crossings are on the surface";
+    EXPECT_LE(maxLoopDistanceToSurface(surface, result, true), 1.01 * kSnapRelative * diagonal)
+        << "snapped vertices are within the snap tolerance";
 }
 
 }  // namespace freecut::test

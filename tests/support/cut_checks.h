@@ -16,8 +16,8 @@ namespace freecut::test {
 void expectValidOpenCut(const Mesh& input, const RuledSurface& surface, const CutResult& result,
                         const std::string& label);
 
-/// Largest distance between a loop point and R(u, v) at its parameters, and
-/// between the point and the surface's generator through C(u).
-double maxLoopDistanceToSurface(const RuledSurface& surface, const CutResult& result);
+/// Largest distance between a loop point and R(u, v) at its parameters, over
+/// the crossings (snapped = false) or over the vertices they snapped to.
+double maxLoopDistanceToSurface(const RuledSurface& surface, const CutResult& result, bool snapped);
 
 }  // namespace freecut::test

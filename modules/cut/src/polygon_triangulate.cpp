@@ -1,5 +1,6 @@
 #include "polygon_triangulate.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace freecut::detail {
@@ -21,8 +22,18 @@ double shapeQuality(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& 
     return edges > 0.0 ? 2.0 * std::sqrt(3.0) * cross(a, b, c) / edges : 0.0;
 }
 
+// A point within this fraction of the ear's size outside one of its edges
+// counts as on that edge: a corner and the crossings on its edge are
+// collinear only up to rounding, and an ear that leaves them behind would
+// leave a zero-area triangle for the end.
+constexpr double kOnEdgeRelative = 1e-12;
+
 bool insideOrOn(const glm::dvec2& p, const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
-    return cross(a, b, p) >= 0.0 && cross(b, c, p) >= 0.0 && cross(c, a, p) >= 0.0;
+    const double size = std::sqrt(std::max({squaredLength(a, b), squaredLength(b, c), squaredLength(c, a)}));
+    const double slack = kOnEdgeRelative * size;
+    return cross(a, b, p) >= -slack * std::sqrt(squaredLength(a, b)) &&
+           cross(b, c, p) >= -slack * std::sqrt(squaredLength(b, c)) &&
+           cross(c, a, p) >= -slack * std::sqrt(squaredLength(c, a));
 }
 
 double signedArea(const std::vector<glm::dvec2>& points, const std::vector<int>& polygon) {
@@ -34,6 +45,10 @@ double signedArea(const std::vector<glm::dvec2>& points, const std::vector<int>&
     }
     return 0.5 * area;
 }
+
+// An ear whose shape quality is below this is (nearly) three collinear points,
+// e.g. two crossings and a corner on one edge: never the first choice.
+constexpr double kMinEarQuality = 1e-8;
 
 }  // namespace
 
@@ -71,6 +86,7 @@ bool triangulatePolygon(const std::vector<glm::dvec2>& points, const std::vector
             }
             if (blocked) continue;
             const double quality = shapeQuality(a, b, c);
+            if (quality < kMinEarQuality) continue;
             if (best == n || quality > bestQuality) {
                 best = i;
                 bestQuality = quality;

@@ -317,7 +317,7 @@ class ApproximationFit {
 public:
     ApproximationFit(Points samples, double tolerance, int maxControlPoints)
         : samples_(std::move(samples)),
-          parameters_(chordLengthParameters(samples)),
+          parameters_(chordLengthParameters(samples_)),  // samples_ is declared first
           tolerance_(tolerance),
           maxControlPoints_(std::max(maxControlPoints, kCubic + 1)) {
         curve_.degree = kCubic;

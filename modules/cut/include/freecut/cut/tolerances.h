@@ -4,11 +4,14 @@
 namespace freecut {
 
 /// A crossing closer than this (relative to the mesh's bounding-box diagonal)
-/// to an edge's end vertex snaps to that vertex. 1e-8 of the diagonal keeps
-/// the smallest triangle a split can create (about 1e-8 diag times a short
-/// edge) several orders above the degenerate threshold, while a snapped cut
-/// vertex is still within 1e-8 of the ruled surface.
-inline constexpr double kSnapRelative = 1e-8;
+/// to an edge's end vertex snaps to that vertex. 1e-7 of the diagonal is
+/// about the resolution of the float32 positions a mesh is rendered and
+/// exported with, so a snapped cut vertex (within 1e-7 of the ruled surface)
+/// is indistinguishable from the exact crossing, while the smallest triangle a
+/// split can create near a vertex (two sides of at least 1e-7 diag) stays
+/// above kDegenerateAreaRelative for corner angles above about one degree.
+/// Crossings that are not snapped lie on the surface to rounding.
+inline constexpr double kSnapRelative = 1e-7;
 
 /// Default bound on the distance between the cut polyline inside one triangle
 /// and the true triangle/surface intersection curve, relative to the mesh's

@@ -21,10 +21,12 @@ struct BoundingBox {
 };
 
 /// Relative area threshold below which a triangle counts as degenerate:
-/// area < kDegenerateAreaRelative * diagonal(bbox)^2. 1e-12 of the squared
-/// diagonal is ~1e-6 of the diagonal on each side: far below any modelled
-/// detail yet well above the rounding noise of double-precision coordinates.
-inline constexpr double kDegenerateAreaRelative = 1e-12;
+/// area < kDegenerateAreaRelative * diagonal(bbox)^2. 1e-16 of the squared
+/// diagonal is a triangle whose sides are about 1e-8 of the diagonal: below
+/// the float32 resolution (6e-8 relative) a mesh is rendered with, where its
+/// normal and shape are no longer meaningful, yet far above the rounding
+/// noise of double-precision coordinates.
+inline constexpr double kDegenerateAreaRelative = 1e-16;
 
 struct MeshReport {
     std::size_t vertices = 0;          ///< welded positions referenced by triangles
