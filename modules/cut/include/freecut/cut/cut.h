@@ -40,6 +40,10 @@ struct CutOptions {
     /// Refuse open or non-manifold input with NotClosed (pieces of an open
     /// mesh cannot be closed by caps). false cuts it anyway.
     bool requireClosed = true;
+    /// Cap grid: N x N Steiner samples over the cap's (u,v) domain; 0 picks
+    /// one that makes cap triangles about the size of the mesh's triangles
+    /// near the cut. Used by the caps stage.
+    int capResolution = 0;
     FitOptions fit;  ///< B-spline fitting limits
 };
 
