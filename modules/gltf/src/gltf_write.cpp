@@ -259,7 +259,9 @@ private:
         pbr.metallicFactor = tidy(desc.metallic);
         pbr.roughnessFactor = tidy(desc.roughness);
         if (!desc.pngTexture.empty()) pbr.baseColorTexture.index = addTexture(desc);
-        material.extras = tinygltf::Value(tinygltf::Value::Object{{detail::kSlotExtrasKey, tinygltf::Value(slotTag)}});
+        // std::string, not const char*: tinygltf::Value(const char*) would pick Value(bool).
+        const tinygltf::Value tag{std::string(slotTag)};
+        material.extras = tinygltf::Value(tinygltf::Value::Object{{detail::kSlotExtrasKey, tag}});
         model_.materials.push_back(std::move(material));
         return static_cast<int>(model_.materials.size() - 1);
     }
