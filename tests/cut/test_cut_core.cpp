@@ -109,3 +109,80 @@ TEST(CutCore, PlaneThroughExistingVerticesSnapsAndStaysValid) {
 
 }  // namespace
 }  // namespace freecut
+
+namespace freecut {
+namespace {
+
+// A vertical screen line through the centre pixel spans the same plane (the
+// one holding the view axis) in both projections, so both cut the same loop.
+TEST(CutCore, PerspectiveAndOrthographicAgreeOnTheViewAxisPlane) {
+    const Mesh sphere = test::makeIcosphere(1.0, 3);
+    Stroke stroke;
+    stroke.kind = Stroke::Kind::Screen;
+    stroke.screen.camera.eye = {0.0, 0.0, 5.0};
+    stroke.screen.camera.target = {0.0, 0.0, 0.0};
+    stroke.screen.camera.up = {0.0, 1.0, 0.0};
+    stroke.screen.camera.viewport = {800.0, 600.0};
+    stroke.screen.camera.orthoHeight = 4.0;
+    stroke.screen.points = {{400.0, -100.0}, {400.0, 700.0}};
+    stroke.screen.mode = StrokeMode::Line;
+    const CutResult perspective = cutMesh(sphere, stroke);
+    stroke.screen.camera.projection = Projection::Orthographic;
+    const CutResult orthographic = cutMesh(sphere, stroke);
+    ASSERT_EQ(perspective.status, CutStatus::Cut);
+    ASSERT_EQ(orthographic.status, CutStatus::Cut);
+    ASSERT_EQ(perspective.loopPoints.size(), 1u);
+    ASSERT_EQ(orthographic.loopPoints.size(), 1u);
+    ASSERT_EQ(perspective.loopPoints[0].size(), orthographic.loopPoints[0].size());
+    std::vector<glm::dvec3> a = perspective.loopPoints[0], b = orthographic.loopPoints[0];
+    auto byCoordinates = [](const glm::dvec3& p, const glm::dvec3& q) {
+        return p.y != q.y ? p.y < q.y : p.z < q.z;
+    };
+    std::sort(a.begin(), a.end(), byCoordinates);
+    std::sort(b.begin(), b.end(), byCoordinates);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        EXPECT_NEAR(glm::length(a[i] - b[i]), 0.0, 1e-12);
+        EXPECT_NEAR(a[i].x, 0.0, 1e-12);
+    }
+}
+
+// The crate is 12 triangles: an S-shaped stroke across a face must cut an S,
+// following the surface inside each triangle rather than chords between edges.
+TEST(CutCore, SShapedStrokeCutsAnSIntoTheTwelveTriangleCrate) {
+    const Mesh crate = test::makeBox(glm::dvec3(-1.0), glm::dvec3(1.0), 1);
+    std::vector<glm::dvec3> curve;
+    for (int i = 0; i <= 40; ++i) {
+        const double y = -1.6 + 3.2 * i / 40.0;
+        curve.emplace_back(0.5 * std::sin(2.0 * y), y, 3.0);
+    }
+    const RuledSurface surface = worldSurface(curve, {0.0, 0.0, -1.0}, StrokeMode::Freeform);
+    const CutResult result = cutMesh(crate, surface);
+    test::expectValidOpenCut(crate, surface, result, "S on crate");
+    ASSERT_EQ(result.loopPoints.size(), 1u);
+    // On the front face (z = 1) the loop follows x = 0.5 sin(2y) to the chord tolerance.
+    const double tolerance = kDefaultChordToleranceRelative * std::sqrt(12.0);
+    int onFront = 0;
+    for (const glm::dvec3& p : result.loopPoints[0]) {
+        if (std::abs(p.z - 1.0) > 1e-12) continue;
+        ++onFront;
+        // 1e-5: the interpolating B-spline's own distance from the sine between its 41 samples.
+        EXPECT_NEAR(p.x, 0.5 * std::sin(2.0 * p.y), 1e-5) << "every loop point is on the S";
+    }
+    EXPECT_GT(onFront, 10) << "many points along the S on one face, not 2-3 chord ends";
+    // And between consecutive points the polyline stays within the chord tolerance of the S.
+    const std::vector<glm::dvec3>& loop = result.loopPoints[0];
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+        const glm::dvec3 &p = loop[i], &q = loop[(i + 1) % loop.size()];
+        if (std::abs(p.z - 1.0) > 1e-12 || std::abs(q.z - 1.0) > 1e-12) continue;
+        const glm::dvec3 m = 0.5 * (p + q);
+        double distance = 1e300;  // from the chord's middle to the S, sampled finely around it
+        for (int k = -2000; k <= 2000; ++k) {
+            const double y = m.y + 0.25 * k / 2000.0;
+            distance = std::min(distance, glm::length(glm::dvec2(m.x - 0.5 * std::sin(2.0 * y), m.y - y)));
+        }
+        EXPECT_LE(distance, tolerance + 1e-5);
+    }
+}
+
+}  // namespace
+}  // namespace freecut
