@@ -8,3 +8,10 @@ target_link_libraries(meshinfo PRIVATE freecut_io freecut_cut nlohmann_json::nlo
 # meshslice INPUT --stroke STROKE.json ...: the headless cutting CLI.
 add_executable(meshslice meshslice.cpp)
 target_link_libraries(meshslice PRIVATE freecut_io freecut_gltf freecut_cut nlohmann_json::nlohmann_json freecut_warnings)
+
+# mkassets [OUTDIR]: writes the project's procedural game assets (assets/*.glb), deterministically.
+file(GLOB FREECUT_ASSETGEN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/assetgen/*.cpp)
+add_executable(mkassets mkassets.cpp ${FREECUT_ASSETGEN_SOURCES})
+target_include_directories(mkassets PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mkassets PRIVATE freecut_gltf freecut_cut freecut_warnings)
+target_compile_definitions(mkassets PRIVATE FREECUT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
