@@ -218,7 +218,9 @@ bool writePieces(const Arguments& args, const std::vector<Piece>& pieces, Json& 
     std::vector<freecut::gltf::ExportNode> nodes;
     for (std::size_t i = 0; i < pieces.size(); ++i) nodes.push_back({"piece_" + std::to_string(i), pieces[i].mesh, {}});
     freecut::gltf::WriteOptions options;
-    options.draco = args.draco;
+    // Draco encoding lands with the export issue; until then every file is
+    // plain glTF and --no-draco (already accepted) changes nothing.
+    options.draco = false;
     const freecut::gltf::WriteResult written = freecut::gltf::writeGlb(args.output, nodes, options);
     if (!written.ok) {
         std::fprintf(stderr, "meshslice: %s\n", written.error.c_str());
