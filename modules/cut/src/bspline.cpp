@@ -17,6 +17,14 @@ constexpr int kMaxDegree = 3;
 /// Local control points of one span: at most degree+1 of them.
 using LocalPoints = std::array<glm::dvec3, kMaxDegree + 1>;
 
+/// evaluate/derivative run in inner loops: their precondition check is the
+/// O(1) shape of the curve; the O(n) knot and finiteness checks are isValid's.
+[[maybe_unused]] bool hasValidShape(const BSpline& curve) {
+    return curve.degree >= 1 && curve.degree <= kMaxDegree &&
+           curve.control.size() >= static_cast<std::size_t>(curve.degree) + 1 &&
+           curve.knots.size() == curve.control.size() + static_cast<std::size_t>(curve.degree) + 1;
+}
+
 bool isFinite(const glm::dvec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 std::size_t lastControlIndex(const BSpline& curve) { return curve.control.size() - 1; }
@@ -114,6 +122,27 @@ LocalPoints bezierPointsOfSpan(const BSpline& curve, std::size_t span) {
     return bezier;
 }
 
+/// Piegl & Tiller, The NURBS Book, algorithm A2.2: builds the triangle of
+/// non-zero basis functions degree by degree without division by zero.
+template <std::size_t Degree>
+std::array<double, 4> basisOfDegree(const double* knots, std::size_t span, double u) {
+    std::array<double, 4> basis{1.0, 0.0, 0.0, 0.0};
+    std::array<double, Degree + 1> left{};
+    std::array<double, Degree + 1> right{};
+    for (std::size_t j = 1; j <= Degree; ++j) {
+        left[j] = u - knots[span + 1 - j];
+        right[j] = knots[span + j] - u;
+        double saved = 0.0;
+        for (std::size_t r = 0; r < j; ++r) {
+            const double temp = basis[r] / (right[r + 1] + left[j - r]);
+            basis[r] = saved + right[r + 1] * temp;
+            saved = left[j - r] * temp;
+        }
+        basis[j] = saved;
+    }
+    return basis;
+}
+
 }  // namespace
 
 std::size_t findKnotSpan(const std::vector<double>& knots, int degree, double u) {
@@ -130,24 +159,15 @@ std::size_t findKnotSpan(const std::vector<double>& knots, int degree, double u)
 
 std::array<double, 4> basisFunctions(const std::vector<double>& knots, int degree, std::size_t span,
                                      double u) {
-    // Piegl & Tiller, The NURBS Book, algorithm A2.2: builds the triangle of
-    // non-zero basis functions degree by degree without division by zero.
-    std::array<double, 4> basis{1.0, 0.0, 0.0, 0.0};
-    std::array<double, 4> left{};
-    std::array<double, 4> right{};
-    const auto p = static_cast<std::size_t>(degree);
-    for (std::size_t j = 1; j <= p; ++j) {
-        left[j] = u - knots[span + 1 - j];
-        right[j] = knots[span + j] - u;
-        double saved = 0.0;
-        for (std::size_t r = 0; r < j; ++r) {
-            const double temp = basis[r] / (right[r + 1] + left[j - r]);
-            basis[r] = saved + right[r + 1] * temp;
-            saved = left[j - r] * temp;
-        }
-        basis[j] = saved;
+    // The fitter calls this for every sample in every pass: a compile-time
+    // degree lets the compiler unroll the triangle.
+    switch (degree) {
+        case 1: return basisOfDegree<1>(knots.data(), span, u);
+        case 2: return basisOfDegree<2>(knots.data(), span, u);
+        default: break;
     }
-    return basis;
+    FREECUT_ASSERT(degree == kMaxDegree, "degree must be 1..3");
+    return basisOfDegree<kMaxDegree>(knots.data(), span, u);
 }
 
 bool isValid(const BSpline& curve) {
@@ -175,7 +195,7 @@ double domainEnd(const BSpline& curve) {
 }
 
 glm::dvec3 evaluate(const BSpline& curve, double u) {
-    FREECUT_ASSERT(isValid(curve), "evaluate needs a valid curve");
+    FREECUT_ASSERT(hasValidShape(curve), "evaluate needs a valid curve");
     u = clampToDomain(curve, u);
     const std::size_t span = findKnotSpan(curve.knots, curve.degree, u);
     return deBoorBlossom(curve.knots.data(), span, curve.degree, localControlPoints(curve, span),
@@ -183,7 +203,7 @@ glm::dvec3 evaluate(const BSpline& curve, double u) {
 }
 
 glm::dvec3 derivative(const BSpline& curve, double u) {
-    FREECUT_ASSERT(isValid(curve), "derivative needs a valid curve");
+    FREECUT_ASSERT(hasValidShape(curve), "derivative needs a valid curve");
     u = clampToDomain(curve, u);
     const std::size_t span = findKnotSpan(curve.knots, curve.degree, u);
     const int p = curve.degree;

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <unordered_map>
 
+#include "freecut/cut/assert.h"
 #include "freecut/cut/candidates.h"
 #include "freecut/cut/split.h"
 
@@ -36,11 +37,6 @@ CutResult failure(CutResult result, CutStatus status, std::string message) {
     result.pieces.clear();
     result.message = std::move(message);
     return result;
-}
-
-bool isClosedManifoldForCutting(const Mesh& mesh) {
-    const MeshReport report = analyzeMesh(mesh);
-    return report.closed && report.manifold;
 }
 
 void describeLoops(const Mesh& mesh, const Welding& welding, const CutPaths& paths, CutResult& result) {
@@ -85,30 +81,44 @@ void describeLoops(const Mesh& mesh, const Welding& welding, const CutPaths& pat
 
 }  // namespace
 
-CutResult cutMesh(const Mesh& mesh, const RuledSurface& surface, const CutOptions& options) {
+PreparedMesh prepareMesh(const Mesh& mesh) {
+    PreparedMesh prepared;
+    prepared.dataError = checkMeshData(mesh);
+    if (prepared.dataError != MeshDataError::None) return prepared;
+    prepared.welding = weldByPosition(mesh.positions);
+    prepared.bbox = boundingBox(mesh);
+    prepared.closed = hasClosedOrientedEdges(mesh, prepared.welding);
+    return prepared;
+}
+
+CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSurface& surface,
+                  const CutOptions& options) {
     const Clock::time_point start = Clock::now();
     CutResult result;
-    if (checkMeshData(mesh) != MeshDataError::None) {
-        return failure(std::move(result), CutStatus::InvalidMesh, toString(checkMeshData(mesh)));
+    if (prepared.dataError != MeshDataError::None) {
+        return failure(std::move(result), CutStatus::InvalidMesh, toString(prepared.dataError));
     }
+    FREECUT_ASSERT(prepared.welding.canonical.size() == mesh.positions.size(), "prepared for another mesh");
     if (mesh.empty()) return failure(std::move(result), CutStatus::EmptyMesh, "the mesh has no triangles");
-    if (options.requireClosed && !isClosedManifoldForCutting(mesh)) {
-        return failure(std::move(result), CutStatus::NotClosed, "the mesh is not closed and 2-manifold");
+    if (options.requireClosed && !prepared.closed) {
+        return failure(std::move(result), CutStatus::NotClosed,
+                       "the mesh is not closed and consistently oriented (an edge is not used once in each direction)");
     }
-    const BoundingBox box = boundingBox(mesh);
+    const BoundingBox& box = prepared.bbox;
     const double diagonal = box.diagonal();
+    const Welding& welding = prepared.welding;
+    const SurfaceImage image(surface);
 
     Clock::time_point stage = Clock::now();
-    const CandidateResult candidates = findCandidates(mesh, surface);
+    const CandidateResult candidates = findCandidates(mesh, image);
     result.stats.ms.candidates = millisecondsSince(stage);
     result.stats.candidateFaces = candidates.triangles.size();
 
     stage = Clock::now();
-    const Welding welding = weldByPosition(mesh.positions);
     CutPathOptions pathOptions;
     pathOptions.snapDistance = options.snapTolerance * diagonal;
     pathOptions.chordTolerance = options.chordTolerance * diagonal;
-    const CutPaths paths = traceCutPaths(mesh, welding, candidates, surface, pathOptions);
+    const CutPaths paths = traceCutPaths(mesh, welding, candidates, surface, image, pathOptions);
     result.stats.ms.intersection = millisecondsSince(stage);
     result.stats.candidateEdges = paths.candidateEdges;
     switch (paths.status) {
@@ -146,7 +156,7 @@ CutResult cutMesh(const Mesh& mesh, const RuledSurface& surface, const CutOption
     return result;
 }
 
-CutResult cutMesh(const Mesh& mesh, const Stroke& stroke, const CutOptions& options) {
+CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const Stroke& stroke, const CutOptions& options) {
     const Clock::time_point start = Clock::now();
     const StrokeSurfaceResult surface = buildRuledSurface(stroke, options.fit);
     const double surfaceMs = millisecondsSince(start);
@@ -156,10 +166,33 @@ CutResult cutMesh(const Mesh& mesh, const Stroke& stroke, const CutOptions& opti
         result.stats.ms.ruledSurface = surfaceMs;
         return failure(std::move(result), CutStatus::InvalidStroke, toString(surface.status));
     }
-    CutResult result = cutMesh(mesh, surface.surface, options);
+    CutResult result = cutMesh(mesh, prepared, surface.surface, options);
     result.stats.ms.ruledSurface = surfaceMs;
     result.stats.ms.total += surfaceMs;
     return result;
+}
+
+namespace {
+
+template <typename Surface>
+CutResult prepareAndCut(const Mesh& mesh, const Surface& surface, const CutOptions& options) {
+    const Clock::time_point start = Clock::now();
+    const PreparedMesh prepared = prepareMesh(mesh);
+    const double prepareMs = millisecondsSince(start);
+    CutResult result = cutMesh(mesh, prepared, surface, options);
+    result.stats.ms.prepare = prepareMs;
+    result.stats.ms.total += prepareMs;
+    return result;
+}
+
+}  // namespace
+
+CutResult cutMesh(const Mesh& mesh, const RuledSurface& surface, const CutOptions& options) {
+    return prepareAndCut(mesh, surface, options);
+}
+
+CutResult cutMesh(const Mesh& mesh, const Stroke& stroke, const CutOptions& options) {
+    return prepareAndCut(mesh, stroke, options);
 }
 
 }  // namespace freecut

@@ -26,7 +26,7 @@ public:
     };
 
     void build(const Mesh& mesh, const Welding& welding, const CandidateResult& candidates,
-               const RuledSurface& surface, double snapDistance, CutPaths& paths) {
+               const RuledSurface& surface, const SurfaceImage& image, double snapDistance, CutPaths& paths) {
         ranges_.reserve(candidates.triangles.size() * 2);
         for (std::uint32_t t : candidates.triangles) {
             for (int k = 0; k < 3; ++k) {
@@ -39,7 +39,7 @@ public:
                 const bool aLow = a < b;
                 const glm::dvec3& p = mesh.positions[aLow ? ia : ib];
                 const glm::dvec3& q = mesh.positions[aLow ? ib : ia];
-                it->second = crossEdge(std::min(a, b), std::max(a, b), p, q, surface, snapDistance, paths);
+                it->second = crossEdge(std::min(a, b), std::max(a, b), p, q, surface, image, snapDistance, paths);
             }
         }
         paths.candidateEdges = ranges_.size();
@@ -51,14 +51,26 @@ public:
     }
 
 private:
-    static Range crossEdge(std::uint32_t low, std::uint32_t high, const glm::dvec3& p, const glm::dvec3& q,
-                           const RuledSurface& surface, double snapDistance, CutPaths& paths) {
+    Range crossEdge(std::uint32_t low, std::uint32_t high, const glm::dvec3& p, const glm::dvec3& q,
+                    const RuledSurface& surface, const SurfaceImage& image, double snapDistance, CutPaths& paths) {
         const glm::dvec3 d = q - p;
+        spans_.clear();
+        glm::dvec2 ip, iq;
+        if (image.project(p, ip) && image.project(q, iq)) {
+            ImageBox box;
+            box.expand(ip);
+            box.expand(iq);
+            image.spansOverlapping(box, spans_);
+        } else {
+            for (std::uint32_t s = 0; s < surface.spans.size(); ++s) spans_.push_back(s);
+        }
+        hits_.clear();
+        intersectLineSpans(surface, p, d, spans_, hits_);
         const double length = glm::length(d);
         const double snapT = length > 0.0 ? snapDistance / length : 0.0;
         Range range;
         range.begin = static_cast<std::uint32_t>(paths.crossings.size());
-        for (LineHit hit : intersectLine(surface, p, d)) {
+        for (LineHit hit : hits_) {
             if (hit.t < -snapT || hit.t > 1.0 + snapT) continue;
             if (hit.t <= snapT) {
                 hit.t = 0.0;
@@ -74,6 +86,8 @@ private:
     }
 
     std::unordered_map<std::uint64_t, Range> ranges_;
+    std::vector<std::uint32_t> spans_;
+    std::vector<LineHit> hits_;
 };
 
 struct Event {
@@ -343,10 +357,10 @@ void chainLoops(CutPaths& paths) {
 }  // namespace
 
 CutPaths traceCutPaths(const Mesh& mesh, const Welding& welding, const CandidateResult& candidates,
-                       const RuledSurface& surface, const CutPathOptions& options) {
+                       const RuledSurface& surface, const SurfaceImage& image, const CutPathOptions& options) {
     CutPaths paths;
     EdgeCrossingTable table;
-    table.build(mesh, welding, candidates, surface, options.snapDistance, paths);
+    table.build(mesh, welding, candidates, surface, image, options.snapDistance, paths);
     PathTracer tracer(mesh, welding, surface, options, paths);
     for (std::uint32_t t : candidates.triangles) {
         tracer.traceTriangle(t, table);

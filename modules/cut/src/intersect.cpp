@@ -119,47 +119,57 @@ bool lineLineIntersection(const RuledSurface& surface, const glm::dvec3& curvePo
 
 }  // namespace
 
+namespace {
+
+// Every crossing of one span with the plane <x - p, n> = 0. The value at the
+// span's end is taken from the next span's start, so that neighbouring spans
+// agree on the sign at their shared knot (no double or missed root there).
+void crossSpan(const RuledSurface& surface, std::size_t i, const glm::dvec3& p, const glm::dvec3& d,
+               const glm::dvec3& n, std::vector<LineHit>& hits) {
+    const PolynomialSpan& span = surface.spans[i];
+    Cubic f;
+    f.c[0] = glm::dot(span.coefficients[0] - p, n);
+    for (int k = 1; k < 4; ++k) f.c[k] = glm::dot(span.coefficients[k], n);
+    const double startValue = f.c[0];
+    const double endValue = i + 1 < surface.spans.size() ? glm::dot(surface.spans[i + 1].coefficients[0] - p, n)
+                                                         : f.value(1.0);
+    if (cannotChangeSign(f) && isNegative(startValue) == isNegative(endValue)) return;
+    std::array<double, 2> critical{};
+    const int criticalCount = criticalPoints(f, critical);
+    std::array<double, 4> breaks{0.0, 0.0, 0.0, 1.0};
+    std::array<double, 4> values{startValue, 0.0, 0.0, endValue};
+    int breakCount = 1;
+    for (int k = 0; k < criticalCount; ++k) {
+        breaks[breakCount] = critical[k];
+        values[breakCount] = f.value(critical[k]);
+        ++breakCount;
+    }
+    breaks[breakCount] = 1.0;
+    values[breakCount] = endValue;
+    for (int k = 0; k < breakCount; ++k) {
+        if (isNegative(values[k]) == isNegative(values[k + 1])) continue;
+        const double s = solveBracket(f, breaks[k], breaks[k + 1], values[k]);
+        LineHit hit;
+        hit.u = span.u0 + s * (span.u1 - span.u0);
+        if (lineLineIntersection(surface, evaluateSpan(span, s), p, d, hit)) hits.push_back(hit);
+    }
+}
+
+}  // namespace
+
 std::vector<LineHit> intersectLine(const RuledSurface& surface, const glm::dvec3& p, const glm::dvec3& d) {
     std::vector<LineHit> hits;
     const PlaneCurveSetup plane = planeThroughLine(surface, p, d);
-    if (!plane.valid || surface.spans.empty()) return hits;
-    const glm::dvec3& n = plane.normal;
-
-    // Values at the knots are computed once so that neighbouring spans agree
-    // on the sign at their shared end (no double or missed root at a knot).
-    const std::size_t spanCount = surface.spans.size();
-    double startValue = glm::dot(surface.spans[0].coefficients[0] - p, n);
-    for (std::size_t i = 0; i < spanCount; ++i) {
-        const PolynomialSpan& span = surface.spans[i];
-        Cubic f;
-        f.c[0] = startValue;
-        for (int k = 1; k < 4; ++k) f.c[k] = glm::dot(span.coefficients[k], n);
-        const double endValue = i + 1 < spanCount ? glm::dot(surface.spans[i + 1].coefficients[0] - p, n)
-                                                  : f.value(1.0);
-        if (!cannotChangeSign(f) || isNegative(startValue) != isNegative(endValue)) {
-            std::array<double, 2> critical{};
-            const int criticalCount = criticalPoints(f, critical);
-            std::array<double, 4> breaks{0.0, 0.0, 0.0, 1.0};
-            std::array<double, 4> values{startValue, 0.0, 0.0, endValue};
-            int breakCount = 1;
-            for (int k = 0; k < criticalCount; ++k) {
-                breaks[breakCount] = critical[k];
-                values[breakCount] = f.value(critical[k]);
-                ++breakCount;
-            }
-            breaks[breakCount] = 1.0;
-            values[breakCount] = endValue;
-            for (int k = 0; k < breakCount; ++k) {
-                if (isNegative(values[k]) == isNegative(values[k + 1])) continue;
-                const double s = solveBracket(f, breaks[k], breaks[k + 1], values[k]);
-                LineHit hit;
-                hit.u = span.u0 + s * (span.u1 - span.u0);
-                if (lineLineIntersection(surface, evaluateSpan(span, s), p, d, hit)) hits.push_back(hit);
-            }
-        }
-        startValue = endValue;
-    }
+    if (!plane.valid) return hits;
+    for (std::size_t i = 0; i < surface.spans.size(); ++i) crossSpan(surface, i, p, d, plane.normal, hits);
     return hits;
+}
+
+void intersectLineSpans(const RuledSurface& surface, const glm::dvec3& p, const glm::dvec3& d,
+                        const std::vector<std::uint32_t>& spans, std::vector<LineHit>& hits) {
+    const PlaneCurveSetup plane = planeThroughLine(surface, p, d);
+    if (!plane.valid) return;
+    for (std::uint32_t i : spans) crossSpan(surface, i, p, d, plane.normal, hits);
 }
 
 namespace {

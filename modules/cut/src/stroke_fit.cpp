@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <utility>
 
 #include <glm/common.hpp>
@@ -35,11 +36,17 @@ constexpr double kCoincidentRelative = 1e-9;
 /// 1.5 tolerances of the stroke between samples too, and detail smaller than
 /// the tolerance need not be resolved anyway.
 constexpr double kSampleSpacingPerTolerance = 1.0;
-/// Bounds on the sample count: enough to capture a stroke's shape even for a
-/// huge tolerance, and few enough to keep a fit well under a millisecond
-/// (a screen stroke is rarely longer than a couple of thousand pixels).
-constexpr std::size_t kMinSamples = 32;
-constexpr std::size_t kMaxSamples = 1024;
+/// Bounds on the number of sample intervals: enough to capture a stroke's
+/// shape even for a huge tolerance, and few enough to keep a fit well under a
+/// millisecond (a screen stroke is rarely longer than a couple of thousand pixels).
+constexpr std::size_t kMinSampleIntervals = 32;
+constexpr std::size_t kMaxSampleIntervals = 1024;
+/// Knots are found on every m-th sample first, at most this many intervals,
+/// then refined on all samples. A pass costs a solve and an error sweep over
+/// the samples, and single knot insertion needs about one pass per knot, so
+/// the coarse stage finds most knots at a fraction of the cost; the fine
+/// stage usually needs only a few passes.
+constexpr std::size_t kCoarseSampleIntervals = 128;
 
 /// A span is split only if each half keeps at least this many samples: with
 /// degree+1 samples per span the Schoenberg-Whitney condition holds, so the
@@ -63,9 +70,16 @@ constexpr double kRegularisationRelative = 1e-9;
 
 /// Foot-point projection of a sample onto the curve (Gauss-Newton): a few
 /// steps suffice because it starts at the sample's own parameter, close to
-/// the foot; it stops once the parameter moves less than ~100 ulps.
-constexpr int kMaxProjectionSteps = 8;
-constexpr double kProjectionParameterTolerance = 1e-14;
+/// the foot. It stops once a step moves the curve point by less than this
+/// fraction of the tolerance: the distance is then stationary to second
+/// order, so its remaining error is far below the tolerance.
+constexpr int kMaxProjectionSteps = 4;
+constexpr double kProjectionStepPerTolerance = 1e-3;
+/// Only samples whose distance at their own parameter is within this many
+/// tolerances get the exact foot-point search; for those further away the
+/// fit is not close yet and one cheap parameter step suffices (the next
+/// pass continues it). This keeps a pass's cost near one evaluation per sample.
+constexpr double kFootPointRangePerTolerance = 1.5;
 
 using Points = std::vector<glm::dvec3>;
 
@@ -86,17 +100,28 @@ Points withoutCoincidentPoints(const Points& points) {
     return kept;
 }
 
-std::size_t sampleIntervals(double length, double tolerance) {
+/// How the stroke is sampled: `intervals` equal arc-length steps, of which
+/// every `coarseStride`-th sample forms the coarse set.
+struct SamplingPlan {
+    std::size_t intervals = 0;
+    std::size_t coarseStride = 1;
+};
+
+SamplingPlan planSampling(double length, double tolerance) {
     const double spacing = kSampleSpacingPerTolerance * tolerance;
-    const double wanted = spacing > 0.0 ? std::ceil(length / spacing) : static_cast<double>(kMaxSamples);
-    const double bounded = std::clamp(wanted, static_cast<double>(kMinSamples - 1), static_cast<double>(kMaxSamples - 1));
-    return static_cast<std::size_t>(bounded);
+    const double wanted = spacing > 0.0 ? std::ceil(length / spacing) : static_cast<double>(kMaxSampleIntervals);
+    const auto intervals = static_cast<std::size_t>(
+        std::clamp(wanted, static_cast<double>(kMinSampleIntervals), static_cast<double>(kMaxSampleIntervals)));
+    SamplingPlan plan;
+    plan.coarseStride = (intervals + kCoarseSampleIntervals - 1) / kCoarseSampleIntervals;
+    // Round up so that the coarse samples are exactly every stride-th sample.
+    plan.intervals = (intervals + plan.coarseStride - 1) / plan.coarseStride * plan.coarseStride;
+    return plan;
 }
 
 /// Points at equal arc-length steps along the polyline, both ends included.
-Points resampleByArcLength(const Points& points, double tolerance) {
+Points resampleByArcLength(const Points& points, std::size_t intervals) {
     const double length = polylineLength(points);
-    const std::size_t intervals = sampleIntervals(length, tolerance);
     Points samples{points.front()};
     samples.reserve(intervals + 1);
     std::size_t segment = 1;
@@ -313,24 +338,58 @@ struct SampleBasis {
     std::array<double, 4> values{};
 };
 
+struct PointAndTangent {
+    glm::dvec3 point{0.0};
+    glm::dvec3 tangent{0.0};
+};
+
+/// C(t) and C'(t) of a cubic from one span search: the tangent uses the
+/// degree-2 basis on the same span with the derivative's control points
+/// Q_i = 3 (P_{i+1} - P_i) / (u_{i+4} - u_{i+1}). The foot-point search calls
+/// this for hundreds of samples per pass, so it avoids two de Boor runs.
+PointAndTangent evaluateWithTangent(const BSpline& cubic, double t) {
+    const std::size_t span = findKnotSpan(cubic.knots, kCubic, t);
+    const std::array<double, 4> cubicBasis = basisFunctions(cubic.knots, kCubic, span, t);
+    const std::array<double, 4> quadraticBasis = basisFunctions(cubic.knots, kCubic - 1, span, t);
+    PointAndTangent result;
+    for (std::size_t j = 0; j <= kCubic; ++j) {
+        result.point += cubicBasis[j] * cubic.control[span - kCubic + j];
+    }
+    for (std::size_t j = 0; j < kCubic; ++j) {
+        const std::size_t i = span - kCubic + j;
+        const double width = cubic.knots[i + kCubic + 1] - cubic.knots[i + 1];
+        result.tangent += quadraticBasis[j] * (static_cast<double>(kCubic) / width) *
+                          (cubic.control[i + 1] - cubic.control[i]);
+    }
+    return result;
+}
+
 class ApproximationFit {
 public:
-    ApproximationFit(Points samples, double tolerance, int maxControlPoints)
+    /// Starts from the given sample parameters (increasing, 0 and 1 at the
+    /// ends) and clamped cubic knot vector on [0, 1].
+    ApproximationFit(Points samples, std::vector<double> parameters, std::vector<double> knots, double tolerance,
+                     std::size_t maxControlPoints)
         : samples_(std::move(samples)),
-          parameters_(chordLengthParameters(samples_)),  // samples_ is declared first
+          parameters_(std::move(parameters)),
           tolerance_(tolerance),
-          maxControlPoints_(std::max(maxControlPoints, kCubic + 1)) {
+          maxControlPoints_(std::max(maxControlPoints, static_cast<std::size_t>(kCubic + 1))),
+          basis_(samples_.size()),
+          basisCurrent_(samples_.size(), false) {
         curve_.degree = kCubic;
-        curve_.knots = {0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0};
+        curve_.knots = std::move(knots);
     }
+
+    /// The sample parameters after parameter correction.
+    [[nodiscard]] const std::vector<double>& parameters() const { return parameters_; }
 
     CurveFitResult run() {
         while (true) {
-            computeBasis();
+            updateBasis();
             solveControlPoints();
             const double maxError = measureErrors();
             const bool withinTolerance = maxError <= tolerance_;
-            const bool atCap = static_cast<int>(curve_.control.size()) >= maxControlPoints_;
+            const bool atCap = curve_.control.size() >= maxControlPoints_;
             if (withinTolerance || atCap || !insertKnotInWorstSpan()) {
                 return {curve_, maxError, samples_};
             }
@@ -339,53 +398,61 @@ public:
 
 private:
     [[nodiscard]] std::size_t controlCount() const { return curve_.knots.size() - kCubic - 1; }
+    [[nodiscard]] std::size_t spanCount() const { return controlCount() - kCubic; }
+    [[nodiscard]] double spanStart(std::size_t span) const { return curve_.knots[span + kCubic]; }
+    [[nodiscard]] double spanEnd(std::size_t span) const { return curve_.knots[span + kCubic + 1]; }
 
-    void computeBasis() {
-        basis_.resize(samples_.size());
+    /// Recomputes the basis of samples whose parameter or local knots changed
+    /// since the last pass; the others keep theirs (a pass is then dominated
+    /// by the solve and the error sweep, not by basis evaluation).
+    void updateBasis() {
         for (std::size_t k = 0; k < samples_.size(); ++k) {
-            basis_[k].span = findKnotSpan(curve_.knots, kCubic, parameters_[k]);
-            basis_[k].values = basisFunctions(curve_.knots, kCubic, basis_[k].span, parameters_[k]);
+            if (!basisCurrent_[k]) {
+                basis_[k].span = findKnotSpan(curve_.knots, kCubic, parameters_[k]);
+                basis_[k].values = basisFunctions(curve_.knots, kCubic, basis_[k].span, parameters_[k]);
+                basisCurrent_[k] = true;
+            }
         }
     }
 
-    /// Normal equations for the inner control points P_1..P_{n-1}; P_0 and
-    /// P_n are the stroke's ends.
+    /// Least squares for the inner control points P_1..P_{n-1}, the ends P_0
+    /// and P_n being the stroke's ends. The Gram matrix is accumulated over
+    /// all n+1 basis functions (no branches in the loop), then the end
+    /// columns move to the right-hand side.
     void solveControlPoints() {
         const std::size_t n = controlCount() - 1;
-        const glm::dvec3 first = samples_.front();
-        const glm::dvec3 last = samples_.back();
-        const std::size_t unknowns = n - 1;
-        SymmetricBandMatrix normal(unknowns, kCubic);
-        Points rhs(unknowns, glm::dvec3(0.0));
+        SymmetricBandMatrix gram(n + 1, kCubic);
+        Points moments(n + 1, glm::dvec3(0.0));
         for (std::size_t k = 1; k + 1 < samples_.size(); ++k) {
             const SampleBasis& b = basis_[k];
-            glm::dvec3 residual = samples_[k];
+            const std::size_t first = b.span - kCubic;
             for (std::size_t j = 0; j <= kCubic; ++j) {
-                const std::size_t index = b.span - kCubic + j;
-                if (index == 0) {
-                    residual -= b.values[j] * first;
-                } else if (index == n) {
-                    residual -= b.values[j] * last;
-                }
-            }
-            for (std::size_t j = 0; j <= kCubic; ++j) {
-                const std::size_t row = b.span - kCubic + j;
-                if (row == 0 || row == n) {
-                    continue;
-                }
-                rhs[row - 1] += b.values[j] * residual;
+                moments[first + j] += b.values[j] * samples_[k];
                 for (std::size_t i = 0; i <= j; ++i) {
-                    const std::size_t column = b.span - kCubic + i;
-                    if (column != 0) {
-                        normal.at(row - 1, column - 1) += b.values[j] * b.values[i];
-                    }
+                    gram.at(first + j, first + i) += b.values[j] * b.values[i];
                 }
             }
         }
-        solveRobustly(normal, rhs, first, last);
-        curve_.control.assign(n + 1, first);
+        const glm::dvec3 start = samples_.front();
+        const glm::dvec3 end = samples_.back();
+        SymmetricBandMatrix normal(n - 1, kCubic);
+        Points rhs(n - 1);
+        for (std::size_t row = 1; row < n; ++row) {
+            for (std::size_t column = row > kCubic ? row - kCubic : 1; column <= row; ++column) {
+                normal.at(row - 1, column - 1) = gram.at(row, column);
+            }
+            rhs[row - 1] = moments[row];
+            if (row <= kCubic) {
+                rhs[row - 1] -= gram.at(row, 0) * start;
+            }
+            if (n - row <= kCubic) {
+                rhs[row - 1] -= gram.at(n, row) * end;
+            }
+        }
+        solveRobustly(normal, rhs, start, end);
+        curve_.control.assign(n + 1, start);
         std::copy(rhs.begin(), rhs.end(), curve_.control.begin() + 1);
-        curve_.control.back() = last;
+        curve_.control.back() = end;
     }
 
     static void solveRobustly(SymmetricBandMatrix& normal, Points& rhs, const glm::dvec3& first,
@@ -399,8 +466,7 @@ private:
         // Singular (some control point unconstrained): add the membrane term
         // lambda * sum |P_{i+1} - P_i|^2 over all control points, ends included.
         const double lambda = kRegularisationRelative * std::max(scale, 1.0);
-        const std::size_t size = backup.size();
-        for (std::size_t i = 0; i < size; ++i) {
+        for (std::size_t i = 0; i < backup.size(); ++i) {
             backup.at(i, i) += 2.0 * lambda;
             if (i > 0) {
                 backup.at(i, i - 1) -= lambda;
@@ -408,53 +474,94 @@ private:
         }
         rhs.front() += lambda * first;
         rhs.back() += lambda * last;
-        const bool factorised = backup.factorise(0.0);
+        [[maybe_unused]] const bool factorised = backup.factorise(0.0);
         FREECUT_ASSERT(factorised, "membrane-regularised normal equations are positive definite");
         backup.solve(rhs);
     }
 
-    /// Distance of a sample to the curve: from its own parameter, refined to
-    /// the foot point when that parameter's point is not within tolerance.
-    [[nodiscard]] double sampleError(std::size_t k) const {
+    struct ParameterStep {
+        double parameter = 0.0;
+        double moved = 0.0;  ///< how far the curve point moves, to first order
+    };
+
+    /// One Gauss-Newton step of sample k's parameter toward its foot point.
+    [[nodiscard]] ParameterStep parameterStep(std::size_t k, double t) const {
+        const PointAndTangent at = evaluateWithTangent(curve_, t);
+        const double speed2 = glm::dot(at.tangent, at.tangent);
+        if (!(speed2 > 0.0)) {
+            return {t, 0.0};
+        }
+        const double next = std::clamp(t - glm::dot(at.point - samples_[k], at.tangent) / speed2, 0.0, 1.0);
+        return {next, std::abs(next - t) * std::sqrt(speed2)};
+    }
+
+    struct FootPoint {
+        double distance = 0.0;
+        double parameter = 0.0;
+    };
+
+    /// The nearest curve point to sample k around its parameter, or the best
+    /// point seen. It stops as soon as the sample is certified within
+    /// tolerance: a nearer point changes nothing.
+    [[nodiscard]] FootPoint footPoint(std::size_t k, double directDistance) const {
+        FootPoint best{directDistance, parameters_[k]};
+        double t = parameters_[k];
+        for (int step = 0; step < kMaxProjectionSteps && best.distance > tolerance_; ++step) {
+            const ParameterStep next = parameterStep(k, t);
+            t = next.parameter;
+            if (const double distance = glm::distance(evaluate(curve_, t), samples_[k]); distance < best.distance) {
+                best = {distance, t};
+            }
+            if (next.moved < kProjectionStepPerTolerance * tolerance_) {
+                break;
+            }
+        }
+        return best;
+    }
+
+    /// An upper bound on sample k's distance to the curve. When the point at
+    /// the sample's own parameter is not within tolerance, the parameter moves
+    /// toward the foot point (parameter correction, Hoschek 1988): the next
+    /// least-squares solve then weighs the distance across the curve rather
+    /// than the slip along it, which needs far fewer knots.
+    double sampleError(std::size_t k) {
         const SampleBasis& b = basis_[k];
         glm::dvec3 point(0.0);
         for (std::size_t j = 0; j <= kCubic; ++j) {
             point += b.values[j] * curve_.control[b.span - kCubic + j];
         }
         const double direct = glm::distance(point, samples_[k]);
-        return direct <= tolerance_ ? direct : std::min(direct, footPointDistance(k));
-    }
-
-    [[nodiscard]] double footPointDistance(std::size_t k) const {
-        const glm::dvec3& sample = samples_[k];
-        double t = parameters_[k];
-        double best = std::numeric_limits<double>::infinity();
-        for (int step = 0; step < kMaxProjectionSteps; ++step) {
-            const glm::dvec3 offset = evaluate(curve_, t) - sample;
-            best = std::min(best, glm::length(offset));
-            const glm::dvec3 tangent = derivative(curve_, t);
-            const double speed2 = glm::dot(tangent, tangent);
-            if (!(speed2 > 0.0)) {
-                break;
-            }
-            const double next = std::clamp(t - glm::dot(offset, tangent) / speed2, 0.0, 1.0);
-            if (std::abs(next - t) < kProjectionParameterTolerance) {
-                break;
-            }
-            t = next;
+        if (direct <= tolerance_ || k == 0 || k + 1 == samples_.size()) {
+            return direct;  // the ends are interpolated: their error is rounding
         }
-        return std::min(best, glm::distance(evaluate(curve_, t), sample));
+        double error = direct;
+        double corrected = parameters_[k];
+        if (direct <= kFootPointRangePerTolerance * tolerance_) {
+            const FootPoint foot = footPoint(k, direct);
+            error = foot.distance;
+            corrected = foot.parameter;
+        } else {
+            corrected = parameterStep(k, parameters_[k]).parameter;
+        }
+        // Parameters must stay in stroke order, strictly: a step may take at
+        // most half the gap to a neighbour, so samples whose foot lies past
+        // the curve's end cannot pile up on it (they would then hold a span
+        // open that no knot can split).
+        const double lowest = 0.5 * (parameters_[k - 1] + parameters_[k]);
+        const double highest = 0.5 * (parameters_[k] + parameters_[k + 1]);
+        parameters_[k] = std::clamp(corrected, lowest, highest);
+        basisCurrent_[k] = false;
+        return error;
     }
 
     /// Per-span maximum error and the parameter of its worst sample.
     double measureErrors() {
-        const std::size_t spans = controlCount() - kCubic;
-        spanError_.assign(spans, -1.0);
-        spanWorstParameter_.assign(spans, 0.0);
+        spanError_.assign(spanCount(), -1.0);
+        spanWorstParameter_.assign(spanCount(), 0.0);
         double maxError = 0.0;
         for (std::size_t k = 0; k < samples_.size(); ++k) {
-            const double error = sampleError(k);
             const std::size_t span = basis_[k].span - kCubic;
+            const double error = sampleError(k);
             if (error > spanError_[span]) {
                 spanError_[span] = error;
                 spanWorstParameter_[span] = parameters_[k];
@@ -464,29 +571,51 @@ private:
         return maxError;
     }
 
+    /// Samples with parameters in [from, to), or [from, 1] for the last span.
     [[nodiscard]] std::size_t samplesIn(double from, double to) const {
         const auto lo = std::lower_bound(parameters_.begin(), parameters_.end(), from);
-        const auto hi = std::lower_bound(parameters_.begin(), parameters_.end(), to);
+        const auto hi = to >= 1.0 ? parameters_.end() : std::lower_bound(parameters_.begin(), parameters_.end(), to);
         return static_cast<std::size_t>(hi - lo);
     }
 
-    /// A knot inside span [u0, u1] that leaves enough samples on both sides:
-    /// the worst sample's parameter (kept off the span's ends), else the middle.
-    [[nodiscard]] bool splitPoint(double u0, double u1, double worst, double& knot) const {
+    /// A knot inside the span that leaves enough samples on both sides: near
+    /// `worst` (kept within the span's middle part), else the middle; none if
+    /// the span is too short.
+    [[nodiscard]] std::optional<double> splitPoint(std::size_t span, double worst) const {
+        const double u0 = spanStart(span);
+        const double u1 = spanEnd(span);
         const double margin = kKnotPlacementMargin * (u1 - u0);
         for (const double candidate : {std::clamp(worst, u0 + margin, u1 - margin), 0.5 * (u0 + u1)}) {
             if (samplesIn(u0, candidate) >= kMinSamplesPerSpan && samplesIn(candidate, u1) >= kMinSamplesPerSpan) {
-                knot = candidate;
-                return true;
+                return candidate;
             }
         }
-        return false;
+        return std::nullopt;
     }
 
-    /// Inserts one knot in the splittable span with the largest error above
-    /// tolerance; false when no such span is left.
+    /// The span, then its neighbours, wider first. A span too short to split
+    /// gets help from a neighbour: the basis functions over a span reach into
+    /// its neighbours, so a knot there frees the fit too.
+    [[nodiscard]] std::vector<std::size_t> spanAndNeighbours(std::size_t span) const {
+        std::vector<std::size_t> candidates{span};
+        if (span > 0) {
+            candidates.push_back(span - 1);
+        }
+        if (span + 1 < spanCount()) {
+            candidates.push_back(span + 1);
+        }
+        const auto width = [&](std::size_t i) { return spanEnd(i) - spanStart(i); };
+        if (candidates.size() == 3 && width(candidates[2]) > width(candidates[1])) {
+            std::swap(candidates[1], candidates[2]);
+        }
+        return candidates;
+    }
+
+    /// Inserts one knot: in the span with the largest error above tolerance,
+    /// or if that span is too short, in a neighbour, or else in the next
+    /// worst span. False when nothing above tolerance can be split.
     bool insertKnotInWorstSpan() {
-        std::vector<std::size_t> order(spanError_.size());
+        std::vector<std::size_t> order(spanCount());
         for (std::size_t i = 0; i < order.size(); ++i) {
             order[i] = i;
         }
@@ -496,28 +625,82 @@ private:
             if (spanError_[span] <= tolerance_) {
                 return false;
             }
-            const double u0 = curve_.knots[span + kCubic];
-            const double u1 = curve_.knots[span + kCubic + 1];
-            double knot = 0.0;
-            if (splitPoint(u0, u1, spanWorstParameter_[span], knot)) {
-                curve_.knots.insert(curve_.knots.begin() + static_cast<std::ptrdiff_t>(span + kCubic + 1), knot);
-                return true;
+            for (const std::size_t candidate : spanAndNeighbours(span)) {
+                if (const std::optional<double> knot = splitPoint(candidate, spanWorstParameter_[span])) {
+                    insertKnot(candidate, *knot);
+                    return true;
+                }
             }
         }
         return false;
     }
 
+    /// A knot in span s changes only the basis functions whose knot sequence
+    /// now contains it, N_{s-3..s} (knot indices), which live on the old
+    /// knots [u_{s-3}, u_{s+4}]: samples there need a new basis, samples
+    /// after it keep their values with the span index moved by one.
+    void insertKnot(std::size_t span, double knot) {
+        const std::size_t s = span + kCubic;  // knot index of the span's start
+        const double affectedFrom = curve_.knots[s - kCubic];
+        const double affectedTo = curve_.knots[std::min(s + kCubic + 1, curve_.knots.size() - 1)];
+        curve_.knots.insert(curve_.knots.begin() + static_cast<std::ptrdiff_t>(s + 1), knot);
+        for (std::size_t k = 0; k < samples_.size(); ++k) {
+            const double t = parameters_[k];
+            if (t >= affectedFrom && t <= affectedTo) {
+                basisCurrent_[k] = false;
+            } else if (t > affectedTo) {
+                ++basis_[k].span;
+            }
+        }
+    }
+
     Points samples_;
     std::vector<double> parameters_;
     double tolerance_;
-    int maxControlPoints_;
+    std::size_t maxControlPoints_;
     BSpline curve_;
     std::vector<SampleBasis> basis_;
+    std::vector<bool> basisCurrent_;
     std::vector<double> spanError_;
     std::vector<double> spanWorstParameter_;
 };
 
-bool allFinite(const Points& points) {
+/// The coarse samples' corrected parameters, interpolated linearly for the
+/// samples between them (all samples are equally spaced in arc length).
+std::vector<double> refinedParameters(const std::vector<double>& coarse, std::size_t stride) {
+    std::vector<double> fine;
+    fine.reserve((coarse.size() - 1) * stride + 1);
+    for (std::size_t c = 0; c + 1 < coarse.size(); ++c) {
+        for (std::size_t r = 0; r < stride; ++r) {
+            fine.push_back(coarse[c] + (coarse[c + 1] - coarse[c]) * static_cast<double>(r) / static_cast<double>(stride));
+        }
+    }
+    fine.push_back(1.0);
+    return fine;
+}
+
+/// Least squares with knot insertion, coarse samples first, then all of them.
+CurveFitResult fitWithinTolerance(const Points& points, double tolerance, int maxControlPoints) {
+    const SamplingPlan plan = planSampling(polylineLength(points), tolerance);
+    Points samples = resampleByArcLength(points, plan.intervals);
+    const auto cap = static_cast<std::size_t>(std::max(maxControlPoints, 0));
+    const std::vector<double> oneSpan = {0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0};
+    if (plan.coarseStride == 1) {
+        std::vector<double> parameters = chordLengthParameters(samples);
+        return ApproximationFit(std::move(samples), std::move(parameters), oneSpan, tolerance, cap).run();
+    }
+    Points coarseSamples;
+    for (std::size_t k = 0; k < samples.size(); k += plan.coarseStride) {
+        coarseSamples.push_back(samples[k]);
+    }
+    std::vector<double> coarseParameters = chordLengthParameters(coarseSamples);
+    ApproximationFit coarse(std::move(coarseSamples), std::move(coarseParameters), oneSpan, tolerance, cap);
+    const CurveFitResult coarseFit = coarse.run();
+    std::vector<double> parameters = refinedParameters(coarse.parameters(), plan.coarseStride);
+    return ApproximationFit(std::move(samples), std::move(parameters), coarseFit.curve.knots, tolerance, cap).run();
+}
+
+[[maybe_unused]] bool allFinite(const Points& points) {
     return std::all_of(points.begin(), points.end(), [](const glm::dvec3& p) {
         return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
     });
@@ -559,7 +742,7 @@ CurveFitResult fitCubicBSpline(const std::vector<glm::dvec3>& points, double tol
         // Only reachable through rounding in a pathological system: an
         // approximation at the tolerance is the closest safe answer.
     }
-    return ApproximationFit(resampleByArcLength(distinct, tolerance), std::max(tolerance, 0.0), options.maxControlPoints).run();
+    return fitWithinTolerance(distinct, std::max(tolerance, 0.0), options.maxControlPoints);
 }
 
 }  // namespace freecut

@@ -224,6 +224,27 @@ MeshReport analyzeMesh(const Mesh& mesh) {
     return report;
 }
 
+bool hasClosedOrientedEdges(const Mesh& mesh, const Welding& welding) {
+    if (mesh.empty()) return false;
+    std::vector<std::uint64_t> directed;
+    directed.reserve(mesh.indices.size());
+    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+        for (int k = 0; k < 3; ++k) {
+            const std::uint64_t a = welding.canonical[mesh.indices[3 * t + k]];
+            const std::uint64_t b = welding.canonical[mesh.indices[3 * t + (k + 1) % 3]];
+            if (a == b) return false;
+            directed.push_back((a << 32) | b);
+        }
+    }
+    std::sort(directed.begin(), directed.end());
+    if (std::adjacent_find(directed.begin(), directed.end()) != directed.end()) return false;  // a directed edge twice
+    for (std::uint64_t key : directed) {
+        const std::uint64_t reverse = (key << 32) | (key >> 32);
+        if (!std::binary_search(directed.begin(), directed.end(), reverse)) return false;
+    }
+    return true;
+}
+
 bool isClosed(const Mesh& mesh) { return analyzeMesh(mesh).closed; }
 bool isManifold(const Mesh& mesh) { return analyzeMesh(mesh).manifold; }
 bool isOriented(const Mesh& mesh) { return analyzeMesh(mesh).oriented; }

@@ -7,25 +7,74 @@
 // a cone. The surface projects onto the directrix's own image, and each
 // B-spline span's image lies in the convex hull of its projected Bézier
 // control points (central projection keeps convex hulls while all points are
-// in front of the apex). A triangle can meet the surface only if its
-// projected bounding box overlaps one of those span boxes; a small BVH over
-// the span boxes answers that per triangle.
+// in front of the apex). Spans are subdivided (de Casteljau) for tight boxes;
+// a triangle can meet the surface only if its projected bounding box overlaps
+// one of them. The same index tells the intersection stage which spans an
+// edge can cross, so an edge never solves a span it cannot touch.
 
 #include <cstdint>
 #include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 
 #include "freecut/cut/mesh.h"
 #include "freecut/cut/ruled_surface.h"
 
 namespace freecut {
 
+struct ImageBox {
+    glm::dvec2 min{1e300};
+    glm::dvec2 max{-1e300};
+    void expand(const glm::dvec2& p);
+    void expand(const ImageBox& b);
+    [[nodiscard]] bool overlaps(const ImageBox& b) const {
+        return min.x <= b.max.x && b.min.x <= max.x && min.y <= b.max.y && b.min.y <= max.y;
+    }
+};
+
+/// The ruled surface as seen along its generators: a 2D curve image with a
+/// bounding-box tree over pieces of its spans.
+class SurfaceImage {
+public:
+    /// Precondition: surface.spans filled (makeCylinder / makeCone).
+    explicit SurfaceImage(const RuledSurface& surface);
+
+    /// Image of a world point; false when it is not strictly in front of a cone's apex.
+    bool project(const glm::dvec3& p, glm::dvec2& image) const;
+    /// True when no sound image exists (the curve reaches behind the apex):
+    /// then every triangle and every span must be considered.
+    [[nodiscard]] bool unbounded() const { return unbounded_; }
+    [[nodiscard]] bool overlapsAny(const ImageBox& box) const;
+    /// Indices of the spans whose image may overlap `box`, increasing, appended to `spans`.
+    void spansOverlapping(const ImageBox& box, std::vector<std::uint32_t>& spans) const;
+    [[nodiscard]] std::size_t spanCount() const { return spanCount_; }
+
+private:
+    struct Node {
+        ImageBox box;
+        std::uint32_t left = 0, right = 0;
+        std::uint32_t leaf = ~0u;  ///< leaf: index into leafSpan_
+    };
+    std::uint32_t build(std::uint32_t begin, std::uint32_t end);
+
+    SurfaceKind kind_;
+    glm::dvec3 apex_{0.0};
+    glm::dvec3 axis_{0.0, 0.0, 1.0}, e1_{1.0, 0.0, 0.0}, e2_{0.0, 1.0, 0.0};
+    bool unbounded_ = false;
+    std::size_t spanCount_ = 0;
+    std::vector<ImageBox> leafBoxes_;
+    std::vector<std::uint32_t> leafSpan_;
+    std::vector<Node> nodes_;
+};
+
 struct CandidateResult {
     std::vector<std::uint32_t> triangles;  ///< increasing triangle indices
 };
 
-/// Preconditions: checkMeshData(mesh) == None, surface.spans filled.
-/// Empty mesh or surface: no candidates. Triangles partly behind a cone's
-/// apex are always candidates (conservative); wholly behind, never.
-[[nodiscard]] CandidateResult findCandidates(const Mesh& mesh, const RuledSurface& surface);
+/// Preconditions: checkMeshData(mesh) == None. Empty mesh: no candidates.
+/// Triangles partly behind a cone's apex are always candidates
+/// (conservative); wholly behind, never.
+[[nodiscard]] CandidateResult findCandidates(const Mesh& mesh, const SurfaceImage& image);
 
 }  // namespace freecut

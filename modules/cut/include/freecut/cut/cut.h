@@ -49,6 +49,7 @@ struct CutOptions {
 
 /// Milliseconds per stage, as in the paper's Table 2.
 struct StageTimings {
+    double prepare = 0.0;        ///< prepareMesh when cutMesh had to do it (0 with a PreparedMesh); in total
     double ruledSurface = 0.0;
     double candidates = 0.0;
     double intersection = 0.0;
@@ -87,11 +88,28 @@ struct CutResult {
     std::string message;                ///< a human sentence for a status other than Cut
 };
 
+/// What the cutter needs to know of a mesh besides its data: computed once
+/// per mesh (a game does it when the mesh is loaded or made) and valid for
+/// every cut of that mesh while it is unchanged.
+struct PreparedMesh {
+    MeshDataError dataError = MeshDataError::None;
+    Welding welding;        ///< topology by position
+    BoundingBox bbox;
+    bool closed = false;    ///< every edge used once in each direction (hasClosedOrientedEdges)
+};
+[[nodiscard]] PreparedMesh prepareMesh(const Mesh& mesh);
+
 /// Cuts `mesh` along `surface`. The mesh is never modified; on any status
 /// other than Cut the result holds no pieces. Empty mesh: EmptyMesh.
-[[nodiscard]] CutResult cutMesh(const Mesh& mesh, const RuledSurface& surface, const CutOptions& options = {});
-
+/// Precondition: `prepared` = prepareMesh(mesh).
+[[nodiscard]] CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSurface& surface,
+                                const CutOptions& options = {});
 /// Same, building the surface from a stroke first (its time is ms.ruledSurface).
+[[nodiscard]] CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const Stroke& stroke,
+                                const CutOptions& options = {});
+
+/// Convenience forms that prepare the mesh first (ms.prepare).
+[[nodiscard]] CutResult cutMesh(const Mesh& mesh, const RuledSurface& surface, const CutOptions& options = {});
 [[nodiscard]] CutResult cutMesh(const Mesh& mesh, const Stroke& stroke, const CutOptions& options = {});
 
 }  // namespace freecut

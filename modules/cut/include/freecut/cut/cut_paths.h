@@ -87,9 +87,10 @@ struct CutPathOptions {
     double chordTolerance = 0.0;   ///< world units; max distance of the in-triangle cut from the true curve
 };
 
-/// Preconditions: welding = weldByPosition(mesh.positions); surface.spans filled.
-/// Empty candidates give NoCrossing.
+/// Preconditions: welding = weldByPosition(mesh.positions); surface.spans
+/// filled; image = SurfaceImage(surface). Empty candidates give NoCrossing.
 [[nodiscard]] CutPaths traceCutPaths(const Mesh& mesh, const Welding& welding, const CandidateResult& candidates,
-                                     const RuledSurface& surface, const CutPathOptions& options);
+                                     const RuledSurface& surface, const SurfaceImage& image,
+                                     const CutPathOptions& options);
 
 }  // namespace freecut

@@ -38,6 +38,11 @@ struct LineHit {
 [[nodiscard]] std::vector<LineHit> intersectLine(const RuledSurface& surface, const glm::dvec3& p,
                                                  const glm::dvec3& d);
 
+/// The same restricted to the given spans (increasing indices, as given by
+/// SurfaceImage::spansOverlapping); hits are appended to `hits` in increasing u.
+void intersectLineSpans(const RuledSurface& surface, const glm::dvec3& p, const glm::dvec3& d,
+                        const std::vector<std::uint32_t>& spans, std::vector<LineHit>& hits);
+
 /// Reference solver: the general line–surface intersection R(u,v) = l(t)
 /// eliminated to two equations in (u,v) (the paper's Equation 2), solved by
 /// Newton–Raphson from a grid of starting guesses over u. Slow; for tests

@@ -68,6 +68,11 @@ struct MeshReport {
 [[nodiscard]] bool isOriented(const Mesh& mesh);
 [[nodiscard]] std::size_t componentCount(const Mesh& mesh);
 
+/// Fast edge check for cutting: every welded edge is used exactly twice, once
+/// in each direction (closed, edge-manifold, oriented). Does not look at
+/// vertex fans; analyzeMesh does. Precondition: welding = weldByPosition(mesh.positions).
+[[nodiscard]] bool hasClosedOrientedEdges(const Mesh& mesh, const Welding& welding);
+
 /// closed && manifold && oriented && volume > 0 && no degenerate triangle.
 [[nodiscard]] bool isValidSolid(const MeshReport& report);
 
