@@ -2,10 +2,8 @@
 // the place (line or byte offset) and the reason; none may crash, throw or
 // yield a partial mesh.
 
-#include <cctype>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
@@ -13,19 +11,14 @@
 #include <gtest/gtest.h>
 
 #include "freecut/io/mesh_io.h"
+#include "io_test_util.h"
 #include "test_support.h"
 
 namespace freecut::io {
 namespace {
 
-std::span<const unsigned char> bytesOf(const std::string& text) {
-    return {reinterpret_cast<const unsigned char*>(text.data()), text.size()};
-}
-
-std::string readBytes(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
+using test::bytesOf;
+using test::readBytes;
 
 struct MalformedCase {
     const char* file;    ///< under tests/data/malformed
@@ -96,13 +89,7 @@ TEST_P(MalformedFile, FailsWithFilePlaceAndReason) {
 }
 
 std::string caseName(const ::testing::TestParamInfo<MalformedCase>& info) {
-    std::string name = info.param.file;
-    for (char& c : name) {
-        if (std::isalnum(static_cast<unsigned char>(c)) == 0) {
-            c = '_';
-        }
-    }
-    return name;
+    return test::testNameFromFile(info.param.file);
 }
 
 INSTANTIATE_TEST_SUITE_P(HandMade, MalformedFile, ::testing::ValuesIn(kMalformedCases), caseName);

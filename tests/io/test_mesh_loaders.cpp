@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <cctype>
 #include <chrono>
 #include <cstdint>
 #include <cstring>
@@ -15,6 +14,7 @@
 
 #include "freecut/cut/validate.h"
 #include "freecut/io/mesh_io.h"
+#include "io_test_util.h"
 #include "shared_mesh_expectations.h"
 #include "test_support.h"
 
@@ -23,11 +23,8 @@ namespace {
 
 using test::kSharedMeshes;
 using test::kUnknown;
+using test::bytesOf;
 using test::SharedMeshExpectation;
-
-std::span<const unsigned char> bytesOf(const std::string& text) {
-    return {reinterpret_cast<const unsigned char*>(text.data()), text.size()};
-}
 
 /// Fails the test with the loader's message instead of crashing on an empty mesh.
 Mesh loadedOrFail(const LoadResult& result) {
@@ -67,10 +64,7 @@ TEST_P(SharedMeshLoad, MatchesReadmeCounts) {
 }
 
 std::string testNameOf(const ::testing::TestParamInfo<SharedMeshExpectation>& info) {
-    std::string name(info.param.file);
-    std::replace_if(name.begin(), name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) == 0; },
-                    '_');
-    return name;
+    return test::testNameFromFile(info.param.file);
 }
 
 INSTANTIATE_TEST_SUITE_P(ReadmeTable, SharedMeshLoad, ::testing::ValuesIn(kSharedMeshes), testNameOf);
@@ -347,11 +341,7 @@ TEST(StlWriter, BinaryRoundTripKeepsTopologyEvenWithASolidHeader) {
     EXPECT_EQ(read.indices, tetra.indices);
 
     // Many binary STL headers start with "solid"; the size decides.
-    std::string bytes;
-    {
-        std::ifstream in(path, std::ios::binary);
-        bytes.assign(std::istreambuf_iterator<char>(in), {});
-    }
+    std::string bytes = test::readBytes(path);
     bytes.replace(0, 5, "solid");
     const Mesh renamed = loadedOrFail(readStl(bytesOf(bytes), "solid-header.stl"));
     EXPECT_EQ(renamed.triangleCount(), 4u);

@@ -4,7 +4,6 @@
 #include <sys/wait.h>
 
 #include <array>
-#include <cctype>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -13,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../io/io_test_util.h"
 #include "../io/shared_mesh_expectations.h"
 #include "test_support.h"
 
@@ -111,13 +111,7 @@ TEST_P(MeshinfoJson, LastLineMatchesReadme) {
 }
 
 std::string testNameOf(const ::testing::TestParamInfo<SharedMeshExpectation>& info) {
-    std::string name(info.param.file);
-    for (char& c : name) {
-        if (std::isalnum(static_cast<unsigned char>(c)) == 0) {
-            c = '_';
-        }
-    }
-    return name;
+    return testNameFromFile(info.param.file);
 }
 
 INSTANTIATE_TEST_SUITE_P(ReadmeTable, MeshinfoJson, ::testing::ValuesIn(kSharedMeshes), testNameOf);

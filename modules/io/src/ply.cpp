@@ -180,7 +180,12 @@ PlyHeader parseHeader(std::string_view text, const std::string& name) {
     detail::LineReader lines(text);
     LineContext at{name};
     std::string_view line;
-    if (!lines.next(line) || line != "ply") {
+    const auto isMagicLine = [](std::string_view first) {
+        Tokens tokens(first);
+        std::string_view magic;
+        return tokens.next(magic) && magic == "ply" && tokens.atEnd();
+    };
+    if (!lines.next(line) || !isMagicLine(line)) {
         detail::failLine(name, 1, "not a PLY file (first line must be 'ply')");
     }
     PlyHeader header;
