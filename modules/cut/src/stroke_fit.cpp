@@ -48,10 +48,14 @@ constexpr std::size_t kMaxSampleIntervals = 1024;
 /// stage usually needs only a few passes.
 constexpr std::size_t kCoarseSampleIntervals = 128;
 
-/// A span is split only if each half keeps at least this many samples: with
-/// degree+1 samples per span the Schoenberg-Whitney condition holds, so the
-/// least-squares normal equations stay positive definite.
-constexpr std::size_t kMinSamplesPerSpan = kCubic + 1;
+/// A span is split only if each half keeps at least this many samples. One
+/// per span already satisfies the Schoenberg-Whitney condition for the inner
+/// control points (every window of spans holds at least as many samples as
+/// basis functions live inside it), so the normal equations stay positive
+/// definite; two leave a margin against samples whose parameters move. Any
+/// more would stop the knots from clustering at a sharp corner, which a
+/// smooth cubic can only follow with very short spans.
+constexpr std::size_t kMinSamplesPerSpan = 2;
 
 /// A new knot goes at the worst sample's parameter, but no closer to the
 /// span's ends than this fraction of its width (a sliver span would hold too
@@ -332,6 +336,14 @@ BSpline interpolateThrough(const Points& points) {
 // ---------------------------------------------------------------------------
 // Least-squares approximation with knot insertion.
 
+/// How many knots a pass inserts. One, in the worst span, gives the fewest
+/// knots but needs a solve and an error sweep per knot: right for the coarse
+/// stage, which starts from a single span. The fine stage starts near the
+/// tolerance and its failing spans are independent local defects (detail
+/// the coarse samples missed), so one knot in each per pass converges in a
+/// few passes with nearly the same knot count.
+enum class KnotInsertion { WorstSpan, EveryFailingSpan };
+
 /// One sample's place in the current knot vector.
 struct SampleBasis {
     std::size_t span = 0;
@@ -369,10 +381,11 @@ public:
     /// Starts from the given sample parameters (increasing, 0 and 1 at the
     /// ends) and clamped cubic knot vector on [0, 1].
     ApproximationFit(Points samples, std::vector<double> parameters, std::vector<double> knots, double tolerance,
-                     std::size_t maxControlPoints)
+                     std::size_t maxControlPoints, KnotInsertion insertion)
         : samples_(std::move(samples)),
           parameters_(std::move(parameters)),
           tolerance_(tolerance),
+          insertion_(insertion),
           maxControlPoints_(std::max(maxControlPoints, static_cast<std::size_t>(kCubic + 1))),
           basis_(samples_.size()),
           basisCurrent_(samples_.size(), false) {
@@ -390,7 +403,7 @@ public:
             const double maxError = measureErrors();
             const bool withinTolerance = maxError <= tolerance_;
             const bool atCap = curve_.control.size() >= maxControlPoints_;
-            if (withinTolerance || atCap || !insertKnotInWorstSpan()) {
+            if (withinTolerance || atCap || !insertKnots()) {
                 return {curve_, maxError, samples_};
             }
         }
@@ -611,28 +624,41 @@ private:
         return candidates;
     }
 
-    /// Inserts one knot: in the span with the largest error above tolerance,
-    /// or if that span is too short, in a neighbour, or else in the next
-    /// worst span. False when nothing above tolerance can be split.
-    bool insertKnotInWorstSpan() {
+    /// Knot insertion, worst span first: a failing span gets a knot, or if it
+    /// is too short, a neighbour does; WorstSpan stops after one knot,
+    /// EveryFailingSpan gives every failing span one (up to the cap). False
+    /// when nothing above tolerance can be split.
+    bool insertKnots() {
         std::vector<std::size_t> order(spanCount());
         for (std::size_t i = 0; i < order.size(); ++i) {
             order[i] = i;
         }
         std::sort(order.begin(), order.end(),
                   [&](std::size_t a, std::size_t b) { return spanError_[a] > spanError_[b]; });
+        std::vector<std::pair<std::size_t, double>> splits;  // (span, knot)
+        std::vector<bool> splitThisPass(spanCount(), false);
         for (const std::size_t span : order) {
-            if (spanError_[span] <= tolerance_) {
-                return false;
+            const bool enough = insertion_ == KnotInsertion::WorstSpan && !splits.empty();
+            if (spanError_[span] <= tolerance_ || enough || controlCount() + splits.size() >= maxControlPoints_) {
+                break;
             }
             for (const std::size_t candidate : spanAndNeighbours(span)) {
+                if (splitThisPass[candidate]) {
+                    break;  // this region is refined in this pass already
+                }
                 if (const std::optional<double> knot = splitPoint(candidate, spanWorstParameter_[span])) {
-                    insertKnot(candidate, *knot);
-                    return true;
+                    splits.emplace_back(candidate, *knot);
+                    splitThisPass[candidate] = true;
+                    break;
                 }
             }
         }
-        return false;
+        // Right to left, so that the span indices still to insert stay valid.
+        std::sort(splits.begin(), splits.end());
+        for (auto split = splits.rbegin(); split != splits.rend(); ++split) {
+            insertKnot(split->first, split->second);
+        }
+        return !splits.empty();
     }
 
     /// A knot in span s changes only the basis functions whose knot sequence
@@ -657,6 +683,7 @@ private:
     Points samples_;
     std::vector<double> parameters_;
     double tolerance_;
+    KnotInsertion insertion_;
     std::size_t maxControlPoints_;
     BSpline curve_;
     std::vector<SampleBasis> basis_;
@@ -687,17 +714,22 @@ CurveFitResult fitWithinTolerance(const Points& points, double tolerance, int ma
     const std::vector<double> oneSpan = {0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0};
     if (plan.coarseStride == 1) {
         std::vector<double> parameters = chordLengthParameters(samples);
-        return ApproximationFit(std::move(samples), std::move(parameters), oneSpan, tolerance, cap).run();
+        return ApproximationFit(std::move(samples), std::move(parameters), oneSpan, tolerance, cap,
+                                KnotInsertion::WorstSpan)
+            .run();
     }
     Points coarseSamples;
     for (std::size_t k = 0; k < samples.size(); k += plan.coarseStride) {
         coarseSamples.push_back(samples[k]);
     }
     std::vector<double> coarseParameters = chordLengthParameters(coarseSamples);
-    ApproximationFit coarse(std::move(coarseSamples), std::move(coarseParameters), oneSpan, tolerance, cap);
+    ApproximationFit coarse(std::move(coarseSamples), std::move(coarseParameters), oneSpan, tolerance, cap,
+                            KnotInsertion::WorstSpan);
     const CurveFitResult coarseFit = coarse.run();
     std::vector<double> parameters = refinedParameters(coarse.parameters(), plan.coarseStride);
-    return ApproximationFit(std::move(samples), std::move(parameters), coarseFit.curve.knots, tolerance, cap).run();
+    return ApproximationFit(std::move(samples), std::move(parameters), coarseFit.curve.knots, tolerance, cap,
+                            KnotInsertion::EveryFailingSpan)
+        .run();
 }
 
 [[maybe_unused]] bool allFinite(const Points& points) {
