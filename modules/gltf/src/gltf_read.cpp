@@ -4,13 +4,17 @@
 // bounds, index ranges, node hierarchy shape) is checked here.
 
 #include <algorithm>
+#include <array>
+#include <cctype>
 #include <cmath>
-#include <fstream>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <new>
 #include <numeric>
 #include <sstream>
+#include <string_view>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
