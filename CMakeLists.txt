@@ -26,6 +26,14 @@ add_library(freecut_warnings INTERFACE)
 target_compile_options(freecut_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
   -Wno-sign-conversion)
 
+# GCC 12.2's SLP vectoriser drops the rounding in double(float(x)) for two
+# adjacent doubles at -O2 and above (float round trips silently become
+# no-ops), which breaks anything that relies on float-quantised positions
+# (export, welding after compression). Off for the whole project.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-fno-tree-slp-vectorize)
+endif()
+
 if(FREECUT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
