@@ -8,3 +8,10 @@ target_link_libraries(freecut_cut PUBLIC glm::glm PRIVATE freecut_warnings)
 if(FREECUT_ASSERTS)
   target_compile_definitions(freecut_cut PUBLIC FREECUT_ENABLE_ASSERTS=1)
 endif()
+
+# The triangulation backend: CGAL (header-only in 5.5), included by src/cdt_cgal.cpp alone. Its usage
+# requirements (-frounding-math, CGAL_USE_GMPXX) reach every file of the library, harmlessly; it links
+# GMP and MPFR. GLOBAL because static freecut_cut passes CGAL's link dependencies (Boost::boost,
+# Threads::Threads) on to the targets in other directories that link freecut_cut.
+find_package(CGAL REQUIRED GLOBAL)
+target_link_libraries(freecut_cut PRIVATE CGAL::CGAL)
