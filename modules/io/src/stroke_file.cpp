@@ -88,24 +88,28 @@ public:
 
     bool key(Json::string_t& key) {
         OpenContainer& object = open_.back();
-        object.hasKey = false;  // the path of the object itself, not of its previous member
         if (object.container->contains(key)) {
             error_ = name_ + ": " + memberPath(currentPath(), key) + ": duplicate key";
             return false;
         }
         object.key = key;
-        object.hasKey = true;
+        object.readingValue = true;
         return true;
     }
 
     bool parse_error(std::size_t position, const std::string& token, const Json::exception& ex) {
         constexpr int kNumberOverflowId = 406;  // nlohmann: a number literal outside double's range
+        // nlohmann counts the bytes read including the offending one (or the
+        // end of input); messages give 0-based offsets, of the whole token
+        // for a number.
+        const std::size_t offset = position > 0 ? position - 1 : 0;
         const std::string path = currentPath();
         if (ex.id == kNumberOverflowId) {
+            const std::size_t start = position >= token.size() ? position - token.size() : 0;
             error_ = name_ + ": " + (path.empty() ? std::string(kSingleStrokeRoot) : path) +
-                     ": expected a finite number, got " + token + " (byte " + std::to_string(position) + ")";
+                     ": expected a finite number, got " + token + " (byte " + std::to_string(start) + ")";
         } else {
-            error_ = name_ + ": invalid JSON at byte " + std::to_string(position) + ": " +
+            error_ = name_ + ": invalid JSON at byte " + std::to_string(offset) + ": " +
                      withoutExceptionTag(ex.what()) + (path.empty() ? "" : " (in " + path + ")");
         }
         return false;
@@ -114,8 +118,8 @@ public:
 private:
     struct OpenContainer {
         Json* container = nullptr;
-        std::string key;      ///< the member being read, for objects
-        bool hasKey = false;  ///< false before an object's first key
+        std::string key;            ///< the member being read, for objects
+        bool readingValue = false;  ///< between an object's key and the end of its value
     };
 
     /// Places a value where the parser is and returns where it now lives.
@@ -131,6 +135,7 @@ private:
         }
         Json& slot = (*parent.container)[parent.key];
         slot = std::move(value);
+        parent.readingValue = false;  // a container value counts as read by its own level meanwhile
         return &slot;
     }
 
@@ -162,7 +167,7 @@ private:
                 // Outer arrays already hold the element being parsed; the innermost not yet.
                 const std::size_t size = open.container->size();
                 path = elementPath(path, innermost ? size : size - 1);
-            } else if (open.hasKey) {
+            } else if (!innermost || open.readingValue) {  // an outer object is reading its member
                 path = memberPath(path, open.key);
             }
         }
