@@ -376,5 +376,31 @@ TEST(RuledSurface, EveryStatusIsReachable) {
     EXPECT_EQ(names.size(), all.size());  // every status has its own message
 }
 
+TEST(RuledSurface, HugeCoordinatesGiveAStatusOrAValidCurve) {
+    // Finite numbers whose differences overflow: bad input gets a status, never an assert.
+    const double big = 1e308;
+    std::vector<Stroke> strokes;
+    strokes.push_back(screenStroke(tiltedCamera(Projection::Perspective), {{big, 0.0}, {-big, 1.0}, {0.0, big}}));
+    strokes.push_back(screenStroke(tiltedCamera(Projection::Orthographic), {{big, 0.0}, {-big, 1.0}, {0.0, big}}, true));
+    Stroke world;
+    world.world.curve = {{big, 0.0, 0.0}, {-big, big, 0.0}, {0.0, -big, big}, {1.0, 2.0, 3.0}};
+    strokes.push_back(world);
+    world.world.interpolate = true;
+    strokes.push_back(world);
+    Stroke farCamera = screenStroke(tiltedCamera(Projection::Perspective), {{1, 2}, {300, 400}});
+    farCamera.screen.camera.eye = {big, big, big};
+    farCamera.screen.camera.target = {-big, -big, -big};
+    strokes.push_back(farCamera);
+    for (const Stroke& stroke : strokes) {
+        const StrokeSurfaceResult result = buildRuledSurface(stroke);
+        if (result.status == StrokeStatus::Ok) {
+            EXPECT_TRUE(isValid(result.surface.curve));
+        } else {
+            EXPECT_TRUE(result.status == StrokeStatus::NonFinite || result.status == StrokeStatus::InvalidCamera)
+                << toString(result.status);
+        }
+    }
+}
+
 }  // namespace
 }  // namespace freecut

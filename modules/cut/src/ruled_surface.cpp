@@ -151,6 +151,21 @@ StrokeSurfaceResult failure(StrokeStatus status) {
     return result;
 }
 
+/// The result for a fitted curve, or NonFinite where the numbers overflowed
+/// on the way (coordinates near the limits of double): the later stages
+/// may assume a valid, finite directrix.
+template <typename MakeSurface>
+StrokeSurfaceResult surfaceFromFit(CurveFitResult fit, MakeSurface&& makeSurface) {
+    if (!isValid(fit.curve) || !allFinite(fit.samples) || !isFinite(fit.maxError)) {
+        return failure(StrokeStatus::NonFinite);
+    }
+    StrokeSurfaceResult result;
+    result.surface = makeSurface(std::move(fit.curve));
+    result.maxFitError = fit.maxError;
+    result.samples = std::move(fit.samples);
+    return result;
+}
+
 StrokeStatus checkScreenStroke(const ScreenStroke& stroke) {
     if (stroke.points.size() < 2) {
         return StrokeStatus::TooFewPoints;
@@ -186,13 +201,10 @@ StrokeSurfaceResult buildFromScreen(const ScreenStroke& stroke, const FitOptions
     std::transform(fit.curve.control.begin(), fit.curve.control.end(), fit.curve.control.begin(), toWorld);
     std::transform(fit.samples.begin(), fit.samples.end(), fit.samples.begin(), toWorld);
 
-    StrokeSurfaceResult result;
-    result.surface = stroke.camera.projection == Projection::Perspective
-                         ? makeCone(std::move(fit.curve), stroke.camera.eye)
-                         : makeCylinder(std::move(fit.curve), frame.forward);
-    result.maxFitError = fit.maxError;
-    result.samples = std::move(fit.samples);
-    return result;
+    return surfaceFromFit(std::move(fit), [&](BSpline curve) {
+        return stroke.camera.projection == Projection::Perspective ? makeCone(std::move(curve), stroke.camera.eye)
+                                                                   : makeCylinder(std::move(curve), frame.forward);
+    });
 }
 
 StrokeStatus checkWorldStroke(const WorldStroke& stroke) {
@@ -224,11 +236,8 @@ StrokeSurfaceResult buildFromWorld(const WorldStroke& stroke, const FitOptions& 
         stroke.tolerance > 0.0 ? stroke.tolerance : kDefaultWorldToleranceRelative * polylineLength(points);
     CurveFitResult fit = fitCubicBSpline(points, tolerance, stroke.interpolate, options);
 
-    StrokeSurfaceResult result;
-    result.surface = makeCylinder(std::move(fit.curve), glm::normalize(stroke.direction));
-    result.maxFitError = fit.maxError;
-    result.samples = std::move(fit.samples);
-    return result;
+    const glm::dvec3 direction = glm::normalize(stroke.direction);
+    return surfaceFromFit(std::move(fit), [&](BSpline curve) { return makeCylinder(std::move(curve), direction); });
 }
 
 }  // namespace

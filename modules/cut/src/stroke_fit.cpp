@@ -4,8 +4,11 @@
 // events arrive unevenly; uniform samples weight every part of the stroke
 // alike), then fitted by a clamped cubic whose ends interpolate the stroke's
 // ends, least squares for the inner control points (Piegl & Tiller 9.4.1).
-// Knots are inserted one at a time in the span with the largest error until
-// every sample is within the tolerance.
+// Starting from one span, knots are inserted where the error is largest until
+// every sample is within the tolerance: first on a coarse subset of the
+// samples one knot per pass, then on all of them one knot per failing span
+// per pass. Each pass moves the parameters of samples off the curve toward
+// their foot points, so the fit minimises distances, not parametric slip.
 // Interpolation: Piegl & Tiller's global interpolation (9.2.1) with
 // chord-length parameters and averaged knots.
 
