@@ -42,7 +42,9 @@ constexpr FaceDepth kUnvisited = std::numeric_limits<FaceDepth>::max();
 /// Enough digits to tell apart any two distinct doubles in a message.
 constexpr int kMessageDigits = std::numeric_limits<double>::max_digits10;
 
-Point toPoint(const glm::dvec2& p) { return Point(p.x, p.y); }
+Point toPoint(const glm::dvec2& p) {
+    return Point(p.x, p.y);
+}
 
 CdtResult failure(CdtStatus status, const std::string& message) {
     CdtResult result;
@@ -64,7 +66,7 @@ std::string describeSegment(const CdtInput& input, std::size_t segment) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Input checks that need no triangulation.
+// Input checks and the messages that name the culprits.
 
 std::optional<CdtResult> checkShape(const CdtInput& input) {
     if (input.points.size() > std::numeric_limits<PointIndex>::max())
@@ -83,9 +85,8 @@ std::optional<CdtResult> checkShape(const CdtInput& input) {
     return std::nullopt;
 }
 
-// CGAL silently merges equal points (one vertex, one info), so duplicates are found up front:
-// sorting makes equal positions adjacent. -0.0 == 0.0 here exactly as in CGAL's comparisons.
-std::optional<CdtResult> checkDuplicatePoints(const CdtInput& input) {
+/// Names two points at one position (sorting makes them adjacent); -0.0 == 0.0 as in CGAL's comparisons.
+std::optional<CdtResult> findDuplicatePoints(const CdtInput& input) {
     std::vector<PointIndex> order(input.points.size());
     std::iota(order.begin(), order.end(), PointIndex{0});
     const auto lexicographic = [&](PointIndex a, PointIndex b) {
@@ -96,9 +97,9 @@ std::optional<CdtResult> checkDuplicatePoints(const CdtInput& input) {
     std::sort(order.begin(), order.end(), lexicographic);
     for (std::size_t k = 1; k < order.size(); ++k) {
         if (input.points[order[k - 1]] == input.points[order[k]])
-            return failure(CdtStatus::DuplicatePoint, "points " + std::to_string(order[k - 1]) + " and " +
-                                                          std::to_string(order[k]) + " are at the same position: " +
-                                                          describePoint(input, order[k]));
+            return failure(CdtStatus::DuplicatePoint,
+                           "points " + std::to_string(order[k - 1]) + " and " + std::to_string(order[k]) +
+                               " are at the same position: " + describePoint(input, order[k]));
     }
     return std::nullopt;
 }
@@ -131,8 +132,8 @@ bool segmentsConflict(const CdtInput& input, std::size_t s, std::size_t t) {
 CdtResult describeCrossing(const CdtInput& input, std::size_t segment) {
     for (std::size_t other = 0; other < input.segments.size(); ++other) {
         if (other != segment && segmentsConflict(input, segment, other))
-            return failure(CdtStatus::CrossingSegments, describeSegment(input, segment) + " crosses or overlaps " +
-                                                            describeSegment(input, other));
+            return failure(CdtStatus::CrossingSegments,
+                           describeSegment(input, segment) + " crosses or overlaps " + describeSegment(input, other));
     }
     // CGAL also throws when a segment overlaps a part of a constraint split earlier at a point; the
     // point-inside-segment search names that case.
@@ -237,8 +238,11 @@ void collectTriangles(const Cdt& cdt, CdtResult& result) {
 CdtResult triangulateChecked(const CdtInput& input) {
     Cdt cdt;
     const std::vector<VertexHandle> vertexOf = insertPoints(cdt, input);
-    if (cdt.number_of_vertices() != input.points.size())
+    // CGAL merges equal points into one vertex; only then is it worth sorting to name them.
+    if (cdt.number_of_vertices() != input.points.size()) {
+        if (auto duplicate = findDuplicatePoints(input)) return *duplicate;
         return failure(CdtStatus::InvalidInput, "the backend merged points that compare unequal");
+    }
     if (auto crossing = insertSegments(cdt, input, vertexOf)) return *crossing;
     if (auto inside = checkSegmentsAreEdges(cdt, input, vertexOf)) return *inside;
 
@@ -252,9 +256,8 @@ CdtResult triangulateChecked(const CdtInput& input) {
 }  // namespace
 
 CdtResult triangulateConstrained(const CdtInput& input) {
-    if (auto bad = checkShape(input)) return *bad;
-    if (auto duplicate = checkDuplicatePoints(input)) return *duplicate;
     try {
+        if (auto bad = checkShape(input)) return *bad;
         return triangulateChecked(input);
     } catch (const std::exception& error) {
         // CGAL reports broken preconditions (and allocation failures) by exception; none may escape.
