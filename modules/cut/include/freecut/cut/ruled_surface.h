@@ -22,7 +22,7 @@ enum class SurfaceKind { Cylinder, Cone };
 struct RuledSurface {
     SurfaceKind kind = SurfaceKind::Cylinder;
     BSpline curve;                        ///< directrix C(u), domain [0,1]
-    std::vector<PolynomialSpan> spans;    ///< power basis of curve (filled by makeRuledSurface)
+    std::vector<PolynomialSpan> spans;    ///< power basis of curve (filled by makeCylinder / makeCone)
     glm::dvec3 direction{0.0, 0.0, -1.0};  ///< Cylinder: generator direction r
     glm::dvec3 apex{0.0};                 ///< Cone: the eye E
 
