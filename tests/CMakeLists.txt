@@ -33,3 +33,9 @@ if(TARGET meshinfo AND TARGET freecut_tools_tests)
   target_compile_definitions(freecut_tools_tests PRIVATE FREECUT_MESHINFO_EXE="$<TARGET_FILE:meshinfo>")
   add_dependencies(freecut_tools_tests meshinfo)
 endif()
+
+# The committed assets must be exactly what mkassets writes today.
+if(TARGET mkassets AND TARGET freecut_tools_tests)
+  target_compile_definitions(freecut_tools_tests PRIVATE FREECUT_MKASSETS_EXE="$<TARGET_FILE:mkassets>")
+  add_dependencies(freecut_tools_tests mkassets)
+endif()

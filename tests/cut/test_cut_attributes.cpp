@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
+#include "cut_checks.h"
 #include "freecut/cut/cut.h"
 #include "primitives.h"
 
@@ -37,7 +38,7 @@ Mesh sphereWithAffineAttributes() {
 
 TEST(CutAttributes, EveryNewVertexGetsInterpolatedAttributes) {
     const Mesh sphere = sphereWithAffineAttributes();
-    const CutResult result = cutMesh(sphere, wavyWorldStroke());
+    const CutResult result = cutMesh(sphere, wavyWorldStroke(), test::openCut());
     ASSERT_EQ(result.status, CutStatus::Cut) << result.message;
     ASSERT_EQ(result.pieces.size(), 2u);
     std::size_t vertices = 0;
@@ -65,7 +66,7 @@ TEST(CutAttributes, MaterialSlotsFollowTheirTriangles) {
     Mesh box = test::makeBox(glm::dvec3(-1.0), glm::dvec3(1.0), 2);
     box.materials.assign(box.triangleCount(), MaterialSlot::Surface);
     for (std::size_t t = 0; t < box.triangleCount(); t += 2) box.materials[t] = MaterialSlot::Interior;
-    const CutResult result = cutMesh(box, wavyWorldStroke());
+    const CutResult result = cutMesh(box, wavyWorldStroke(), test::openCut());
     ASSERT_EQ(result.status, CutStatus::Cut) << result.message;
     double interiorArea = 0.0;
     for (const Piece& piece : result.pieces) {
@@ -82,7 +83,7 @@ TEST(CutAttributes, MaterialSlotsFollowTheirTriangles) {
 TEST(CutAttributes, TheInputMeshIsNeverModified) {
     const Mesh sphere = sphereWithAffineAttributes();
     const Mesh copy = sphere;
-    const CutResult result = cutMesh(sphere, wavyWorldStroke());
+    const CutResult result = cutMesh(sphere, wavyWorldStroke(), test::openCut());
     ASSERT_EQ(result.status, CutStatus::Cut);
     EXPECT_EQ(sphere.positions, copy.positions);
     EXPECT_EQ(sphere.indices, copy.indices);

@@ -29,7 +29,7 @@ RuledSurface worldSurface(std::vector<glm::dvec3> curve, glm::dvec3 direction, S
 TEST(CutCore, PlaneThroughCubeGivesOneLoopOfEightPointsAndTwoPieces) {
     const Mesh cube = test::makeBox(glm::dvec3(-1.0), glm::dvec3(1.0), 1);
     const RuledSurface plane = worldSurface({{0.3, -5.0, 5.0}, {0.3, 5.0, 5.0}}, {0.0, 0.0, -1.0}, StrokeMode::Line);
-    const CutResult result = cutMesh(cube, plane);
+    const CutResult result = cutMesh(cube, plane, test::openCut());
     test::expectValidOpenCut(cube, plane, result, "cube x=0.3");
     ASSERT_EQ(result.pieces.size(), 2u);
     ASSERT_EQ(result.loops.size(), 1u);
@@ -55,7 +55,7 @@ TEST(CutCore, CylinderThroughSphereKeepsEveryPointOnBoth) {
         arc.emplace_back(std::sin(a) * 2.2, std::cos(a) * 2.2 - 2.0, 3.0);
     }
     const RuledSurface cylinder = worldSurface(arc, {0.0, 0.0, -1.0}, StrokeMode::Freeform);
-    const CutResult result = cutMesh(sphere, cylinder);
+    const CutResult result = cutMesh(sphere, cylinder, test::openCut());
     test::expectValidOpenCut(sphere, cylinder, result, "sphere by cylinder");
     EXPECT_EQ(result.pieces.size(), 2u);
     // Every loop point is on a triangle of the sphere (within the chord error of
@@ -68,7 +68,7 @@ TEST(CutCore, CylinderThroughSphereKeepsEveryPointOnBoth) {
 TEST(CutCore, StrokeAcrossTorusTwiceGivesTwoLoopsAndTwoPieces) {
     const Mesh torus = test::makeTorus(2.0, 0.5, 48, 24);
     const RuledSurface plane = worldSurface({{-4.0, 0.31, 3.0}, {4.0, 0.31, 3.0}}, {0.0, 0.0, -1.0}, StrokeMode::Line);
-    const CutResult result = cutMesh(torus, plane);
+    const CutResult result = cutMesh(torus, plane, test::openCut());
     test::expectValidOpenCut(torus, plane, result, "torus across");
     EXPECT_EQ(result.loops.size(), 2u);
     EXPECT_EQ(result.pieces.size(), 2u);
@@ -78,7 +78,7 @@ TEST(CutCore, StrokeAcrossOneArmOfTorusLeavesOnePieceWithTwoSides) {
     const Mesh torus = test::makeTorus(2.0, 0.5, 48, 24);
     const RuledSurface plane = worldSurface({{1.0, -4.0, 3.0}, {1.0, -1.0, 3.0}}, {0.0, 0.0, -1.0}, StrokeMode::Line);
     // The stroke ends at y=-1, inside the hole: it crosses the ring's lower arm only.
-    const CutResult result = cutMesh(torus, plane);
+    const CutResult result = cutMesh(torus, plane, test::openCut());
     test::expectValidOpenCut(torus, plane, result, "torus one arm");
     EXPECT_EQ(result.loops.size(), 1u);
     ASSERT_EQ(result.pieces.size(), 1u);
@@ -88,7 +88,7 @@ TEST(CutCore, StrokeAcrossOneArmOfTorusLeavesOnePieceWithTwoSides) {
 TEST(CutCore, StrokeEndingInsideTheSilhouetteCutsNothing) {
     const Mesh sphere = test::makeIcosphere(1.0, 2);
     const RuledSurface plane = worldSurface({{-3.0, 0.1, 3.0}, {0.2, 0.1, 3.0}}, {0.0, 0.0, -1.0}, StrokeMode::Line);
-    const CutResult result = cutMesh(sphere, plane);
+    const CutResult result = cutMesh(sphere, plane, test::openCut());
     EXPECT_EQ(result.status, CutStatus::EndsInsideMesh);
     EXPECT_TRUE(result.pieces.empty());
 }
@@ -96,13 +96,13 @@ TEST(CutCore, StrokeEndingInsideTheSilhouetteCutsNothing) {
 TEST(CutCore, StrokeMissingTheMeshSaysSo) {
     const Mesh sphere = test::makeIcosphere(1.0, 2);
     const RuledSurface plane = worldSurface({{-3.0, 2.0, 3.0}, {3.0, 2.0, 3.0}}, {0.0, 0.0, -1.0}, StrokeMode::Line);
-    EXPECT_EQ(cutMesh(sphere, plane).status, CutStatus::MissesMesh);
+    EXPECT_EQ(cutMesh(sphere, plane, test::openCut()).status, CutStatus::MissesMesh);
 }
 
 TEST(CutCore, PlaneThroughExistingVerticesSnapsAndStaysValid) {
     const Mesh box = test::makeBox(glm::dvec3(-1.0), glm::dvec3(1.0), 4);  // lattice vertices at x = 0
     const RuledSurface plane = worldSurface({{0.0, -5.0, 5.0}, {0.0, 5.0, 5.0}}, {0.0, 0.0, -1.0}, StrokeMode::Line);
-    const CutResult result = cutMesh(box, plane);
+    const CutResult result = cutMesh(box, plane, test::openCut());
     test::expectValidOpenCut(box, plane, result, "box at lattice plane");
     EXPECT_EQ(result.pieces.size(), 2u);
 }
@@ -126,9 +126,9 @@ TEST(CutCore, PerspectiveAndOrthographicAgreeOnTheViewAxisPlane) {
     stroke.screen.camera.orthoHeight = 4.0;
     stroke.screen.points = {{400.0, -100.0}, {400.0, 700.0}};
     stroke.screen.mode = StrokeMode::Line;
-    const CutResult perspective = cutMesh(sphere, stroke);
+    const CutResult perspective = cutMesh(sphere, stroke, test::openCut());
     stroke.screen.camera.projection = Projection::Orthographic;
-    const CutResult orthographic = cutMesh(sphere, stroke);
+    const CutResult orthographic = cutMesh(sphere, stroke, test::openCut());
     ASSERT_EQ(perspective.status, CutStatus::Cut);
     ASSERT_EQ(orthographic.status, CutStatus::Cut);
     ASSERT_EQ(perspective.loopPoints.size(), 1u);
@@ -156,7 +156,7 @@ TEST(CutCore, SShapedStrokeCutsAnSIntoTheTwelveTriangleCrate) {
         curve.emplace_back(0.5 * std::sin(2.0 * y), y, 3.0);
     }
     const RuledSurface surface = worldSurface(curve, {0.0, 0.0, -1.0}, StrokeMode::Freeform);
-    const CutResult result = cutMesh(crate, surface);
+    const CutResult result = cutMesh(crate, surface, test::openCut());
     test::expectValidOpenCut(crate, surface, result, "S on crate");
     ASSERT_EQ(result.loopPoints.size(), 1u);
     // On the front face (z = 1) the loop follows x = 0.5 sin(2y) to the chord tolerance.

@@ -34,13 +34,14 @@ void cutRandomly(const NamedMesh& named, test::StrokeView view, int strokes, std
         const Stroke stroke = test::randomStroke(box, rng, spec);
         const StrokeSurfaceResult surface = buildRuledSurface(stroke);
         ASSERT_EQ(surface.status, StrokeStatus::Ok);
-        const CutResult result = cutMesh(named.mesh, surface.surface);
+        const CutResult result = cutMesh(named.mesh, surface.surface, test::openCut());
         const std::string label = std::string(named.name) + " seed " + std::to_string(seed) + " stroke " + std::to_string(i);
         ASSERT_TRUE(result.status == CutStatus::Cut || result.status == CutStatus::MissesMesh)
             << label << ": " << toString(result.status) << " " << result.message;
         if (result.status != CutStatus::Cut) continue;
         ++cuts;
         test::expectValidOpenCut(named.mesh, surface.surface, result, label);
+        test::expectValidSolidCut(named.mesh, surface.surface, cutMesh(named.mesh, surface.surface), label + " (capped)");
         if (::testing::Test::HasFailure()) return;
     }
     EXPECT_GT(cuts, strokes / 3) << "most strokes through the middle must cut";

@@ -27,7 +27,7 @@ void cutSeveralTimes(const Mesh& mesh, const std::string& name) {
         const Stroke stroke = test::randomStroke(prepared.bbox, rng, spec);
         const StrokeSurfaceResult surface = buildRuledSurface(stroke);
         ASSERT_EQ(surface.status, StrokeStatus::Ok);
-        const CutResult result = cutMesh(mesh, prepared, surface.surface);
+        const CutResult result = cutMesh(mesh, prepared, surface.surface, test::openCut());
         const std::string label = name + " stroke " + std::to_string(i);
         ASSERT_TRUE(result.status == CutStatus::Cut || result.status == CutStatus::MissesMesh)
             << label << ": " << toString(result.status) << ": " << result.message;
@@ -35,6 +35,11 @@ void cutSeveralTimes(const Mesh& mesh, const std::string& name) {
         ++cuts;
         test::expectValidOpenCut(mesh, surface.surface, result, label);
         EXPECT_GE(result.pieces.size(), 1u);
+        const CutResult solid = cutMesh(mesh, prepared, surface.surface);
+        if (solid.status == CutStatus::CapFailure && name == "camel.off") {
+            continue;  // the camel's legs intersect: see Regression.CamelSelfIntersectingLegsGiveCapFailureNotGarbage
+        }
+        test::expectValidSolidCut(mesh, surface.surface, solid, label + " (capped)");
     }
     EXPECT_GE(cuts, kStrokesPerMesh / 2) << name << ": strokes through the middle must mostly cut";
 }
@@ -85,7 +90,7 @@ TEST(SharedMeshCut, OpenAndNonManifoldInputIsRefusedUntouched) {
         const PreparedMesh prepared = prepareMesh(loaded.mesh);
         std::mt19937_64 rng(5);
         const Stroke stroke = test::randomStroke(prepared.bbox, rng, {test::StrokeShape::Wavy, test::StrokeView::World});
-        const CutResult result = cutMesh(loaded.mesh, prepared, stroke);
+        const CutResult result = cutMesh(loaded.mesh, prepared, stroke, test::openCut());
         EXPECT_EQ(result.status, CutStatus::NotClosed) << name;
         EXPECT_TRUE(result.pieces.empty());
     }

@@ -1,6 +1,8 @@
 #include "cut_checks.h"
 
 #include <algorithm>
+#include <array>
+#include <set>
 
 #include <glm/geometric.hpp>
 
@@ -16,6 +18,63 @@ double maxLoopDistanceToSurface(const RuledSurface& surface, const CutResult& re
         }
     }
     return worst;
+}
+
+CutOptions openCut() {
+    CutOptions options;
+    options.caps = false;
+    return options;
+}
+
+namespace {
+
+double nonCapArea(const Mesh& mesh) {
+    double area = 0.0;
+    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+        if (mesh.material(t) != MaterialSlot::Interior) area += triangleArea(mesh, t);
+    }
+    return area;
+}
+
+}  // namespace
+
+void expectValidSolidCut(const Mesh& input, const RuledSurface& surface, const CutResult& result,
+                         const std::string& label) {
+    SCOPED_TRACE(label);
+    ASSERT_EQ(result.status, CutStatus::Cut) << result.message;
+    const MeshReport inputReport = analyzeMesh(input);
+    const double diagonal = inputReport.bbox.diagonal();
+    double volume = 0.0, area = 0.0;
+    std::set<std::array<double, 3>> capPoints;
+    for (const glm::dvec3& p : result.capPositions) capPoints.insert({p.x, p.y, p.z});
+    for (std::size_t p = 0; p < result.pieces.size(); ++p) {
+        const Piece& piece = result.pieces[p];
+        const MeshReport report = analyzeMesh(piece.mesh);
+        EXPECT_TRUE(report.closed) << "piece " << p << ": " << report.boundaryEdges << " boundary, "
+                                   << report.nonManifoldEdges << " non-manifold edges";
+        EXPECT_TRUE(report.manifold) << "piece " << p << ": " << report.nonManifoldVertices << " non-manifold vertices";
+        EXPECT_TRUE(report.oriented) << "piece " << p << ": " << report.misorientedEdges << " misoriented edges";
+        EXPECT_GT(report.volume, 0.0) << "piece " << p;
+        EXPECT_EQ(report.degenerateTriangles, 0u) << "piece " << p;
+        EXPECT_GT(piece.capTriangles, 0u) << "piece " << p;
+        volume += report.volume;
+        area += nonCapArea(piece.mesh) + piece.cancelledArea;
+        for (std::size_t t = 0; t < piece.mesh.triangleCount(); ++t) {
+            if (piece.mesh.material(t) != MaterialSlot::Interior) continue;
+            for (int k = 0; k < 3; ++k) {
+                const glm::dvec3& v = piece.mesh.positions[piece.mesh.indices[3 * t + k]];
+                EXPECT_EQ(capPoints.count({v.x, v.y, v.z}), 1u) << "an Interior vertex that is no cap vertex";
+            }
+        }
+    }
+    EXPECT_NEAR(volume, inputReport.volume, 1e-9 * std::abs(inputReport.volume));
+    EXPECT_NEAR(area, inputReport.area, 1e-9 * inputReport.area);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < result.capPositions.size(); ++i) {
+        const glm::dvec2 uv = result.capParameters[i];
+        worst = std::max(worst, glm::length(surface.point(uv.x, uv.y) - result.capPositions[i]));
+    }
+    EXPECT_LE(worst, 1.01 * kSnapRelative * diagonal) << "every cap vertex on R(u, v)";
 }
 
 void expectValidOpenCut(const Mesh& input, const RuledSurface& surface, const CutResult& result,

@@ -16,6 +16,17 @@ namespace freecut::test {
 void expectValidOpenCut(const Mesh& input, const RuledSurface& surface, const CutResult& result,
                         const std::string& label);
 
+/// Options for a cut that stops after the split (open pieces, for stage tests).
+CutOptions openCut();
+
+/// Pieces of a full cut: every piece closed, 2-manifold, oriented, positive
+/// volume, no degenerate triangle; volumes sum to the input's (1e-9
+/// relative); the non-cap area equals the input's (1e-9 relative; with the
+/// area of cancelled zero-thickness pairs, see merge.h); every cap
+/// vertex lies on R(u, v) and every Interior vertex of a piece is a cap vertex.
+void expectValidSolidCut(const Mesh& input, const RuledSurface& surface, const CutResult& result,
+                         const std::string& label);
+
 /// Largest distance between a loop point and R(u, v) at its parameters, over
 /// the crossings (snapped = false) or over the vertices they snapped to.
 double maxLoopDistanceToSurface(const RuledSurface& surface, const CutResult& result, bool snapped);

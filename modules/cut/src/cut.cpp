@@ -1,10 +1,12 @@
 #include "freecut/cut/cut.h"
 
 #include <chrono>
-#include <unordered_map>
+
+#include <glm/geometric.hpp>
 
 #include "freecut/cut/assert.h"
 #include "freecut/cut/candidates.h"
+#include "freecut/cut/merge.h"
 #include "freecut/cut/split.h"
 
 namespace freecut {
@@ -20,6 +22,7 @@ const char* toString(CutStatus status) {
         case CutStatus::EndsInsideMesh: return "ends_inside_mesh";
         case CutStatus::SelfIntersectingStroke: return "self_intersecting_stroke";
         case CutStatus::GeometryFailure: return "geometry_failure";
+        case CutStatus::CapFailure: return "cap_failure";
     }
     return "unknown";
 }
@@ -39,44 +42,14 @@ CutResult failure(CutResult result, CutStatus status, std::string message) {
     return result;
 }
 
-void describeLoops(const Mesh& mesh, const Welding& welding, const CutPaths& paths, CutResult& result) {
-    std::vector<std::uint32_t> representative(welding.weldedCount, 0);
-    for (std::uint32_t v = static_cast<std::uint32_t>(mesh.positions.size()); v-- > 0;) representative[welding.canonical[v]] = v;
-    std::unordered_map<std::uint32_t, LineHit> snapped;
-    for (std::size_t i = 0; i < paths.snappedVertices.size(); ++i) snapped.emplace(paths.snappedVertices[i], paths.snappedHits[i]);
-    std::size_t points = 0;
-    for (const CutLoopNodes& loop : paths.loops) {
-        std::vector<glm::dvec3> world;
-        std::vector<glm::dvec2> parameters;
-        for (const PathNode& node : loop.nodes) {
-            switch (node.kind) {
-                case PathNode::Kind::Edge: {
-                    const LineHit& hit = paths.crossings[node.id].hit;
-                    world.push_back(hit.point);
-                    parameters.emplace_back(hit.u, hit.v);
-                    break;
-                }
-                case PathNode::Kind::Vertex: {
-                    world.push_back(mesh.positions[representative[node.id]]);
-                    const auto it = snapped.find(node.id);
-                    parameters.emplace_back(it != snapped.end() ? glm::dvec2(it->second.u, it->second.v) : glm::dvec2(0.0));
-                    break;
-                }
-                case PathNode::Kind::Interior: {
-                    const InteriorPoint& p = paths.interior[node.id];
-                    world.push_back(p.position);
-                    parameters.emplace_back(p.u, p.v);
-                    break;
-                }
-            }
-        }
-        points += world.size();
-        result.loopPoints.push_back(std::move(world));
-        result.loopParameters.push_back(std::move(parameters));
+// Every cap triangle is created twice, once for the piece on each side.
+std::size_t countDegenerateCapTriangles(const Cap& cap, double threshold) {
+    std::size_t count = 0;
+    for (const auto& tri : cap.triangles) {
+        const glm::dvec3& a = cap.positions[tri[0]];
+        if (0.5 * glm::length(glm::cross(cap.positions[tri[1]] - a, cap.positions[tri[2]] - a)) < threshold) count += 2;
     }
-    result.stats.intersectionPoints = points;
-    result.stats.loops = paths.loops.size();
-    result.loops = paths.loops;
+    return count;
 }
 
 }  // namespace
@@ -129,7 +102,10 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
             return failure(std::move(result), CutStatus::EndsInsideMesh,
                            "the stroke ends inside the mesh's silhouette, so its cut is not closed");
     }
-    describeLoops(mesh, welding, paths, result);
+    LoopGeometry loops = loopGeometry(mesh, welding, paths);
+    result.stats.intersectionPoints = loops.pointCount();
+    result.stats.loops = paths.loops.size();
+    result.loops = paths.loops;
 
     stage = Clock::now();
     SplitResult split = splitMesh(mesh, welding, paths, degenerateAreaThreshold(box));
@@ -143,14 +119,43 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
     }
     result.stats.degenerateFaces = split.degenerateTriangles;
     result.stats.splitTriangles = split.splitTriangles;
-    for (SplitPiece& splitPiece : split.pieces) {
-        Piece piece;
-        piece.mesh = std::move(splitPiece.mesh);
-        piece.loops = std::move(splitPiece.loops);
+    if (options.caps) {
+        stage = Clock::now();
+        const CapResult caps = buildCaps(surface, loops, split.loopSegmentNormals,
+                                         CapOptions{options.capResolution, options.capUvScale});
+        result.stats.ms.caps = millisecondsSince(stage);
+        if (caps.status != CapStatus::Ok) return failure(std::move(result), CutStatus::CapFailure, caps.message);
+        result.stats.capVertices = caps.cap.gridVertices;
+        result.capPositions = caps.cap.positions;
+        result.capParameters = caps.cap.parameters;
+        result.stats.degenerateFaces += countDegenerateCapTriangles(caps.cap, degenerateAreaThreshold(box));
+        stage = Clock::now();
+        MergeResult merged = mergeCaps(std::move(split.pieces), caps.cap, paths.loops.size());
+        result.stats.ms.merge = millisecondsSince(stage);
+        if (merged.status != MergeStatus::Ok) {
+            return failure(std::move(result), CutStatus::CapFailure, "a cap region has no piece on one side");
+        }
+        for (MergedPiece& mergedPiece : merged.pieces) {
+            Piece piece;
+            piece.mesh = std::move(mergedPiece.mesh);
+            piece.capTriangles = mergedPiece.capTriangles;
+            piece.cancelledArea = mergedPiece.cancelledArea;
+            result.pieces.push_back(std::move(piece));
+        }
+    } else {
+        for (SplitPiece& splitPiece : split.pieces) {
+            Piece piece;
+            piece.mesh = std::move(splitPiece.mesh);
+            piece.loops = std::move(splitPiece.loops);
+            result.pieces.push_back(std::move(piece));
+        }
+    }
+    for (Piece& piece : result.pieces) {
         piece.volume = signedVolume(piece.mesh);
         piece.centroid = volumeCentroid(piece.mesh);
-        result.pieces.push_back(std::move(piece));
     }
+    result.loopPoints = std::move(loops.points);
+    result.loopParameters = std::move(loops.parameters);
     result.status = CutStatus::Cut;
     result.stats.ms.total = millisecondsSince(start);
     return result;

@@ -356,6 +356,42 @@ void chainLoops(CutPaths& paths) {
 
 }  // namespace
 
+std::size_t LoopGeometry::pointCount() const {
+    std::size_t count = 0;
+    for (const auto& loop : points) count += loop.size();
+    return count;
+}
+
+LoopGeometry loopGeometry(const Mesh& mesh, const Welding& welding, const CutPaths& paths) {
+    LoopGeometry geometry;
+    std::unordered_map<std::uint32_t, std::size_t> snapped;
+    for (std::size_t i = 0; i < paths.snappedVertices.size(); ++i) snapped.emplace(paths.snappedVertices[i], i);
+    std::unordered_map<std::uint32_t, std::uint32_t> representative;  // welded id -> a stored vertex
+    for (std::uint32_t v = 0; v < mesh.positions.size() && representative.size() < snapped.size(); ++v) {
+        if (snapped.count(welding.canonical[v]) != 0) representative.emplace(welding.canonical[v], v);
+    }
+    for (const CutLoopNodes& loop : paths.loops) {
+        std::vector<glm::dvec3>& world = geometry.points.emplace_back();
+        std::vector<glm::dvec2>& uv = geometry.parameters.emplace_back();
+        for (const PathNode& node : loop.nodes) {
+            if (node.kind == PathNode::Kind::Edge) {
+                const LineHit& hit = paths.crossings[node.id].hit;
+                world.push_back(hit.point);
+                uv.emplace_back(hit.u, hit.v);
+            } else if (node.kind == PathNode::Kind::Interior) {
+                const InteriorPoint& p = paths.interior[node.id];
+                world.push_back(p.position);
+                uv.emplace_back(p.u, p.v);
+            } else {
+                const LineHit& hit = paths.snappedHits[snapped.at(node.id)];
+                world.push_back(mesh.positions[representative.at(node.id)]);
+                uv.emplace_back(hit.u, hit.v);
+            }
+        }
+    }
+    return geometry;
+}
+
 CutPaths traceCutPaths(const Mesh& mesh, const Welding& welding, const CandidateResult& candidates,
                        const RuledSurface& surface, const SurfaceImage& image, const CutPathOptions& options) {
     CutPaths paths;

@@ -50,10 +50,13 @@ double signedArea(const std::vector<glm::dvec2>& points, const std::vector<int>&
 // e.g. two crossings and a corner on one edge: never the first choice.
 constexpr double kMinEarQuality = 1e-8;
 
+// Quality is at most 1, so this puts every avoided ear behind every other.
+constexpr double kAvoidedEarPenalty = 2.0;
+
 }  // namespace
 
 bool triangulatePolygon(const std::vector<glm::dvec2>& points, const std::vector<int>& polygon,
-                        std::vector<std::array<int, 3>>& triangles) {
+                        std::vector<std::array<int, 3>>& triangles, const std::vector<bool>& avoid) {
     std::vector<int> ring;
     for (int index : polygon) {
         if (ring.empty() || ring.back() != index) ring.push_back(index);
@@ -85,8 +88,9 @@ bool triangulatePolygon(const std::vector<glm::dvec2>& points, const std::vector
                 blocked = insideOrOn(p, a, b, c);
             }
             if (blocked) continue;
-            const double quality = shapeQuality(a, b, c);
+            double quality = shapeQuality(a, b, c);
             if (quality < kMinEarQuality) continue;
+            if (!avoid.empty() && avoid[prev] && avoid[cur] && avoid[next]) quality -= kAvoidedEarPenalty;
             if (best == n || quality > bestQuality) {
                 best = i;
                 bestQuality = quality;

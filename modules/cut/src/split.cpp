@@ -222,8 +222,15 @@ public:
         if (!traceRegions(regions)) return false;
         std::vector<glm::dvec2> planar(nodes_.size());
         for (std::size_t i = 0; i < nodes_.size(); ++i) planar[i] = nodes_[i].planar;
+        // A triangle made only of cut-path points may also be one of the
+        // cap's triangles (three points fix a triangle): avoid it when possible.
+        std::vector<bool> onPath(nodes_.size(), false);
+        for (std::size_t i = 0; i < nodes_.size(); ++i) onPath[i] = nodes_[i].corner < 0;
+        for (const std::vector<int>& chord : chords_) {
+            for (int node : chord) onPath[node] = true;
+        }
         for (const std::vector<int>& region : regions) {
-            if (!detail::triangulatePolygon(planar, region, triangles)) return false;
+            if (!detail::triangulatePolygon(planar, region, triangles, onPath)) return false;
         }
         return true;
     }
@@ -429,8 +436,9 @@ SplitStatus subdivideTriangle(SplitContext& ctx, const Welding& welding, const C
 class PieceSeparator {
 public:
     PieceSeparator(RefinedMesh& refined, std::vector<std::uint32_t>& indices, std::vector<MaterialSlot>& materials,
-                   const std::vector<std::uint64_t>& marked)
-        : refined_(refined), indices_(indices), materials_(materials), marked_(marked) {}
+                   const std::vector<std::uint64_t>& marked, std::size_t firstCutTriangle)
+        : refined_(refined), indices_(indices), materials_(materials), marked_(marked),
+          firstCutTriangle_(firstCutTriangle) {}
 
     void run(const CutPaths& paths, SplitResult& result) {
         findLoopTriangles();
@@ -559,6 +567,7 @@ private:
             const bool anyInterior = std::any_of(materials_.begin(), materials_.end(),
                                                  [](MaterialSlot m) { return m != MaterialSlot::Surface; });
             for (std::uint32_t t : trianglesOf[p]) {
+                if (t >= firstCutTriangle_) result.pieces[p].cutTriangles.push_back(static_cast<std::uint32_t>(piece.triangleCount()));
                 for (int k = 0; k < 3; ++k) piece.indices.push_back(localIndex(piece, indices_[3 * t + k]));
                 if (anyInterior) piece.materials.push_back(materials_[t]);
             }
@@ -583,9 +592,11 @@ private:
 
     // For every loop and each side of it: the piece on that side and its vertex per node.
     void attachLoops(const CutPaths& paths, SplitResult& result) {
+        result.loopSegmentNormals.resize(paths.loops.size());
         for (std::uint32_t l = 0; l < paths.loops.size(); ++l) {
             const std::vector<PathNode>& nodes = paths.loops[l].nodes;
             const std::size_t n = nodes.size();
+            result.loopSegmentNormals[l].assign(n, glm::dvec3(0.0));
             std::array<PieceLoop, 2> sides;
             std::array<std::int64_t, 2> piece{-1, -1};
             bool consistent = true;
@@ -603,6 +614,7 @@ private:
                     const int side = forward ? 0 : 1;
                     const int cornerA = forward ? it->corner : (it->corner + 1) % 3;
                     const std::int64_t p = pieceOfTriangle_[t];
+                    if (side == 0) result.loopSegmentNormals[l][i] = triangleNormal(t);
                     if (piece[side] < 0) piece[side] = p;
                     if (piece[side] != p) consistent = false;
                     sides[side].vertices.push_back(indices_[3 * t + cornerA]);
@@ -612,6 +624,7 @@ private:
             for (int side = 0; side < 2; ++side) {
                 PieceLoop loop;
                 loop.loop = l;
+                loop.side = static_cast<std::uint8_t>(side);
                 const std::vector<std::uint32_t>& used = pieceVertices_[piece[side]];
                 std::unordered_map<std::uint32_t, std::uint32_t> toLocal;
                 for (std::uint32_t i = 0; i < used.size(); ++i) toLocal.emplace(used[i], i);
@@ -621,10 +634,17 @@ private:
         }
     }
 
+    [[nodiscard]] glm::dvec3 triangleNormal(std::uint32_t t) const {
+        const std::vector<glm::dvec3>& p = refined_.mesh.positions;
+        const glm::dvec3& a = p[indices_[3 * t]];
+        return glm::cross(p[indices_[3 * t + 1]] - a, p[indices_[3 * t + 2]] - a);
+    }
+
     RefinedMesh& refined_;
     std::vector<std::uint32_t>& indices_;
     std::vector<MaterialSlot>& materials_;
     const std::vector<std::uint64_t>& marked_;
+    std::size_t firstCutTriangle_;
     std::vector<std::uint8_t> onLoop_;
     std::vector<std::uint32_t> loopTriangles_;
     std::vector<FanEdge> fanEdges_;
@@ -668,9 +688,10 @@ SplitResult splitMesh(const Mesh& mesh, const Welding& welding, const CutPaths& 
         indices.insert(indices.end(), mesh.indices.begin() + 3 * t, mesh.indices.begin() + 3 * t + 3);
         materials.push_back(mesh.material(t));
     }
+    const std::size_t firstCutTriangle = indices.size() / 3;
     indices.insert(indices.end(), ctx.newIndices.begin(), ctx.newIndices.end());
     materials.insert(materials.end(), ctx.newMaterials.begin(), ctx.newMaterials.end());
-    PieceSeparator separator(ctx.refined, indices, materials, ctx.markedEdges);
+    PieceSeparator separator(ctx.refined, indices, materials, ctx.markedEdges, firstCutTriangle);
     separator.run(paths, result);
     return result;
 }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "freecut/cut/caps.h"
 #include "freecut/cut/cut_paths.h"
 #include "freecut/cut/mesh.h"
 #include "freecut/cut/ruled_surface.h"
@@ -28,6 +29,7 @@ enum class CutStatus {
     EndsInsideMesh,          ///< the stroke ends inside the silhouette: an open path, nothing cut
     SelfIntersectingStroke,  ///< the surface crosses itself inside a triangle
     GeometryFailure,         ///< a crossed triangle could not be subdivided consistently
+    CapFailure,              ///< the cut loops could not be capped (they touch in the surface's domain)
 };
 [[nodiscard]] const char* toString(CutStatus status);
 
@@ -44,6 +46,12 @@ struct CutOptions {
     /// one that makes cap triangles about the size of the mesh's triangles
     /// near the cut. Used by the caps stage.
     int capResolution = 0;
+    /// Cap texture coordinates per world unit (arc length along the stroke,
+    /// distance along the view ray).
+    double capUvScale = 1.0;
+    /// Close every piece with its caps. false stops after the split and
+    /// returns pieces with open cut boundaries (Piece::loops says where).
+    bool caps = true;
     FitOptions fit;  ///< B-spline fitting limits
 };
 
@@ -66,13 +74,17 @@ struct CutStats {
     std::size_t degenerateFaces = 0;      ///< created triangles below the degenerate threshold
     std::size_t splitTriangles = 0;       ///< input triangles that were subdivided
     std::size_t loops = 0;
+    std::size_t capVertices = 0;          ///< grid (Steiner) points inside the caps
     StageTimings ms;
 };
 
 struct Piece {
     Mesh mesh;
-    std::vector<PieceLoop> loops;   ///< cut loops on this piece's boundary (one per side touched)
+    std::vector<PieceLoop> loops;   ///< open cut loops on this piece's boundary (only with options.caps = false)
     std::size_t capTriangles = 0;   ///< triangles in the Interior slot made by this cut
+    /// Area of the zero-thickness triangle pairs (a piece triangle and a cap
+    /// triangle on the same three loop points) removed from both (merge.h).
+    double cancelledArea = 0.0;
     double volume = 0.0;            ///< signed volume (meaningful once closed)
     glm::dvec3 centroid{0.0};       ///< volume centroid
 };
@@ -84,6 +96,8 @@ struct CutResult {
     std::vector<CutLoopNodes> loops;    ///< cut loops (node form, see cut_paths.h)
     std::vector<std::vector<glm::dvec3>> loopPoints;  ///< the same loops as world points
     std::vector<std::vector<glm::dvec2>> loopParameters;  ///< and as (u, v) on the surface
+    std::vector<glm::dvec3> capPositions;     ///< every cap vertex (loop points, then grid points)
+    std::vector<glm::dvec2> capParameters;    ///< and its (u, v): capPositions[i] = R(u, v) (loop points: to rounding)
     CutStats stats;
     std::string message;                ///< a human sentence for a status other than Cut
 };

@@ -19,6 +19,7 @@
 // its interior there.
 
 #include <cstdint>
+#include <glm/vec2.hpp>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -86,6 +87,16 @@ struct CutPathOptions {
     double snapDistance = 0.0;     ///< world units; crossings this close to a vertex become the vertex
     double chordTolerance = 0.0;   ///< world units; max distance of the in-triangle cut from the true curve
 };
+
+/// The cut loops as geometry: per loop, per node, the world point (bit-identical
+/// to the pieces' vertices there) and its (u, v) on the surface (for a vertex
+/// the surface passes through: the parameters of the crossing that snapped to it).
+struct LoopGeometry {
+    std::vector<std::vector<glm::dvec3>> points;
+    std::vector<std::vector<glm::dvec2>> parameters;
+    [[nodiscard]] std::size_t pointCount() const;
+};
+[[nodiscard]] LoopGeometry loopGeometry(const Mesh& mesh, const Welding& welding, const CutPaths& paths);
 
 /// Preconditions: welding = weldByPosition(mesh.positions); surface.spans
 /// filled; image = SurfaceImage(surface). Empty candidates give NoCrossing.

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "freecut/cut/cut_paths.h"
 #include "freecut/cut/mesh.h"
 
@@ -23,12 +25,16 @@ enum class SplitStatus {
 /// each node of CutPaths::loops[loop], in loop order.
 struct PieceLoop {
     std::uint32_t loop = 0;
+    /// 0: this piece's triangles run along the loop in node order (node i to
+    /// node i+1); 1: against it. The two sides of a loop are always 0 and 1.
+    std::uint8_t side = 0;
     std::vector<std::uint32_t> vertices;
 };
 
 struct SplitPiece {
     Mesh mesh;
     std::vector<PieceLoop> loops;  ///< the cut loops this piece is bounded by (one entry per side it touches)
+    std::vector<std::uint32_t> cutTriangles;  ///< this piece's triangles made by re-triangulating crossed ones
 };
 
 struct SplitResult {
@@ -37,6 +43,9 @@ struct SplitResult {
     std::size_t newTriangles = 0;          ///< triangles made by re-triangulating crossed ones
     std::size_t degenerateTriangles = 0;   ///< of those, below the degenerate area threshold
     std::size_t splitTriangles = 0;        ///< input triangles that were subdivided
+    /// Per loop, per segment (node i to i+1): the mesh's normal there (the
+    /// side-0 triangle's, not normalised), for the caps' inside check.
+    std::vector<std::vector<glm::dvec3>> loopSegmentNormals;
 };
 
 /// Preconditions: paths.status == Ok (loops closed), welding = weldByPosition(mesh.positions).

@@ -1,0 +1,81 @@
+#pragma once
+// Stage 8: caps. The cut loops, mapped to the ruled surface's domain Ω by
+// their points' (u, v), bound the part of the surface that lies inside the
+// solid; loops nest (holes) and one cut can make many regions. That part is
+// triangulated by constrained Delaunay (exact predicates) with Steiner points
+// on a uniform grid, then lifted by R(u, v). Cap boundary vertices are the
+// loop points themselves, so a piece plus its cap is watertight without any
+// welding tolerance.
+//
+// Which regions are inside: the even-odd rule over the loops, checked against
+// the mesh itself — at every loop segment the mesh's outward normal must point
+// away from the region that is taken as inside (a majority over the loop's
+// segments decides; a contradiction is a status, never a wrong cap).
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "freecut/cut/cut_paths.h"
+#include "freecut/cut/ruled_surface.h"
+
+namespace freecut {
+
+struct CapOptions {
+    /// Grid samples along the longer side of the caps' bounding box in Ω
+    /// (square cells in the surface's metric); 0 picks the spacing of the
+    /// loop's own points, so cap triangles are about the size of the mesh's
+    /// triangles near the cut. The paper shows 6 to 50.
+    int resolution = 0;
+    /// Cap texture coordinates per world unit of (arc length along C,
+    /// distance along the generator).
+    double uvScale = 1.0;
+};
+
+enum class CapStatus {
+    Ok,
+    TriangulationFailed,  ///< loops touch or cross in Ω (the triangulation would need new vertices)
+    InsideMismatch,       ///< the even-odd regions disagree with the mesh's normals
+};
+
+/// All cap regions of one cut, as one vertex pool.
+struct Cap {
+    std::vector<glm::dvec2> parameters;  ///< (u, v) per cap vertex: loop points first (loop by loop), then grid points
+    std::vector<glm::dvec3> positions;   ///< loop points exactly; grid points R(u, v)
+    std::vector<glm::vec3> normals;      ///< unit R_u x R_v (the +N side)
+    std::vector<glm::vec2> uvs;          ///< (arc length along C, distance along the generator) * uvScale
+    std::vector<glm::vec4> tangents;     ///< unit R_u, w = +1 for the +N orientation
+    std::vector<std::uint32_t> loopOffset;  ///< cap vertex of node 0 of each loop
+    std::vector<std::array<std::uint32_t, 3>> triangles;  ///< counter-clockwise in Ω: normal +N
+    std::vector<std::uint32_t> triangleRegion;
+
+    struct Boundary {
+        std::uint32_t loop = 0;
+        bool regionOnLeft = false;  ///< the region lies left of the loop's node order in Ω
+    };
+    struct Region {
+        std::vector<Boundary> boundaries;  ///< the loops around this region (outer and holes)
+    };
+    std::vector<Region> regions;
+    std::size_t gridVertices = 0;  ///< Steiner points used
+};
+
+struct CapResult {
+    CapStatus status = CapStatus::Ok;
+    std::string message;
+    Cap cap;
+};
+
+/// Preconditions: loops closed, with at least 3 points each; segmentNormals[l][i]
+/// is the mesh's outward normal (any length) at loop l's segment from node i
+/// to node i+1 (from the split). No loops: Ok with an empty cap.
+[[nodiscard]] CapResult buildCaps(const RuledSurface& surface, const LoopGeometry& loops,
+                                  const std::vector<std::vector<glm::dvec3>>& segmentNormals,
+                                  const CapOptions& options = {});
+
+}  // namespace freecut

@@ -1,0 +1,43 @@
+#pragma once
+// Stage 9: merge. Each cap region is attached to the piece on each side of
+// it, oriented outward for that piece: the cap's triangles run along each
+// loop opposite to the piece's own triangles there, so the region is flipped
+// for one side and kept for the other. Pieces that meet one region from the
+// same side (a cut through a hollow shell: outer and inner wall) become one
+// piece. The cap triangles go in the Interior material slot. A cap triangle
+// that coincides with one of the piece's own (same three points, opposite
+// orientation) cancels with it.
+
+#include <cstdint>
+#include <vector>
+
+#include "freecut/cut/caps.h"
+#include "freecut/cut/split.h"
+
+namespace freecut {
+
+struct MergedPiece {
+    Mesh mesh;
+    std::size_t capTriangles = 0;
+    /// A triangle of three cut-loop points can be both a piece triangle and a
+    /// cap triangle (three points fix a triangle): such a pair has no
+    /// thickness and is removed from both. Counted here, with its area.
+    std::size_t cancelledPairs = 0;
+    double cancelledArea = 0.0;
+};
+
+enum class MergeStatus {
+    Ok,
+    UnmatchedLoop,   ///< a loop bounds a cap region but has no piece on one of its sides
+};
+
+struct MergeResult {
+    MergeStatus status = MergeStatus::Ok;
+    std::vector<MergedPiece> pieces;
+};
+
+/// Preconditions: `cap` was built from the loops `pieces` refer to. Pieces
+/// are consumed. No cap regions: the pieces come back unchanged.
+[[nodiscard]] MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::size_t loopCount);
+
+}  // namespace freecut

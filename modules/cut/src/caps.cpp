@@ -1,0 +1,331 @@
+#include "freecut/cut/caps.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include <glm/geometric.hpp>
+
+#include "cdt.h"
+#include "union_find.h"
+
+namespace freecut {
+
+namespace {
+
+/// Grid points closer than this fraction of the grid spacing to a loop are
+/// dropped: they would make slivers against the loop's own points.
+constexpr double kGridClearance = 0.5;
+/// Upper bound on Steiner points per cut, whatever the resolution asks.
+constexpr std::size_t kMaxGridPoints = std::size_t{1} << 18;
+
+// Arc length of the directrix from its start, by 5-point Gauss–Legendre per span
+// (exact for the polynomial |C'|^2 of a line; far below a texel for cubics).
+class ArcLength {
+public:
+    explicit ArcLength(const RuledSurface& surface) : surface_(surface) {
+        cumulative_.push_back(0.0);
+        for (const PolynomialSpan& span : surface.spans) cumulative_.push_back(cumulative_.back() + within(span, 1.0));
+    }
+
+    [[nodiscard]] double at(double u) const {
+        const std::vector<PolynomialSpan>& spans = surface_.spans;
+        if (spans.empty()) return 0.0;
+        std::size_t i = 0;
+        while (i + 1 < spans.size() && u > spans[i].u1) ++i;
+        const double s = std::clamp((u - spans[i].u0) / (spans[i].u1 - spans[i].u0), 0.0, 1.0);
+        return cumulative_[i] + within(spans[i], s);
+    }
+
+private:
+    // Length of the span from its start to local parameter s.
+    static double within(const PolynomialSpan& span, double s) {
+        static constexpr double nodes[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                                            0.9061798459386640};
+        static constexpr double weights[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                                              0.4786286704993665, 0.2369268850561891};
+        const auto& a = span.coefficients;
+        double length = 0.0;
+        for (int k = 0; k < 5; ++k) {
+            const double x = 0.5 * s * (nodes[k] + 1.0);
+            const glm::dvec3 derivative = a[1] + x * (2.0 * a[2] + 3.0 * x * a[3]);
+            length += weights[k] * glm::length(derivative);
+        }
+        return 0.5 * s * length;
+    }
+
+    const RuledSurface& surface_;
+    std::vector<double> cumulative_;
+};
+
+glm::dvec3 partialU(const RuledSurface& surface, double u, double v) {
+    const glm::dvec3 dc = derivative(surface.curve, u);
+    return surface.kind == SurfaceKind::Cylinder ? dc : v * dc;
+}
+
+glm::dvec3 partialV(const RuledSurface& surface, double u) {
+    return surface.kind == SurfaceKind::Cylinder ? surface.direction : evaluate(surface.curve, u) - surface.apex;
+}
+
+// Ω scaled by the surface's mean metric, so that Delaunay triangles and a
+// square grid in these coordinates are nearly shaped so on the surface.
+struct DomainScale {
+    double u = 1.0, v = 1.0;
+    [[nodiscard]] glm::dvec2 toScaled(const glm::dvec2& p) const { return {p.x * u, p.y * v}; }
+    [[nodiscard]] glm::dvec2 toParameters(const glm::dvec2& q) const { return {q.x / u, q.y / v}; }
+};
+
+DomainScale domainScale(const RuledSurface& surface, const LoopGeometry& loops) {
+    double su = 0.0, sv = 0.0;
+    std::size_t n = 0;
+    for (const auto& loop : loops.parameters) {
+        for (const glm::dvec2& p : loop) {
+            su += glm::length(partialU(surface, p.x, p.y));
+            sv += glm::length(partialV(surface, p.x));
+            ++n;
+        }
+    }
+    DomainScale scale;
+    if (n > 0 && su > 0.0 && sv > 0.0) {
+        scale.u = su / double(n);
+        scale.v = sv / double(n);
+    }
+    return scale;
+}
+
+struct Segment {
+    glm::dvec2 a, b;
+};
+
+double distanceToSegment(const glm::dvec2& p, const Segment& s) {
+    const glm::dvec2 ab = s.b - s.a;
+    const double len2 = glm::dot(ab, ab);
+    const double t = len2 > 0.0 ? std::clamp(glm::dot(p - s.a, ab) / len2, 0.0, 1.0) : 0.0;
+    return glm::length(p - (s.a + t * ab));
+}
+
+// Steiner points: cell centres of a square grid that are inside the loops
+// (even-odd, by scanline) and clear of every loop segment.
+std::vector<glm::dvec2> gridPoints(const std::vector<Segment>& segments, double spacing, glm::dvec2 lo,
+                                   glm::dvec2 hi) {
+    std::vector<glm::dvec2> points;
+    if (!(spacing > 0.0)) return points;
+    const auto columns = static_cast<std::size_t>(std::ceil((hi.x - lo.x) / spacing));
+    const auto rows = static_cast<std::size_t>(std::ceil((hi.y - lo.y) / spacing));
+    if (columns == 0 || rows == 0 || columns * rows > 4 * kMaxGridPoints) return points;
+    std::vector<std::uint8_t> blocked(columns * rows, 0);
+    const double clearance = kGridClearance * spacing;
+    auto cellCentre = [&](std::size_t i, std::size_t j) {
+        return glm::dvec2(lo.x + (double(i) + 0.5) * spacing, lo.y + (double(j) + 0.5) * spacing);
+    };
+    for (const Segment& s : segments) {
+        const glm::dvec2 smin = glm::min(s.a, s.b) - clearance, smax = glm::max(s.a, s.b) + clearance;
+        const auto i0 = static_cast<std::size_t>(std::max(0.0, std::floor((smin.x - lo.x) / spacing)));
+        const auto j0 = static_cast<std::size_t>(std::max(0.0, std::floor((smin.y - lo.y) / spacing)));
+        const std::size_t i1 = std::min(columns - 1, static_cast<std::size_t>(std::max(0.0, (smax.x - lo.x) / spacing)));
+        const std::size_t j1 = std::min(rows - 1, static_cast<std::size_t>(std::max(0.0, (smax.y - lo.y) / spacing)));
+        for (std::size_t j = j0; j <= j1; ++j) {
+            for (std::size_t i = i0; i <= i1; ++i) {
+                if (distanceToSegment(cellCentre(i, j), s) < clearance) blocked[j * columns + i] = 1;
+            }
+        }
+    }
+    std::vector<double> crossings;
+    for (std::size_t j = 0; j < rows; ++j) {
+        const double y = lo.y + (double(j) + 0.5) * spacing;
+        crossings.clear();
+        for (const Segment& s : segments) {
+            // Half-open in y so a vertex on the scanline counts once.
+            if ((s.a.y <= y) == (s.b.y <= y)) continue;
+            crossings.push_back(s.a.x + (y - s.a.y) * (s.b.x - s.a.x) / (s.b.y - s.a.y));
+        }
+        std::sort(crossings.begin(), crossings.end());
+        for (std::size_t i = 0; i < columns && points.size() < kMaxGridPoints; ++i) {
+            if (blocked[j * columns + i]) continue;
+            const glm::dvec2 c = cellCentre(i, j);
+            const auto before = std::lower_bound(crossings.begin(), crossings.end(), c.x) - crossings.begin();
+            if (before % 2 == 1) points.push_back(c);
+        }
+    }
+    return points;
+}
+
+std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) {
+    return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+}
+
+class CapBuilder {
+public:
+    CapBuilder(const RuledSurface& surface, const LoopGeometry& loops, const CapOptions& options)
+        : surface_(surface), loops_(loops), options_(options), scale_(domainScale(surface, loops)) {}
+
+    CapResult build(const std::vector<std::vector<glm::dvec3>>& segmentNormals) {
+        CapResult result;
+        addLoopVertices();
+        addGridVertices();
+        detail::CdtInput input;
+        for (const glm::dvec2& p : cap_.parameters) input.points.push_back(scale_.toScaled(p));
+        input.segments = constraints_;
+        const detail::CdtResult cdt = detail::triangulateConstrained(input);
+        if (cdt.status != detail::CdtStatus::Ok) {
+            result.status = CapStatus::TriangulationFailed;
+            result.message = "cap triangulation failed: " + cdt.message;
+            return result;
+        }
+        for (std::size_t t = 0; t < cdt.triangles.size(); ++t) {
+            if (cdt.depth[t] % 2 == 1) cap_.triangles.push_back(cdt.triangles[t]);
+        }
+        findRegions();
+        if (!insideAgreesWithMesh(segmentNormals)) {
+            result.status = CapStatus::InsideMismatch;
+            result.message = "the loops' inside (even-odd) disagrees with the mesh's normals";
+            return result;
+        }
+        liftAttributes();
+        result.cap = std::move(cap_);
+        return result;
+    }
+
+private:
+    void addLoopVertices() {
+        for (std::size_t l = 0; l < loops_.points.size(); ++l) {
+            const auto offset = static_cast<std::uint32_t>(cap_.positions.size());
+            cap_.loopOffset.push_back(offset);
+            const std::size_t n = loops_.points[l].size();
+            for (std::size_t i = 0; i < n; ++i) {
+                cap_.positions.push_back(loops_.points[l][i]);
+                cap_.parameters.push_back(loops_.parameters[l][i]);
+                constraints_.push_back({offset + static_cast<std::uint32_t>(i), offset + static_cast<std::uint32_t>((i + 1) % n)});
+                constraintKeys_.emplace(edgeKey(constraints_.back()[0], constraints_.back()[1]),
+                                        std::pair<std::uint32_t, std::uint32_t>(static_cast<std::uint32_t>(l),
+                                                                                static_cast<std::uint32_t>(i)));
+            }
+        }
+    }
+
+    void addGridVertices() {
+        std::vector<Segment> segments;
+        glm::dvec2 lo(1e300), hi(-1e300);
+        double length3d = 0.0;
+        for (const auto& [a, b] : constraints_) {
+            segments.push_back({scale_.toScaled(cap_.parameters[a]), scale_.toScaled(cap_.parameters[b])});
+            lo = glm::min(lo, segments.back().a);
+            hi = glm::max(hi, segments.back().a);
+            length3d += glm::length(cap_.positions[b] - cap_.positions[a]);
+        }
+        if (segments.empty()) return;
+        const double spacing = options_.resolution > 0
+                                   ? std::max(hi.x - lo.x, hi.y - lo.y) / options_.resolution
+                                   : length3d / double(segments.size());
+        for (const glm::dvec2& q : gridPoints(segments, spacing, lo, hi)) {
+            const glm::dvec2 uv = scale_.toParameters(q);
+            cap_.parameters.push_back(uv);
+            cap_.positions.push_back(surface_.point(uv.x, uv.y));
+            ++cap_.gridVertices;
+        }
+    }
+
+    // Regions: inside triangles connected across unconstrained edges.
+    void findRegions() {
+        const std::size_t count = cap_.triangles.size();
+        detail::UnionFind regions(count);
+        std::unordered_map<std::uint64_t, std::uint32_t> firstFace;
+        for (std::uint32_t t = 0; t < count; ++t) {
+            for (int k = 0; k < 3; ++k) {
+                const std::uint64_t key = edgeKey(cap_.triangles[t][k], cap_.triangles[t][(k + 1) % 3]);
+                if (constraintKeys_.count(key) != 0) continue;
+                const auto [it, fresh] = firstFace.try_emplace(key, t);
+                if (!fresh) regions.unite(it->second, t);
+            }
+        }
+        std::unordered_map<std::uint32_t, std::uint32_t> regionOfRoot;
+        cap_.triangleRegion.resize(count);
+        for (std::uint32_t t = 0; t < count; ++t) {
+            const auto [it, fresh] = regionOfRoot.try_emplace(regions.find(t), static_cast<std::uint32_t>(regionOfRoot.size()));
+            cap_.triangleRegion[t] = it->second;
+        }
+        cap_.regions.resize(regionOfRoot.size());
+        boundaryFace_.assign(constraints_.size(), ~0u);
+        for (std::uint32_t t = 0; t < count; ++t) {
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t a = cap_.triangles[t][k], b = cap_.triangles[t][(k + 1) % 3];
+                const auto it = constraintKeys_.find(edgeKey(a, b));
+                if (it == constraintKeys_.end()) continue;
+                const auto [loop, node] = it->second;
+                boundaryFace_[cap_.loopOffset[loop] + node] = t;
+                Cap::Region& region = cap_.regions[cap_.triangleRegion[t]];
+                const bool known = std::any_of(region.boundaries.begin(), region.boundaries.end(),
+                                               [&](const Cap::Boundary& b2) { return b2.loop == loop; });
+                // The triangle walks a -> b counter-clockwise: the region is left of a -> b.
+                const bool left = a == cap_.loopOffset[loop] + node;
+                if (!known) region.boundaries.push_back({loop, left});
+            }
+        }
+    }
+
+    // At each loop segment, the direction into the region (on the surface)
+    // must point into the solid: against the mesh's outward normal.
+    bool insideAgreesWithMesh(const std::vector<std::vector<glm::dvec3>>& segmentNormals) const {
+        for (std::size_t l = 0; l < loops_.points.size(); ++l) {
+            double vote = 0.0;
+            const std::size_t n = loops_.points[l].size();
+            for (std::size_t i = 0; i < n && l < segmentNormals.size(); ++i) {
+                const std::uint32_t segment = cap_.loopOffset[l] + static_cast<std::uint32_t>(i);
+                const std::uint32_t face = boundaryFace_[segment];
+                if (face == ~0u) return false;  // a loop segment with no cap on either side
+                const auto& tri = cap_.triangles[face];
+                std::uint32_t third = tri[0];
+                for (std::uint32_t v : tri) {
+                    if (v != constraints_[segment][0] && v != constraints_[segment][1]) third = v;
+                }
+                const glm::dvec3 middle = 0.5 * (cap_.positions[constraints_[segment][0]] + cap_.positions[constraints_[segment][1]]);
+                const glm::dvec3 inward = cap_.positions[third] - middle;
+                const glm::dvec3& normal = segmentNormals[l][i];
+                const double lengths = glm::length(inward) * glm::length(normal);
+                if (lengths > 0.0) vote += glm::dot(inward, normal) / lengths;
+            }
+            if (vote > 0.0) return false;
+        }
+        return true;
+    }
+
+    void liftAttributes() {
+        const ArcLength arc(surface_);
+        const std::size_t n = cap_.positions.size();
+        cap_.normals.resize(n);
+        cap_.uvs.resize(n);
+        cap_.tangents.resize(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const glm::dvec2& p = cap_.parameters[i];
+            const glm::dvec3 du = partialU(surface_, p.x, p.y), dv = partialV(surface_, p.x);
+            const glm::dvec3 normal = glm::cross(du, dv);
+            const double length = glm::length(normal);
+            cap_.normals[i] = length > 0.0 ? glm::vec3(normal / length) : glm::vec3(0.0f, 0.0f, 1.0f);
+            const double along = arc.at(p.x);
+            const double generator = p.y * glm::length(dv);
+            cap_.uvs[i] = glm::vec2(static_cast<float>(along * options_.uvScale), static_cast<float>(generator * options_.uvScale));
+            const double duLength = glm::length(du);
+            const glm::dvec3 tangent = duLength > 0.0 ? du / duLength : glm::dvec3(1.0, 0.0, 0.0);
+            cap_.tangents[i] = glm::vec4(glm::vec3(tangent), 1.0f);
+        }
+    }
+
+    const RuledSurface& surface_;
+    const LoopGeometry& loops_;
+    const CapOptions& options_;
+    DomainScale scale_;
+    Cap cap_;
+    std::vector<std::array<std::uint32_t, 2>> constraints_;
+    std::unordered_map<std::uint64_t, std::pair<std::uint32_t, std::uint32_t>> constraintKeys_;  // -> (loop, node)
+    std::vector<std::uint32_t> boundaryFace_;  // per constraint: the inside triangle on it
+};
+
+}  // namespace
+
+CapResult buildCaps(const RuledSurface& surface, const LoopGeometry& loops,
+                    const std::vector<std::vector<glm::dvec3>>& segmentNormals, const CapOptions& options) {
+    CapBuilder builder(surface, loops, options);
+    return builder.build(segmentNormals);
+}
+
+}  // namespace freecut

@@ -1,0 +1,176 @@
+#include "freecut/cut/merge.h"
+
+#include <algorithm>
+#include <array>
+#include <unordered_map>
+
+#include <glm/geometric.hpp>
+
+#include "freecut/cut/validate.h"
+
+#include "union_find.h"
+
+namespace freecut {
+
+namespace {
+
+constexpr std::uint32_t kNoPiece = ~0u;
+
+// One use of a region by a piece: its triangles, oriented for that piece.
+struct CapUse {
+    std::uint32_t region = 0;
+    bool flipped = false;  ///< normal -N (the piece lies on the +N side)
+};
+
+// The piece on each side of every loop (side 0 runs along the node order).
+std::vector<std::array<std::uint32_t, 2>> piecesBySide(const std::vector<SplitPiece>& pieces, std::size_t loopCount) {
+    std::vector<std::array<std::uint32_t, 2>> sides(loopCount, {kNoPiece, kNoPiece});
+    for (std::uint32_t p = 0; p < pieces.size(); ++p) {
+        for (const PieceLoop& loop : pieces[p].loops) sides[loop.loop][loop.side] = p;
+    }
+    return sides;
+}
+
+// Appends the region's triangles and the cap vertices they use to `mesh`.
+void appendCap(Mesh& mesh, const Cap& cap, const CapUse& use) {
+    const bool hadMaterials = !mesh.materials.empty();
+    if (!hadMaterials) mesh.materials.assign(mesh.triangleCount(), MaterialSlot::Surface);
+    std::unordered_map<std::uint32_t, std::uint32_t> local;
+    auto vertexOf = [&](std::uint32_t c) {
+        const auto [it, fresh] = local.try_emplace(c, static_cast<std::uint32_t>(mesh.positions.size()));
+        if (!fresh) return it->second;
+        const float sign = use.flipped ? -1.0f : 1.0f;
+        mesh.positions.push_back(cap.positions[c]);
+        if (mesh.hasNormals()) mesh.normals.push_back(sign * cap.normals[c]);
+        if (mesh.hasUVs()) mesh.uvs.push_back(cap.uvs[c]);
+        if (mesh.hasTangents()) mesh.tangents.push_back(glm::vec4(glm::vec3(cap.tangents[c]), sign));
+        if (mesh.hasColors()) mesh.colors.emplace_back(1.0f);
+        return it->second;
+    };
+    for (std::size_t t = 0; t < cap.triangles.size(); ++t) {
+        if (cap.triangleRegion[t] != use.region) continue;
+        const auto& tri = cap.triangles[t];
+        const std::uint32_t a = vertexOf(tri[0]), b = vertexOf(tri[1]), c = vertexOf(tri[2]);
+        if (use.flipped) {
+            mesh.indices.insert(mesh.indices.end(), {a, c, b});
+        } else {
+            mesh.indices.insert(mesh.indices.end(), {a, b, c});
+        }
+        mesh.materials.push_back(MaterialSlot::Interior);
+    }
+}
+
+// Same three points, whatever the order (positions are bit-identical where they coincide).
+struct TriangleKey {
+    std::array<glm::dvec3, 3> corners;
+    bool operator==(const TriangleKey&) const = default;
+};
+
+TriangleKey keyOf(const Mesh& mesh, std::size_t t) {
+    TriangleKey key{{mesh.positions[mesh.indices[3 * t]], mesh.positions[mesh.indices[3 * t + 1]],
+                     mesh.positions[mesh.indices[3 * t + 2]]}};
+    std::sort(key.corners.begin(), key.corners.end(), [](const glm::dvec3& a, const glm::dvec3& b) {
+        return a.x != b.x ? a.x < b.x : (a.y != b.y ? a.y < b.y : a.z < b.z);
+    });
+    return key;
+}
+
+struct TriangleKeyHash {
+    std::size_t operator()(const TriangleKey& k) const {
+        std::size_t h = 0;
+        for (const glm::dvec3& p : k.corners) h = h * 31 + std::hash<double>{}(p.x) * 7 + std::hash<double>{}(p.y) * 3 + std::hash<double>{}(p.z);
+        return h;
+    }
+};
+
+glm::dvec3 faceNormal(const Mesh& mesh, std::size_t t) {
+    const glm::dvec3& a = mesh.positions[mesh.indices[3 * t]];
+    return glm::cross(mesh.positions[mesh.indices[3 * t + 1]] - a, mesh.positions[mesh.indices[3 * t + 2]] - a);
+}
+
+// Removes each cap triangle (among the last `capCount`) that coincides with one
+// of the piece's re-triangulated triangles, together with that triangle.
+void cancelCoincidentTriangles(MergedPiece& piece, const std::vector<std::uint32_t>& cutTriangles) {
+    Mesh& mesh = piece.mesh;
+    const std::size_t firstCap = mesh.triangleCount() - piece.capTriangles;
+    std::unordered_map<TriangleKey, std::size_t, TriangleKeyHash> caps;
+    for (std::size_t t = firstCap; t < mesh.triangleCount(); ++t) caps.emplace(keyOf(mesh, t), t);
+    std::vector<bool> removed(mesh.triangleCount(), false);
+    for (std::uint32_t t : cutTriangles) {
+        const auto it = caps.find(keyOf(mesh, t));
+        if (it == caps.end() || removed[it->second]) continue;
+        if (glm::dot(faceNormal(mesh, t), faceNormal(mesh, it->second)) >= 0.0) continue;  // not a zero-thickness pocket
+        removed[t] = removed[it->second] = true;
+        ++piece.cancelledPairs;
+        piece.cancelledArea += triangleArea(mesh, t);
+    }
+    if (piece.cancelledPairs == 0) return;
+    std::size_t kept = 0;
+    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+        if (removed[t]) continue;
+        for (int k = 0; k < 3; ++k) mesh.indices[3 * kept + k] = mesh.indices[3 * t + k];
+        if (!mesh.materials.empty()) mesh.materials[kept] = mesh.materials[t];
+        ++kept;
+    }
+    mesh.indices.resize(3 * kept);
+    if (!mesh.materials.empty()) mesh.materials.resize(kept);
+    piece.capTriangles -= piece.cancelledPairs;
+}
+
+}  // namespace
+
+MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::size_t loopCount) {
+    MergeResult result;
+    const std::vector<std::array<std::uint32_t, 2>> sides = piecesBySide(pieces, loopCount);
+    detail::UnionFind together(pieces.size());
+    std::vector<std::vector<CapUse>> uses(pieces.size());
+    for (std::uint32_t r = 0; r < cap.regions.size(); ++r) {
+        std::uint32_t plusPiece = kNoPiece, minusPiece = kNoPiece;
+        for (const Cap::Boundary& boundary : cap.regions[r].boundaries) {
+            // Region left of the loop: the ccw (+N) cap runs along the node
+            // order like side 0, so side 0 needs it flipped and lies on +N.
+            const std::uint32_t plus = sides[boundary.loop][boundary.regionOnLeft ? 0 : 1];
+            const std::uint32_t minus = sides[boundary.loop][boundary.regionOnLeft ? 1 : 0];
+            if (plus == kNoPiece || minus == kNoPiece) {
+                result.status = MergeStatus::UnmatchedLoop;
+                return result;
+            }
+            if (plusPiece == kNoPiece) plusPiece = plus;
+            if (minusPiece == kNoPiece) minusPiece = minus;
+            together.unite(plusPiece, plus);
+            together.unite(minusPiece, minus);
+        }
+        if (plusPiece == kNoPiece) continue;
+        uses[plusPiece].push_back({r, true});
+        uses[minusPiece].push_back({r, false});
+    }
+    std::unordered_map<std::uint32_t, std::uint32_t> mergedOf;
+    std::vector<std::vector<std::uint32_t>> cutTriangles;
+    for (std::uint32_t p = 0; p < pieces.size(); ++p) {
+        const auto [it, fresh] = mergedOf.try_emplace(together.find(p), static_cast<std::uint32_t>(result.pieces.size()));
+        if (fresh) {
+            result.pieces.emplace_back();
+            cutTriangles.emplace_back();
+        }
+        MergedPiece& merged = result.pieces[it->second];
+        const auto offset = static_cast<std::uint32_t>(merged.mesh.triangleCount());
+        for (std::uint32_t t : pieces[p].cutTriangles) cutTriangles[it->second].push_back(offset + t);
+        if (merged.mesh.positions.empty()) {
+            merged.mesh = std::move(pieces[p].mesh);
+        } else {
+            appendMesh(merged.mesh, pieces[p].mesh);
+        }
+    }
+    for (std::uint32_t p = 0; p < pieces.size(); ++p) {
+        MergedPiece& merged = result.pieces[mergedOf.at(together.find(p))];
+        for (const CapUse& use : uses[p]) {
+            const std::size_t before = merged.mesh.triangleCount();
+            appendCap(merged.mesh, cap, use);
+            merged.capTriangles += merged.mesh.triangleCount() - before;
+        }
+    }
+    for (std::size_t m = 0; m < result.pieces.size(); ++m) cancelCoincidentTriangles(result.pieces[m], cutTriangles[m]);
+    return result;
+}
+
+}  // namespace freecut

@@ -1,0 +1,179 @@
+// Caps on analytic cases: areas against closed forms and integrals, holes,
+// several regions, and what the resolution changes.
+
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+
+#include "cut_checks.h"
+#include "freecut/cut/cut.h"
+#include "primitives.h"
+
+namespace freecut {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+RuledSurface planeSurface(glm::dvec3 from, glm::dvec3 to, glm::dvec3 direction) {
+    return makeCylinder(makeUniformBSpline({from, to}, 1), direction);
+}
+
+double capArea(const Piece& piece) {
+    double area = 0.0;
+    for (std::size_t t = 0; t < piece.mesh.triangleCount(); ++t) {
+        if (piece.mesh.material(t) == MaterialSlot::Interior) area += triangleArea(piece.mesh, t);
+    }
+    return area;
+}
+
+std::size_t capTriangleCount(const Piece& piece) {
+    std::size_t n = 0;
+    for (std::size_t t = 0; t < piece.mesh.triangleCount(); ++t) n += piece.mesh.material(t) == MaterialSlot::Interior;
+    return n;
+}
+
+TEST(Caps, SphereCutByAPlaneHasDiskCapsOfAreaPiRSquared) {
+    const Mesh sphere = test::makeIcosphere(1.0, 5);
+    const double height = 0.3;
+    const RuledSurface plane = planeSurface({-2.0, -2.0, height}, {2.0, 2.0, height}, {-1.0, 1.0, 0.0});
+    const CutResult result = cutMesh(sphere, plane);
+    test::expectValidSolidCut(sphere, plane, result, "sphere by plane");
+    ASSERT_EQ(result.pieces.size(), 2u);
+    // The mesh's section is a polygon inscribed in the circle of radius sqrt(1 - h^2);
+    // at this tessellation (edges ~0.04) its area is within 0.2% of the circle's.
+    const double circle = kPi * (1.0 - height * height);
+    for (const Piece& piece : result.pieces) {
+        EXPECT_NEAR(capArea(piece), circle, 2e-3 * circle);
+        EXPECT_LE(capArea(piece), circle) << "inscribed in the true circle";
+    }
+    EXPECT_DOUBLE_EQ(capArea(result.pieces[0]), capArea(result.pieces[1])) << "one cap, two orientations";
+}
+
+TEST(Caps, SphereCutByACylinderHasTheCurvedCapAreaOfTheIntegral) {
+    const Mesh sphere = test::makeIcosphere(1.0, 5);
+    // Stroke: an arc of the circle x^2 + (y + 1.5)^2 = 1.8^2 in the plane z = 3, swept along -z.
+    const double radius = 1.8, centreY = -1.5;
+    std::vector<glm::dvec3> arc;
+    for (int i = 0; i <= 64; ++i) {
+        const double a = -1.1 + 2.2 * i / 64.0;
+        arc.emplace_back(radius * std::sin(a), centreY + radius * std::cos(a), 3.0);
+    }
+    Stroke stroke;
+    stroke.world.curve = arc;
+    stroke.world.direction = {0.0, 0.0, -1.0};
+    stroke.world.interpolate = true;
+    const StrokeSurfaceResult built = buildRuledSurface(stroke);
+    ASSERT_EQ(built.status, StrokeStatus::Ok);
+    const CutResult result = cutMesh(sphere, built.surface);
+    test::expectValidSolidCut(sphere, built.surface, result, "sphere by cylinder");
+    ASSERT_EQ(result.pieces.size(), 2u);
+    // Area of the cylinder inside the unit sphere: for each angle a, the
+    // generator at (x, y) has length 2 sqrt(1 - x^2 - y^2); integrate along the arc.
+    double integral = 0.0;
+    constexpr int kSteps = 200000;
+    for (int i = 0; i < kSteps; ++i) {
+        const double a = -kPi + 2.0 * kPi * (i + 0.5) / kSteps;
+        const double x = radius * std::sin(a), y = centreY + radius * std::cos(a);
+        const double inside = 1.0 - x * x - y * y;
+        if (inside > 0.0) integral += 2.0 * std::sqrt(inside) * radius * (2.0 * kPi / kSteps);
+    }
+    for (const Piece& piece : result.pieces) EXPECT_NEAR(capArea(piece), integral, 5e-3 * integral);
+    // The cap is curved: its normals are not all parallel.
+    const Piece& piece = result.pieces[0];
+    glm::vec3 first(0.0f);
+    float smallestDot = 1.0f;
+    for (std::size_t t = 0; t < piece.mesh.triangleCount(); ++t) {
+        if (piece.mesh.material(t) != MaterialSlot::Interior) continue;
+        const glm::dvec3 &a = piece.mesh.positions[piece.mesh.indices[3 * t]], &b = piece.mesh.positions[piece.mesh.indices[3 * t + 1]],
+                         &c = piece.mesh.positions[piece.mesh.indices[3 * t + 2]];
+        const glm::vec3 n(glm::normalize(glm::cross(b - a, c - a)));
+        if (first == glm::vec3(0.0f)) first = n;
+        smallestDot = std::min(smallestDot, glm::dot(first, n));
+    }
+    EXPECT_LT(smallestDot, 0.9f);
+}
+
+TEST(Caps, TorusCutAlongItsEquatorGivesTwoPiecesWithAnnulusCaps) {
+    const double R = 2.0, r = 0.6;
+    const Mesh torus = test::makeTorus(R, r, 96, 48);
+    // The plane z = 0 holds the ring's centre circle; offset a little so it crosses no vertex.
+    const double z = 0.013;
+    const RuledSurface plane = planeSurface({-4.0, -4.0, z}, {4.0, 4.0, z}, {-1.0, 1.0, 0.0});
+    const CutResult result = cutMesh(torus, plane);
+    test::expectValidSolidCut(torus, plane, result, "torus equator");
+    ASSERT_EQ(result.pieces.size(), 2u);
+    EXPECT_EQ(result.loops.size(), 2u) << "outer and inner circle";
+    const double rz = std::sqrt(r * r - z * z);
+    const double annulus = kPi * ((R + rz) * (R + rz) - (R - rz) * (R - rz));
+    for (const Piece& piece : result.pieces) {
+        EXPECT_NEAR(capArea(piece), annulus, 5e-3 * annulus);
+        EXPECT_EQ(analyzeMesh(piece.mesh).genus, 1) << "half a torus, closed by its annulus, is still a ring";
+    }
+}
+
+TEST(Caps, TorusCutAcrossItsHoleGivesTwoCShapedPieces) {
+    const Mesh torus = test::makeTorus(2.0, 0.6, 96, 48);
+    const RuledSurface plane = planeSurface({-4.0, 0.017, 3.0}, {4.0, 0.017, 3.0}, {0.0, 0.0, -1.0});
+    const CutResult result = cutMesh(torus, plane);
+    test::expectValidSolidCut(torus, plane, result, "torus across");
+    ASSERT_EQ(result.pieces.size(), 2u);
+    for (const Piece& piece : result.pieces) {
+        const MeshReport report = analyzeMesh(piece.mesh);
+        EXPECT_EQ(report.genus, 0) << "a C-shaped piece is a ball";
+        EXPECT_EQ(report.components, 1u);
+    }
+}
+
+TEST(Caps, ResolutionChangesOnlyTheCapInterior) {
+    const Mesh sphere = test::makeIcosphere(1.0, 3);
+    const RuledSurface plane = planeSurface({-2.0, -2.0, 0.1}, {2.0, 2.0, 0.1}, {-1.0, 1.0, 0.0});
+    std::vector<std::size_t> interior;
+    std::vector<std::size_t> surfaceTriangles;
+    std::vector<double> volumes;
+    for (int resolution : {6, 12, 24, 48}) {
+        CutOptions options;
+        options.capResolution = resolution;
+        const CutResult result = cutMesh(sphere, plane, options);
+        test::expectValidSolidCut(sphere, plane, result, "resolution " + std::to_string(resolution));
+        ASSERT_EQ(result.pieces.size(), 2u);
+        interior.push_back(result.stats.capVertices);
+        surfaceTriangles.push_back(result.pieces[0].mesh.triangleCount() - capTriangleCount(result.pieces[0]));
+        volumes.push_back(result.pieces[0].volume);
+    }
+    for (std::size_t i = 1; i < interior.size(); ++i) {
+        EXPECT_GT(interior[i], interior[i - 1]) << "a finer grid has more interior cap vertices";
+        EXPECT_EQ(surfaceTriangles[i], surfaceTriangles[0]) << "the piece's own surface is unchanged";
+        EXPECT_NEAR(volumes[i], volumes[0], 1e-12) << "a planar cap's interior points change no volume";
+    }
+    // A 48 grid over the disk's bounding square, minus the points near the
+    // rim, leaves about pi/4 of 48^2 points inside.
+    EXPECT_GT(interior.back(), 1200u);
+    EXPECT_LT(interior.back(), 48u * 48u);
+}
+
+TEST(Caps, CapUVsAreWorldUnitsAlongTheStrokeAndTheGenerator) {
+    Mesh box = test::makeBox(glm::dvec3(-1.0), glm::dvec3(1.0), 2);
+    for (const glm::dvec3& p : box.positions) box.uvs.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
+    const RuledSurface plane = planeSurface({-3.0, 0.2, 5.0}, {3.0, 0.2, 5.0}, {0.0, 0.0, -1.0});
+    CutOptions options;
+    options.capUvScale = 2.0;
+    const CutResult result = cutMesh(box, plane, options);
+    ASSERT_EQ(result.status, CutStatus::Cut);
+    for (const Piece& piece : result.pieces) {
+        for (std::size_t t = 0; t < piece.mesh.triangleCount(); ++t) {
+            if (piece.mesh.material(t) != MaterialSlot::Interior) continue;
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t v = piece.mesh.indices[3 * t + k];
+                const glm::dvec3& p = piece.mesh.positions[v];
+                // u: arc length from the curve's start at x = -3; v: distance from z = 5 along -z.
+                EXPECT_NEAR(piece.mesh.uvs[v].x, 2.0 * (p.x + 3.0), 1e-5);
+                EXPECT_NEAR(piece.mesh.uvs[v].y, 2.0 * (5.0 - p.z), 1e-5);
+            }
+        }
+    }
+}
+
+}  // namespace
+}  // namespace freecut

@@ -1,0 +1,50 @@
+// Named regression tests: each bug or hard case found, with its input file.
+
+#include <gtest/gtest.h>
+
+#include "cut_checks.h"
+#include "freecut/cut/cut.h"
+#include "freecut/io/mesh_io.h"
+#include "freecut/io/stroke_io.h"
+#include "primitives.h"
+#include "test_support.h"
+
+namespace freecut {
+namespace {
+
+Stroke strokeFrom(const std::string& file) {
+    const io::StrokeFileResult read = io::readStrokeFile(test::testDataPath("regressions/" + file).string());
+    EXPECT_TRUE(read.ok) << read.error;
+    return read.ok ? read.strokes.front() : Stroke{};
+}
+
+// A zigzag over the 12-triangle crate: three consecutive loop points on one
+// face made the same triangle on the piece and on the cap, a zero-thickness
+// pocket that left an edge with four triangles. The pair now cancels.
+TEST(Regression, CrateZigzagCoincidentCapTriangleCancels) {
+    const Mesh crate = test::makeBox(glm::dvec3(-1.0), glm::dvec3(1.0), 1);
+    const StrokeSurfaceResult surface = buildRuledSurface(strokeFrom("crate_zigzag_coincident_cap_triangle.json"));
+    ASSERT_EQ(surface.status, StrokeStatus::Ok);
+    const CutResult result = cutMesh(crate, surface.surface);
+    test::expectValidSolidCut(crate, surface.surface, result, "crate zigzag");
+}
+
+// camel.off's legs intersect each other (checked triangle against triangle).
+// A perspective stroke through that place makes two cut loops that cross in
+// the surface's domain: no cap exists, so the cut must refuse with a status
+// and leave nothing half-made, while the split alone stays valid.
+TEST(Regression, CamelSelfIntersectingLegsGiveCapFailureNotGarbage) {
+    FREECUT_REQUIRE_SHARED_MESHES();
+    const io::LoadResult camel = io::readMeshFile(test::sharedMesh("camel.off").string());
+    ASSERT_TRUE(camel.ok) << camel.error;
+    const StrokeSurfaceResult surface = buildRuledSurface(strokeFrom("camel_self_intersecting_legs.json"));
+    ASSERT_EQ(surface.status, StrokeStatus::Ok);
+    const CutResult capped = cutMesh(camel.mesh, surface.surface);
+    EXPECT_EQ(capped.status, CutStatus::CapFailure) << capped.message;
+    EXPECT_TRUE(capped.pieces.empty());
+    const CutResult open = cutMesh(camel.mesh, surface.surface, test::openCut());
+    test::expectValidOpenCut(camel.mesh, surface.surface, open, "camel open");
+}
+
+}  // namespace
+}  // namespace freecut
