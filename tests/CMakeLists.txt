@@ -10,7 +10,8 @@ function(freecut_add_test_suite name dir)
   endif()
   add_executable(${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/support/primitives.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/cut_checks.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/support/random_strokes.cpp)
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/random_strokes.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/run_command.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main freecut_warnings ${ARGN})
   target_compile_definitions(${name} PRIVATE
@@ -38,4 +39,11 @@ endif()
 if(TARGET mkassets AND TARGET freecut_tools_tests)
   target_compile_definitions(freecut_tools_tests PRIVATE FREECUT_MKASSETS_EXE="$<TARGET_FILE:mkassets>")
   add_dependencies(freecut_tools_tests mkassets)
+endif()
+
+# The meshslice tests run the CLI on real files and read its report and output back.
+if(TARGET meshslice AND TARGET freecut_tools_tests)
+  target_link_libraries(freecut_tools_tests PRIVATE freecut_gltf)
+  target_compile_definitions(freecut_tools_tests PRIVATE FREECUT_MESHSLICE_EXE="$<TARGET_FILE:meshslice>")
+  add_dependencies(freecut_tools_tests meshslice)
 endif()

@@ -1,8 +1,6 @@
 // Runs the built meshinfo executable: its JSON line against the README table
 // of every shared mesh, and its exit codes.
 
-#include <sys/wait.h>
-
 #include <array>
 #include <cstdio>
 #include <fstream>
@@ -14,57 +12,13 @@
 
 #include "../io/io_test_util.h"
 #include "../io/shared_mesh_expectations.h"
+#include "run_command.h"
 #include "test_support.h"
 
 namespace freecut::test {
 namespace {
 
-struct RunResult {
-    int exitCode = -1;
-    std::string out;
-    std::string err;
-};
-
-std::string shellQuoted(const std::string& text) {
-    std::string quoted = "'";
-    for (char c : text) {
-        quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    }
-    return quoted + "'";
-}
-
-/// Runs meshinfo with `arguments` (already quoted), capturing stdout and stderr.
-RunResult runMeshinfo(const std::string& arguments) {
-    const std::string errPath = (scratchDir() / "meshinfo-stderr.txt").string();
-    const std::string command =
-        shellQuoted(FREECUT_MESHINFO_EXE) + " " + arguments + " 2>" + shellQuoted(errPath);
-    RunResult result;
-    std::FILE* pipe = popen(command.c_str(), "r");
-    if (pipe == nullptr) {
-        return result;
-    }
-    std::array<char, 4096> buffer{};
-    std::size_t got = 0;
-    while ((got = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) {
-        result.out.append(buffer.data(), got);
-    }
-    const int status = pclose(pipe);
-    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::ifstream errFile(errPath);
-    std::stringstream err;
-    err << errFile.rdbuf();
-    result.err = err.str();
-    return result;
-}
-
-std::string lastLine(const std::string& text) {
-    std::string trimmed = text;
-    while (!trimmed.empty() && trimmed.back() == '\n') {
-        trimmed.pop_back();
-    }
-    const std::size_t newline = trimmed.rfind('\n');
-    return newline == std::string::npos ? trimmed : trimmed.substr(newline + 1);
-}
+RunResult runMeshinfo(const std::string& arguments) { return runCommand(FREECUT_MESHINFO_EXE, arguments); }
 
 class MeshinfoJson : public ::testing::TestWithParam<SharedMeshExpectation> {};
 

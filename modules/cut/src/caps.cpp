@@ -159,7 +159,8 @@ public:
     CapBuilder(const RuledSurface& surface, const LoopGeometry& loops, const CapOptions& options)
         : surface_(surface), loops_(loops), options_(options), scale_(domainScale(surface, loops)) {}
 
-    CapResult build(const std::vector<std::vector<glm::dvec3>>& segmentNormals) {
+    CapResult build(const std::vector<std::vector<glm::dvec3>>& segmentNormals,
+                    const std::vector<std::array<std::uint32_t, 2>>& pieceEdges) {
         CapResult result;
         addLoopVertices();
         addGridVertices();
@@ -175,6 +176,7 @@ public:
         for (std::size_t t = 0; t < cdt.triangles.size(); ++t) {
             if (cdt.depth[t] % 2 == 1) cap_.triangles.push_back(cdt.triangles[t]);
         }
+        flipAwayFrom(pieceEdges, input.points);
         findRegions();
         if (!insideAgreesWithMesh(segmentNormals)) {
             result.status = CapStatus::InsideMismatch;
@@ -223,6 +225,46 @@ private:
             cap_.positions.push_back(surface_.point(uv.x, uv.y));
             ++cap_.gridVertices;
         }
+    }
+
+    // Replaces each cap edge that is also a piece edge by the other diagonal
+    // of its two triangles, when their quadrilateral is strictly convex in Ω.
+    void flipAwayFrom(const std::vector<std::array<std::uint32_t, 2>>& pieceEdges, const std::vector<glm::dvec2>& planar) {
+        std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> facesOf;
+        bool stale = true;
+        for (const auto& [a, b] : pieceEdges) {
+            if (stale) {
+                facesOf.clear();
+                for (std::uint32_t t = 0; t < cap_.triangles.size(); ++t) {
+                    for (int k = 0; k < 3; ++k) facesOf[edgeKey(cap_.triangles[t][k], cap_.triangles[t][(k + 1) % 3])].push_back(t);
+                }
+                stale = false;
+            }
+            const auto it = facesOf.find(edgeKey(a, b));
+            if (it == facesOf.end() || it->second.size() != 2) continue;
+            stale = flipEdge(cap_.triangles[it->second[0]], cap_.triangles[it->second[1]], a, b, planar);
+        }
+    }
+
+    // t1 and t2 share the edge a-b; replaces it by the other diagonal when the
+    // quadrilateral is strictly convex in Ω. Returns whether it flipped.
+    static bool flipEdge(std::array<std::uint32_t, 3>& t1, std::array<std::uint32_t, 3>& t2, std::uint32_t a,
+                         std::uint32_t b, const std::vector<glm::dvec2>& planar) {
+        auto cross = [&](std::uint32_t p, std::uint32_t q, std::uint32_t r) {
+            const glm::dvec2 pq = planar[q] - planar[p], pr = planar[r] - planar[p];
+            return pq.x * pr.y - pq.y * pr.x;
+        };
+        while (!((t1[0] == a && t1[1] == b) || (t1[0] == b && t1[1] == a))) std::rotate(t1.begin(), t1.begin() + 1, t1.end());
+        const std::uint32_t p = t1[0], q = t1[1], x = t1[2];
+        std::uint32_t y = t2[0];
+        for (std::uint32_t v : t2) {
+            if (v != p && v != q) y = v;
+        }
+        // t1 = (p, q, x) counter-clockwise, so t2 = (q, p, y): the quad is p, y, q, x.
+        if (!(cross(x, p, y) > 0.0 && cross(y, q, x) > 0.0)) return false;
+        t1 = {x, p, y};
+        t2 = {y, q, x};
+        return true;
     }
 
     // Regions: inside triangles connected across unconstrained edges.
@@ -323,9 +365,10 @@ private:
 }  // namespace
 
 CapResult buildCaps(const RuledSurface& surface, const LoopGeometry& loops,
-                    const std::vector<std::vector<glm::dvec3>>& segmentNormals, const CapOptions& options) {
+                    const std::vector<std::vector<glm::dvec3>>& segmentNormals,
+                    const std::vector<std::array<std::uint32_t, 2>>& pieceEdges, const CapOptions& options) {
     CapBuilder builder(surface, loops, options);
-    return builder.build(segmentNormals);
+    return builder.build(segmentNormals, pieceEdges);
 }
 
 }  // namespace freecut

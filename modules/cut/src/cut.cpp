@@ -1,6 +1,8 @@
 #include "freecut/cut/cut.h"
 
+#include <algorithm>
 #include <chrono>
+#include <unordered_map>
 
 #include <glm/geometric.hpp>
 
@@ -40,6 +42,36 @@ CutResult failure(CutResult result, CutStatus status, std::string message) {
     result.pieces.clear();
     result.message = std::move(message);
     return result;
+}
+
+// Edges of the pieces' re-triangulated triangles that join two loop points
+// which are not neighbours on a loop, as cap vertex indices (loop by loop).
+std::vector<std::array<std::uint32_t, 2>> edgesBetweenLoopPoints(const SplitResult& split, const LoopGeometry& loops) {
+    std::vector<std::uint32_t> loopOffset;
+    std::uint32_t offset = 0;
+    for (const auto& loop : loops.points) {
+        loopOffset.push_back(offset);
+        offset += static_cast<std::uint32_t>(loop.size());
+    }
+    std::vector<std::array<std::uint32_t, 2>> edges;
+    for (const SplitPiece& piece : split.pieces) {
+        std::unordered_map<std::uint32_t, std::uint32_t> capIndex;  // piece vertex -> cap vertex
+        for (const PieceLoop& loop : piece.loops) {
+            for (std::uint32_t i = 0; i < loop.vertices.size(); ++i) capIndex.emplace(loop.vertices[i], loopOffset[loop.loop] + i);
+        }
+        for (std::uint32_t t : piece.cutTriangles) {
+            for (int k = 0; k < 3; ++k) {
+                const auto a = capIndex.find(piece.mesh.indices[3 * t + k]);
+                const auto b = capIndex.find(piece.mesh.indices[3 * t + (k + 1) % 3]);
+                if (a == capIndex.end() || b == capIndex.end()) continue;
+                const std::uint32_t lo = std::min(a->second, b->second), hi = std::max(a->second, b->second);
+                edges.push_back({lo, hi});
+            }
+        }
+    }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    return edges;
 }
 
 // Every cap triangle is created twice, once for the piece on each side.
@@ -121,7 +153,7 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
     result.stats.splitTriangles = split.splitTriangles;
     if (options.caps) {
         stage = Clock::now();
-        const CapResult caps = buildCaps(surface, loops, split.loopSegmentNormals,
+        const CapResult caps = buildCaps(surface, loops, split.loopSegmentNormals, edgesBetweenLoopPoints(split, loops),
                                          CapOptions{options.capResolution, options.capUvScale});
         result.stats.ms.caps = millisecondsSince(stage);
         if (caps.status != CapStatus::Ok) return failure(std::move(result), CutStatus::CapFailure, caps.message);

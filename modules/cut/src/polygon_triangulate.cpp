@@ -90,7 +90,7 @@ bool triangulatePolygon(const std::vector<glm::dvec2>& points, const std::vector
             if (blocked) continue;
             double quality = shapeQuality(a, b, c);
             if (quality < kMinEarQuality) continue;
-            if (!avoid.empty() && avoid[prev] && avoid[cur] && avoid[next]) quality -= kAvoidedEarPenalty;
+            if (!avoid.empty() && avoid[prev] && avoid[next]) quality -= kAvoidedEarPenalty;
             if (best == n || quality > bestQuality) {
                 best = i;
                 bestQuality = quality;

@@ -10,9 +10,9 @@
 namespace freecut::detail {
 
 /// `polygon` lists indices into `points`, counter-clockwise. Appends
-/// polygon.size() - 2 triangles (counter-clockwise). Ears whose three
-/// vertices are all marked in `avoid` (empty: none) are taken only when no
-/// other ear is possible. Returns false for fewer than 3 distinct vertices or
+/// polygon.size() - 2 triangles (counter-clockwise). An ear whose new
+/// diagonal joins two vertices marked in `avoid` (empty: none) is taken only
+/// when no other ear is possible. Returns false for fewer than 3 distinct vertices or
 /// a clockwise polygon.
 bool triangulatePolygon(const std::vector<glm::dvec2>& points, const std::vector<int>& polygon,
                         std::vector<std::array<int, 3>>& triangles, const std::vector<bool>& avoid = {});

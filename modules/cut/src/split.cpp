@@ -222,8 +222,9 @@ public:
         if (!traceRegions(regions)) return false;
         std::vector<glm::dvec2> planar(nodes_.size());
         for (std::size_t i = 0; i < nodes_.size(); ++i) planar[i] = nodes_[i].planar;
-        // A triangle made only of cut-path points may also be one of the
-        // cap's triangles (three points fix a triangle): avoid it when possible.
+        // An edge between two cut-path points may also be an edge of the cap
+        // (and three such points a cap triangle): the piece's surface and its
+        // cap would then touch along it. Avoid such diagonals when possible.
         std::vector<bool> onPath(nodes_.size(), false);
         for (std::size_t i = 0; i < nodes_.size(); ++i) onPath[i] = nodes_[i].corner < 0;
         for (const std::vector<int>& chord : chords_) {

@@ -73,9 +73,13 @@ struct CapResult {
 
 /// Preconditions: loops closed, with at least 3 points each; segmentNormals[l][i]
 /// is the mesh's outward normal (any length) at loop l's segment from node i
-/// to node i+1 (from the split). No loops: Ok with an empty cap.
+/// to node i+1 (from the split). `pieceEdges` lists edges of the pieces'
+/// surfaces between two loop points (as cap vertex indices: loopOffset +
+/// node): the cap flips such an edge away where it can, so that piece and
+/// cap do not touch along it. No loops: Ok with an empty cap.
 [[nodiscard]] CapResult buildCaps(const RuledSurface& surface, const LoopGeometry& loops,
                                   const std::vector<std::vector<glm::dvec3>>& segmentNormals,
+                                  const std::vector<std::array<std::uint32_t, 2>>& pieceEdges,
                                   const CapOptions& options = {});
 
 }  // namespace freecut

@@ -1,0 +1,92 @@
+// The meshslice CLI: exit codes, the report, and the pieces it writes.
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "freecut/cut/validate.h"
+#include "freecut/io/mesh_io.h"
+#include "run_command.h"
+#include "test_support.h"
+
+#ifdef FREECUT_MESHSLICE_EXE
+namespace freecut::test {
+namespace {
+
+RunResult runMeshslice(const std::string& arguments) { return runCommand(FREECUT_MESHSLICE_EXE, arguments); }
+
+nlohmann::json readJson(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    return nlohmann::json::parse(in, nullptr, false);
+}
+
+std::string quotedPath(const std::filesystem::path& path) { return shellQuoted(path.string()); }
+
+TEST(Meshslice, ThreeStrokesCutTheCrateIntoEightClosedPieces) {
+    const auto out = scratchDir() / "crate-puzzle.glb";
+    const auto report = scratchDir() / "crate-puzzle.json";
+    std::filesystem::remove(out);
+    const RunResult run = runMeshslice(quotedPath(assetPath("crate.glb")) + " --stroke " +
+                                       quotedPath(testDataPath("strokes/puzzle_three_strokes.json")) + " -o " +
+                                       quotedPath(out) + " --report " + quotedPath(report) + " --repeat 2");
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    const nlohmann::json r = readJson(report);
+    ASSERT_FALSE(r.is_discarded());
+    EXPECT_EQ(r["status"], "cut");
+    ASSERT_EQ(r["cuts"].size(), 3u);
+    EXPECT_EQ(r["cuts"][2]["pieces"], 8);
+    for (const char* stage : {"ruled_surface", "candidates", "intersection", "split", "caps", "merge", "total"}) {
+        EXPECT_TRUE(r["cuts"][0]["ms"].contains(stage)) << stage;
+    }
+    ASSERT_EQ(r["pieces"].size(), 8u);
+    double volume = 0.0;
+    for (const auto& piece : r["pieces"]) {
+        EXPECT_TRUE(piece["closed"].get<bool>());
+        EXPECT_GT(piece["cap_triangles"].get<int>(), 0);
+        volume += piece["volume"].get<double>();
+    }
+    EXPECT_NEAR(volume, r["input"]["volume"].get<double>(), 1e-9);
+    // The .glb holds the eight pieces: read back, it is their union, closed
+    // after welding, with the input's volume (to float precision).
+    const io::LoadResult back = io::readMeshFile(out.string());
+    ASSERT_TRUE(back.ok) << back.error;
+    const MeshReport merged = analyzeMesh(back.mesh);
+    EXPECT_EQ(merged.components, 8u);
+    EXPECT_NEAR(merged.volume, r["input"]["volume"].get<double>(), 1e-5);
+}
+
+TEST(Meshslice, ExitCodesSayWhatHappened) {
+    const std::string crate = quotedPath(assetPath("crate.glb"));
+    const auto out = scratchDir() / "should-not-exist.glb";
+    std::filesystem::remove(out);
+    // 2: usage.
+    EXPECT_EQ(runMeshslice("").exitCode, 2);
+    EXPECT_EQ(runMeshslice(crate).exitCode, 2) << "no --stroke";
+    EXPECT_EQ(runMeshslice(crate + " --stroke a.json --repeat x").exitCode, 2);
+    // 1: bad input, nothing written, message names the file.
+    const RunResult broken = runMeshslice(crate + " --stroke " + quotedPath(testDataPath("strokes/broken_trailing_comma.json")) +
+                                          " -o " + quotedPath(out));
+    EXPECT_EQ(broken.exitCode, 1);
+    EXPECT_NE(broken.err.find("broken_trailing_comma.json"), std::string::npos) << broken.err;
+    const RunResult missing = runMeshslice(quotedPath(scratchDir() / "no-such-mesh.obj") + " --stroke " +
+                                           quotedPath(testDataPath("strokes/puzzle_three_strokes.json")));
+    EXPECT_EQ(missing.exitCode, 1);
+    EXPECT_FALSE(std::filesystem::exists(out));
+    // 3: valid input, nothing cut; the report says why.
+    const auto misses = scratchDir() / "misses.json";
+    std::ofstream(misses) << R"({"curve": [[-5, 3, 2], [5, 3, 2]], "direction": [0, 0, -1], "mode": "line"})";
+    const auto report = scratchDir() / "misses-report.json";
+    const RunResult nothing = runMeshslice(crate + " --stroke " + quotedPath(misses) + " -o " + quotedPath(out) +
+                                           " --report " + quotedPath(report));
+    EXPECT_EQ(nothing.exitCode, 3);
+    EXPECT_FALSE(std::filesystem::exists(out));
+    const nlohmann::json r = readJson(report);
+    EXPECT_EQ(r["status"], "misses_mesh");
+    EXPECT_FALSE(r["cuts"][0]["reason"].get<std::string>().empty());
+}
+
+}  // namespace
+}  // namespace freecut::test
+#endif
