@@ -158,8 +158,14 @@ void addTimings(freecut::StageTimings& into, const freecut::StageTimings& ms) {
 
 struct Piece {
     freecut::Mesh mesh;
-    std::size_t capTriangles = 0;
 };
+
+// Cap triangles of a piece: every triangle in the Interior slot (caps of all cuts so far).
+std::size_t capTriangleCount(const freecut::Mesh& mesh) {
+    std::size_t count = 0;
+    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) count += mesh.material(t) == freecut::MaterialSlot::Interior;
+    return count;
+}
 
 // Applies one stroke to every piece; pieces it does not cut stay as they are.
 Json applyStroke(std::vector<Piece>& pieces, const freecut::Stroke& stroke, const freecut::CutOptions& options,
@@ -180,7 +186,7 @@ Json applyStroke(std::vector<Piece>& pieces, const freecut::Stroke& stroke, cons
             continue;
         }
         cut = true;
-        for (freecut::Piece& made : result.pieces) next.push_back({std::move(made.mesh), piece.capTriangles + made.capTriangles});
+        for (freecut::Piece& made : result.pieces) next.push_back({std::move(made.mesh)});
     }
     pieces = std::move(next);
     anyCut = anyCut || cut;
@@ -200,7 +206,7 @@ Json piecesJson(const std::vector<Piece>& pieces) {
     for (const Piece& piece : pieces) {
         const freecut::MeshReport report = freecut::analyzeMesh(piece.mesh);
         list.push_back(Json{{"triangles", report.triangles},
-                            {"cap_triangles", piece.capTriangles},
+                            {"cap_triangles", capTriangleCount(piece.mesh)},
                             {"vertices", report.vertices},
                             {"volume", report.volume},
                             {"closed", report.closed}});
@@ -270,7 +276,7 @@ int main(int argc, char** argv) {
                            {"closed", inputReport.closed}};
     freecut::CutOptions options;
     options.capResolution = args.resolution;
-    std::vector<Piece> pieces{{std::move(loaded.mesh), 0}};
+    std::vector<Piece> pieces{{std::move(loaded.mesh)}};
     bool anyCut = false;
     Json cuts = Json::array();
     for (const freecut::Stroke& stroke : strokes.strokes) cuts.push_back(applyStroke(pieces, stroke, options, args.repeat, anyCut));

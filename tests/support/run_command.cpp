@@ -1,6 +1,7 @@
 #include "run_command.h"
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -18,7 +19,10 @@ std::string shellQuoted(const std::string& text) {
 }
 
 RunResult runCommand(const std::string& executable, const std::string& arguments) {
-    const std::string errPath = (scratchDir() / "command-stderr.txt").string();
+    // One file per process and call: ctest runs test processes in parallel.
+    static int calls = 0;
+    const std::string errPath =
+        (scratchDir() / ("stderr-" + std::to_string(getpid()) + "-" + std::to_string(++calls) + ".txt")).string();
     const std::string command = shellQuoted(executable) + " " + arguments + " 2>" + shellQuoted(errPath);
     RunResult result;
     std::FILE* pipe = popen(command.c_str(), "r");
@@ -32,6 +36,8 @@ RunResult runCommand(const std::string& executable, const std::string& arguments
     std::stringstream err;
     err << errFile.rdbuf();
     result.err = err.str();
+    errFile.close();
+    std::remove(errPath.c_str());
     return result;
 }
 

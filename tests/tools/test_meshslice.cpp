@@ -48,13 +48,14 @@ TEST(Meshslice, ThreeStrokesCutTheCrateIntoEightClosedPieces) {
         volume += piece["volume"].get<double>();
     }
     EXPECT_NEAR(volume, r["input"]["volume"].get<double>(), 1e-9);
-    // The .glb holds the eight pieces: read back, it is their union, closed
-    // after welding, with the input's volume (to float precision).
+    // The .glb holds the eight pieces: read back (all nodes into one mesh) it
+    // has all their triangles and, to float precision, the input's volume.
     const io::LoadResult back = io::readMeshFile(out.string());
     ASSERT_TRUE(back.ok) << back.error;
-    const MeshReport merged = analyzeMesh(back.mesh);
-    EXPECT_EQ(merged.components, 8u);
-    EXPECT_NEAR(merged.volume, r["input"]["volume"].get<double>(), 1e-5);
+    std::size_t triangles = 0;
+    for (const auto& piece : r["pieces"]) triangles += piece["triangles"].get<std::size_t>();
+    EXPECT_EQ(back.mesh.triangleCount(), triangles);
+    EXPECT_NEAR(signedVolume(back.mesh), r["input"]["volume"].get<double>(), 1e-5);
 }
 
 TEST(Meshslice, ExitCodesSayWhatHappened) {

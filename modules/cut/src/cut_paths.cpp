@@ -208,13 +208,17 @@ private:
                 events_.push_back(event);
             }
         }
-        std::sort(events_.begin(), events_.end(), [](const Event& x, const Event& y) { return x.u < y.u; });
-        // A vertex node reached from both of its edges in this triangle is one event.
-        events_.erase(std::unique(events_.begin(), events_.end(),
-                                  [](const Event& x, const Event& y) {
-                                      return x.node == y.node && x.node.kind == PathNode::Kind::Vertex;
-                                  }),
-                      events_.end());
+        std::stable_sort(events_.begin(), events_.end(), [](const Event& x, const Event& y) { return x.u < y.u; });
+        // A vertex node reached from both of its edges in this triangle is one
+        // event (the first in u): on a triangle seen edge-on the two arrive at
+        // the same u with the other edge's crossing between them.
+        std::vector<Event> unique;
+        for (const Event& event : events_) {
+            const bool repeated = event.node.kind == PathNode::Kind::Vertex &&
+                                  std::any_of(unique.begin(), unique.end(), [&](const Event& e) { return e.node == event.node; });
+            if (!repeated) unique.push_back(event);
+        }
+        events_.swap(unique);
     }
 
     void noteSnapped(std::uint32_t vertex, const LineHit& hit) {
@@ -289,17 +293,23 @@ std::uint64_t nodeKey(const PathNode& node) {
     return (static_cast<std::uint64_t>(node.kind) << 32) | node.id;
 }
 
-// Removes a chord that repeats another's endpoints with no interior point:
-// a cut running along a mesh edge is seen by both triangles of that edge.
-void dropRepeatedEdgeChords(CutPaths& paths) {
-    std::unordered_map<std::uint64_t, std::size_t> seen;
+// Removes a straight chord that repeats another's end nodes: a cut running
+// along a mesh edge is seen by both triangles of that edge, and a triangle
+// seen edge-on can pair the same two events both ways.
+void dropRepeatedChords(CutPaths& paths) {
+    std::unordered_map<std::uint64_t, std::vector<std::uint64_t>> seen;  // start key -> end keys
     std::vector<TriangleChord> kept;
     kept.reserve(paths.chords.size());
     for (const TriangleChord& chord : paths.chords) {
-        if (chord.interiorBegin == chord.interiorEnd && chord.start.kind == PathNode::Kind::Vertex &&
-            chord.end.kind == PathNode::Kind::Vertex) {
-            const std::uint64_t key = edgeKey(chord.start.id, chord.end.id);
-            if (!seen.emplace(key, kept.size()).second) continue;
+        if (chord.interiorBegin == chord.interiorEnd) {
+            const bool alongEdge = chord.start.kind == PathNode::Kind::Vertex && chord.end.kind == PathNode::Kind::Vertex;
+            std::uint64_t a = nodeKey(chord.start), b = nodeKey(chord.end);
+            if (a > b) std::swap(a, b);
+            std::vector<std::uint64_t>& ends = seen[a];
+            const bool repeated = std::find(ends.begin(), ends.end(), b) != ends.end();
+            const bool sameTriangle = !kept.empty() && kept.back().triangle == chord.triangle;
+            if (repeated && (alongEdge || sameTriangle)) continue;
+            ends.push_back(b);
         }
         kept.push_back(chord);
     }
@@ -402,7 +412,7 @@ CutPaths traceCutPaths(const Mesh& mesh, const Welding& welding, const Candidate
         tracer.traceTriangle(t, table);
         if (paths.status != CutPathStatus::Ok) return paths;
     }
-    dropRepeatedEdgeChords(paths);
+    dropRepeatedChords(paths);
     if (paths.chords.empty()) {
         paths.status = CutPathStatus::NoCrossing;
         return paths;
