@@ -48,3 +48,34 @@ TEST(Regression, CamelSelfIntersectingLegsGiveCapFailureNotGarbage) {
 
 }  // namespace
 }  // namespace freecut
+
+namespace freecut {
+namespace {
+
+// Cutting a piece again from the same view: the first cap lies in a plane
+// holding the view direction, so every cap triangle is seen edge-on and the
+// second cut runs along generators through it. A vertex event used to be
+// counted twice there (an odd-degree path: "ends inside the silhouette").
+TEST(Regression, RecuttingACapSeenEdgeOnMakesTheEightPuzzlePieces) {
+    const io::LoadResult crate = io::readMeshFile(test::assetPath("crate.glb").string());
+    ASSERT_TRUE(crate.ok) << crate.error;
+    const io::StrokeFileResult strokes = io::readStrokeFile(test::testDataPath("strokes/puzzle_three_strokes.json").string());
+    ASSERT_TRUE(strokes.ok) << strokes.error;
+    std::vector<Mesh> pieces{crate.mesh};
+    for (const Stroke& stroke : strokes.strokes) {
+        const StrokeSurfaceResult surface = buildRuledSurface(stroke);
+        ASSERT_EQ(surface.status, StrokeStatus::Ok);
+        std::vector<Mesh> next;
+        for (const Mesh& piece : pieces) {
+            const CutResult result = cutMesh(piece, surface.surface);
+            test::expectValidSolidCut(piece, surface.surface, result, "puzzle stroke");
+            for (const Piece& made : result.pieces) next.push_back(made.mesh);
+        }
+        pieces = std::move(next);
+    }
+    ASSERT_EQ(pieces.size(), 8u);
+    for (const Mesh& piece : pieces) EXPECT_NEAR(signedVolume(piece), 0.125, 1e-12);
+}
+
+}  // namespace
+}  // namespace freecut
