@@ -28,11 +28,13 @@ CutOptions openCut() {
 
 namespace {
 
-double nonCapArea(const Mesh& mesh) {
+// The caps this cut made are a piece's last capTriangles triangles (merge.h);
+// earlier caps of a re-cut piece are part of its surface here.
+std::size_t firstNewCapTriangle(const Piece& piece) { return piece.mesh.triangleCount() - piece.capTriangles; }
+
+double nonCapArea(const Piece& piece) {
     double area = 0.0;
-    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
-        if (mesh.material(t) != MaterialSlot::Interior) area += triangleArea(mesh, t);
-    }
+    for (std::size_t t = 0; t < firstNewCapTriangle(piece); ++t) area += triangleArea(piece.mesh, t);
     return area;
 }
 
@@ -58,9 +60,9 @@ void expectValidSolidCut(const Mesh& input, const RuledSurface& surface, const C
         EXPECT_EQ(report.degenerateTriangles, 0u) << "piece " << p;
         EXPECT_GT(piece.capTriangles, 0u) << "piece " << p;
         volume += report.volume;
-        area += nonCapArea(piece.mesh) + piece.cancelledArea;
-        for (std::size_t t = 0; t < piece.mesh.triangleCount(); ++t) {
-            if (piece.mesh.material(t) != MaterialSlot::Interior) continue;
+        area += nonCapArea(piece) + piece.cancelledArea;
+        for (std::size_t t = firstNewCapTriangle(piece); t < piece.mesh.triangleCount(); ++t) {
+            EXPECT_EQ(piece.mesh.material(t), MaterialSlot::Interior);
             for (int k = 0; k < 3; ++k) {
                 const glm::dvec3& v = piece.mesh.positions[piece.mesh.indices[3 * t + k]];
                 EXPECT_EQ(capPoints.count({v.x, v.y, v.z}), 1u) << "an Interior vertex that is no cap vertex";
