@@ -122,28 +122,9 @@ bool SurfaceImage::project(const glm::dvec3& p, glm::dvec2& image) const {
     return true;
 }
 
-bool SurfaceImage::overlapsAny(const ImageBox& query) const {
-    if (unbounded_) return true;
-    if (nodes_.empty()) return false;
-    std::uint32_t stack[64];
-    std::size_t top = 0;
-    stack[top++] = 0;
-    while (top > 0) {
-        const Node& node = nodes_[stack[--top]];
-        if (!node.box.overlaps(query)) continue;
-        if (node.leaf != ~0u) return true;
-        stack[top++] = node.right;
-        stack[top++] = node.left;
-    }
-    return false;
-}
-
-void SurfaceImage::spansOverlapping(const ImageBox& query, std::vector<std::uint32_t>& spans) const {
-    const std::size_t first = spans.size();
-    if (unbounded_) {
-        for (std::uint32_t s = 0; s < spanCount_; ++s) spans.push_back(s);
-        return;
-    }
+// Visits the leaves overlapping `query` in curve order; stops when visit returns false.
+template <typename Visit>
+void SurfaceImage::forEachOverlappingLeaf(const ImageBox& query, Visit&& visit) const {
     if (nodes_.empty()) return;
     std::uint32_t stack[64];
     std::size_t top = 0;
@@ -152,14 +133,33 @@ void SurfaceImage::spansOverlapping(const ImageBox& query, std::vector<std::uint
         const Node& node = nodes_[stack[--top]];
         if (!node.box.overlaps(query)) continue;
         if (node.leaf != ~0u) {
-            // Leaves come out in curve order, so a repeat is always the last one.
-            const std::uint32_t span = leafSpan_[node.leaf];
-            if (spans.size() == first || spans.back() != span) spans.push_back(span);
+            if (!visit(node.leaf)) return;
             continue;
         }
         stack[top++] = node.right;
         stack[top++] = node.left;
     }
+}
+
+bool SurfaceImage::overlapsAny(const ImageBox& query) const {
+    if (unbounded_) return true;
+    bool found = false;
+    forEachOverlappingLeaf(query, [&](std::uint32_t) { return !(found = true); });
+    return found;
+}
+
+void SurfaceImage::spansOverlapping(const ImageBox& query, std::vector<std::uint32_t>& spans) const {
+    if (unbounded_) {
+        for (std::uint32_t s = 0; s < spanCount_; ++s) spans.push_back(s);
+        return;
+    }
+    const std::size_t first = spans.size();
+    forEachOverlappingLeaf(query, [&](std::uint32_t leaf) {
+        // Leaves come out in curve order, so a repeat is always the last one.
+        const std::uint32_t span = leafSpan_[leaf];
+        if (spans.size() == first || spans.back() != span) spans.push_back(span);
+        return true;
+    });
 }
 
 CandidateResult findCandidates(const Mesh& mesh, const SurfaceImage& image) {

@@ -57,6 +57,8 @@ private:
         std::uint32_t leaf = ~0u;  ///< leaf: index into leafSpan_
     };
     std::uint32_t build(std::uint32_t begin, std::uint32_t end);
+    template <typename Visit>
+    void forEachOverlappingLeaf(const ImageBox& query, Visit&& visit) const;
 
     SurfaceKind kind_;
     glm::dvec3 apex_{0.0};
