@@ -1,5 +1,5 @@
 # freecut_cut: the cutting core. Depends on GLM and the standard library only
-# (src/triangulate_backend.cpp may use the triangulation backend).
+# (src/cdt_cgal.cpp alone uses the triangulation backend, CGAL).
 file(GLOB FREECUT_CUT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(freecut_cut STATIC ${FREECUT_CUT_SOURCES})
 add_library(freecut::cut ALIAS freecut_cut)

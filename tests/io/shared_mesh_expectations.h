@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstddef>
+#include <ostream>
 #include <string_view>
 
 namespace freecut::test {
@@ -42,5 +43,8 @@ inline constexpr std::array<SharedMeshExpectation, 15> kSharedMeshes{{
     {"Duck.glb", 4212, 2108, 2399, true, 0, 0, 0, 0},
     {"BoxTextured.glb", 12, 8, 24, true, 0, 0, 0, 0},
 }};
+
+/// Test names print the file, not the struct's bytes.
+inline void PrintTo(const SharedMeshExpectation& expectation, std::ostream* out) { *out << expectation.file; }
 
 }  // namespace freecut::test
