@@ -177,3 +177,31 @@ TEST(Caps, CapUVsAreWorldUnitsAlongTheStrokeAndTheGenerator) {
 
 }  // namespace
 }  // namespace freecut
+
+namespace freecut {
+namespace {
+
+// A hollow ball (a shell between two spheres, like a mug's wall): a plane cut
+// gives each half an annulus cap that joins its outer and inner wall, which
+// are separate mesh components until the merge makes them one piece.
+TEST(Caps, HollowShellHalvesAreJoinedByTheirAnnulusCaps) {
+    Mesh shell = test::makeIcosphere(1.0, 4);
+    Mesh inner = test::makeIcosphere(0.6, 4);
+    for (std::size_t t = 0; t < inner.triangleCount(); ++t) std::swap(inner.indices[3 * t + 1], inner.indices[3 * t + 2]);
+    appendMesh(shell, inner);
+    const double z = 0.05;
+    const RuledSurface plane = planeSurface({-2.0, -2.0, z}, {2.0, 2.0, z}, {-1.0, 1.0, 0.0});
+    const CutResult result = cutMesh(shell, plane);
+    test::expectValidSolidCut(shell, plane, result, "hollow shell");
+    ASSERT_EQ(result.pieces.size(), 2u) << "outer and inner wall of each half are one piece";
+    EXPECT_EQ(result.loops.size(), 2u);
+    const double annulus = kPi * ((1.0 - z * z) - (0.36 - z * z));
+    for (const Piece& piece : result.pieces) {
+        EXPECT_EQ(analyzeMesh(piece.mesh).components, 1u);
+        EXPECT_EQ(analyzeMesh(piece.mesh).genus, 0);
+        EXPECT_NEAR(capArea(piece), annulus, 1e-2 * annulus);
+    }
+}
+
+}  // namespace
+}  // namespace freecut
