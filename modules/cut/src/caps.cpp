@@ -216,9 +216,9 @@ private:
             length3d += glm::length(cap_.positions[b] - cap_.positions[a]);
         }
         if (segments.empty()) return;
-        const double spacing = options_.resolution > 0
-                                   ? std::max(hi.x - lo.x, hi.y - lo.y) / options_.resolution
-                                   : length3d / double(segments.size());
+        const double spacing = options_.resolution > 0      ? std::max(hi.x - lo.x, hi.y - lo.y) / options_.resolution
+                               : options_.automaticSpacing > 0.0 ? options_.automaticSpacing
+                                                                 : length3d / double(segments.size());
         for (const glm::dvec2& q : gridPoints(segments, spacing, lo, hi)) {
             const glm::dvec2 uv = scale_.toParameters(q);
             cap_.parameters.push_back(uv);

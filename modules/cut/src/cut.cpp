@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <unordered_map>
 
 #include <glm/geometric.hpp>
@@ -42,6 +43,14 @@ CutResult failure(CutResult result, CutStatus status, std::string message) {
     result.pieces.clear();
     result.message = std::move(message);
     return result;
+}
+
+// The side of an equilateral triangle with the mean area of the crossed
+// triangles: cap triangles come out about as large as the mesh's at the cut.
+double typicalEdgeLength(const SplitResult& split) {
+    if (split.splitTriangles == 0) return 0.0;
+    const double meanArea = split.splitArea / double(split.splitTriangles);
+    return std::sqrt(4.0 * meanArea / std::sqrt(3.0));
 }
 
 // Edges of the pieces' re-triangulated triangles that join two loop points
@@ -153,8 +162,12 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
     result.stats.splitTriangles = split.splitTriangles;
     if (options.caps) {
         stage = Clock::now();
+        CapOptions capOptions;
+        capOptions.resolution = options.capResolution;
+        capOptions.uvScale = options.capUvScale;
+        capOptions.automaticSpacing = typicalEdgeLength(split);
         const CapResult caps = buildCaps(surface, loops, split.loopSegmentNormals, edgesBetweenLoopPoints(split, loops),
-                                         CapOptions{options.capResolution, options.capUvScale});
+                                         capOptions);
         result.stats.ms.caps = millisecondsSince(stage);
         if (caps.status != CapStatus::Ok) return failure(std::move(result), CutStatus::CapFailure, caps.message);
         result.stats.capVertices = caps.cap.gridVertices;

@@ -9,6 +9,7 @@
 #include <glm/vec2.hpp>
 
 #include "freecut/cut/assert.h"
+#include "freecut/cut/validate.h"
 #include "polygon_triangulate.h"
 #include "union_find.h"
 
@@ -428,6 +429,7 @@ SplitStatus subdivideTriangle(SplitContext& ctx, const Welding& welding, const C
         }
     }
     ctx.replaced[t] = 1;
+    result.splitArea += triangleArea(ctx.input, t);
     result.newTriangles += local.size();
     ++result.splitTriangles;
     return SplitStatus::Ok;

@@ -32,6 +32,10 @@ struct CapOptions {
     /// loop's own points, so cap triangles are about the size of the mesh's
     /// triangles near the cut. The paper shows 6 to 50.
     int resolution = 0;
+    /// World units: the grid spacing used when resolution is 0. The cut sets
+    /// it to the edge length of the mesh's triangles along the cut; 0 falls
+    /// back to the mean spacing of the loop's own points.
+    double automaticSpacing = 0.0;
     /// Cap texture coordinates per world unit of (arc length along C,
     /// distance along the generator).
     double uvScale = 1.0;

@@ -43,6 +43,7 @@ struct SplitResult {
     std::size_t newTriangles = 0;          ///< triangles made by re-triangulating crossed ones
     std::size_t degenerateTriangles = 0;   ///< of those, below the degenerate area threshold
     std::size_t splitTriangles = 0;        ///< input triangles that were subdivided
+    double splitArea = 0.0;                ///< their total area
     /// Per loop, per segment (node i to i+1): the mesh's normal there (the
     /// side-0 triangle's, not normalised), for the caps' inside check.
     std::vector<std::vector<glm::dvec3>> loopSegmentNormals;
