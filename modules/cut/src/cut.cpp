@@ -196,8 +196,9 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
         }
     }
     for (Piece& piece : result.pieces) {
-        piece.volume = signedVolume(piece.mesh);
-        piece.centroid = volumeCentroid(piece.mesh);
+        const VolumeProperties properties = volumeProperties(piece.mesh);
+        piece.volume = properties.volume;
+        piece.centroid = properties.centroid;
     }
     result.loopPoints = std::move(loops.points);
     result.loopParameters = std::move(loops.parameters);

@@ -549,34 +549,29 @@ private:
             ids.unite(topologyOf(t, 0, local), topologyOf(t, 2, local));
         }
         pieceOfTriangle_.resize(triangles);
-        std::unordered_map<std::uint32_t, std::uint32_t> pieceOfRoot;
+        std::vector<std::uint32_t> pieceOfRoot(topologyCount_, ~0u);
         next = 0;
         for (std::uint32_t t = 0; t < triangles; ++t) {
             const std::int64_t local = next < loopTriangles_.size() && loopTriangles_[next] == t ? next++ : -1;
-            const std::uint32_t root = ids.find(topologyOf(t, 0, local));
-            const auto [it, fresh] = pieceOfRoot.try_emplace(root, static_cast<std::uint32_t>(pieceOfRoot.size()));
-            pieceOfTriangle_[t] = it->second;
+            std::uint32_t& piece = pieceOfRoot[ids.find(topologyOf(t, 0, local))];
+            if (piece == ~0u) piece = static_cast<std::uint32_t>(pieceCount_++);
+            pieceOfTriangle_[t] = piece;
         }
-        pieceCount_ = pieceOfRoot.size();
     }
 
+    // Every vertex belongs to exactly one piece (vertices on a cut were given
+    // one copy per side), so one local index per vertex serves all pieces.
     void buildPieces(SplitResult& result) {
         result.pieces.resize(pieceCount_);
         localVertex_.assign(refined_.mesh.positions.size(), ~0u);
-        std::vector<std::vector<std::uint32_t>> trianglesOf(pieceCount_);
-        for (std::uint32_t t = 0; t < pieceOfTriangle_.size(); ++t) trianglesOf[pieceOfTriangle_[t]].push_back(t);
-        for (std::size_t p = 0; p < pieceCount_; ++p) {
-            Mesh& piece = result.pieces[p].mesh;
-            const bool anyInterior = std::any_of(materials_.begin(), materials_.end(),
-                                                 [](MaterialSlot m) { return m != MaterialSlot::Surface; });
-            for (std::uint32_t t : trianglesOf[p]) {
-                if (t >= firstCutTriangle_) result.pieces[p].cutTriangles.push_back(static_cast<std::uint32_t>(piece.triangleCount()));
-                for (int k = 0; k < 3; ++k) piece.indices.push_back(localIndex(piece, indices_[3 * t + k]));
-                if (anyInterior) piece.materials.push_back(materials_[t]);
-            }
-            for (std::uint32_t v : usedVertices_) localVertex_[v] = ~0u;
-            pieceVertices_.push_back(std::move(usedVertices_));
-            usedVertices_.clear();
+        const bool anyInterior = std::any_of(materials_.begin(), materials_.end(),
+                                             [](MaterialSlot m) { return m != MaterialSlot::Surface; });
+        for (std::uint32_t t = 0; t < pieceOfTriangle_.size(); ++t) {
+            SplitPiece& split = result.pieces[pieceOfTriangle_[t]];
+            Mesh& piece = split.mesh;
+            if (t >= firstCutTriangle_) split.cutTriangles.push_back(static_cast<std::uint32_t>(piece.triangleCount()));
+            for (int k = 0; k < 3; ++k) piece.indices.push_back(localIndex(piece, indices_[3 * t + k]));
+            if (anyInterior) piece.materials.push_back(materials_[t]);
         }
     }
 
@@ -584,7 +579,6 @@ private:
         if (localVertex_[v] != ~0u) return localVertex_[v];
         const Mesh& all = refined_.mesh;
         localVertex_[v] = static_cast<std::uint32_t>(piece.positions.size());
-        usedVertices_.push_back(v);
         piece.positions.push_back(all.positions[v]);
         if (!all.normals.empty()) piece.normals.push_back(all.normals[v]);
         if (!all.uvs.empty()) piece.uvs.push_back(all.uvs[v]);
@@ -628,10 +622,7 @@ private:
                 PieceLoop loop;
                 loop.loop = l;
                 loop.side = static_cast<std::uint8_t>(side);
-                const std::vector<std::uint32_t>& used = pieceVertices_[piece[side]];
-                std::unordered_map<std::uint32_t, std::uint32_t> toLocal;
-                for (std::uint32_t i = 0; i < used.size(); ++i) toLocal.emplace(used[i], i);
-                for (std::uint32_t v : sides[side].vertices) loop.vertices.push_back(toLocal.at(v));
+                for (std::uint32_t v : sides[side].vertices) loop.vertices.push_back(localVertex_[v]);
                 result.pieces[piece[side]].loops.push_back(std::move(loop));
             }
         }
@@ -656,8 +647,6 @@ private:
     std::vector<std::uint32_t> pieceOfTriangle_;
     std::size_t pieceCount_ = 0;
     std::vector<std::uint32_t> localVertex_;
-    std::vector<std::uint32_t> usedVertices_;
-    std::vector<std::vector<std::uint32_t>> pieceVertices_;
 };
 
 }  // namespace

@@ -78,11 +78,12 @@ VolumeMoments volumeMoments(const Mesh& mesh) {
 
 double signedVolume(const Mesh& mesh) { return volumeMoments(mesh).volume; }
 
-glm::dvec3 volumeCentroid(const Mesh& mesh) {
+VolumeProperties volumeProperties(const Mesh& mesh) {
     const VolumeMoments m = volumeMoments(mesh);
-    if (m.volume == 0.0) return m.reference;
-    return m.reference + m.firstMoment / m.volume;
+    return {m.volume, m.volume == 0.0 ? m.reference : m.reference + m.firstMoment / m.volume};
 }
+
+glm::dvec3 volumeCentroid(const Mesh& mesh) { return volumeProperties(mesh).centroid; }
 
 std::size_t degenerateTriangleCount(const Mesh& mesh, double areaThreshold) {
     std::size_t count = 0;

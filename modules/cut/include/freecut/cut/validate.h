@@ -59,6 +59,12 @@ struct MeshReport {
 [[nodiscard]] double signedVolume(const Mesh& mesh);
 [[nodiscard]] double surfaceArea(const Mesh& mesh);
 [[nodiscard]] glm::dvec3 volumeCentroid(const Mesh& mesh);  ///< of a closed mesh; bbox centre if volume is 0
+struct VolumeProperties {
+    double volume = 0.0;          ///< signed
+    glm::dvec3 centroid{0.0};     ///< bbox centre if volume is 0
+};
+/// Volume and centroid in one pass (both of the above).
+[[nodiscard]] VolumeProperties volumeProperties(const Mesh& mesh);
 [[nodiscard]] double triangleArea(const Mesh& mesh, std::size_t triangle);
 [[nodiscard]] std::size_t degenerateTriangleCount(const Mesh& mesh, double areaThreshold);
 /// The absolute threshold for `mesh`: kDegenerateAreaRelative * diagonal^2.
