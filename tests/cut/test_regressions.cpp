@@ -46,6 +46,19 @@ TEST(Regression, CamelSelfIntersectingLegsGiveCapFailureNotGarbage) {
     test::expectValidOpenCut(camel.mesh, surface.surface, open, "camel open");
 }
 
+// A world stroke grazing the Duck where the view ray runs along its surface:
+// the loop folds over in (u, v) and its straight pieces crossed there, so the
+// cap could not be triangulated. The fold is now untangled in the domain
+// (3D positions untouched).
+TEST(Regression, DuckGrazingCutFoldsInTheDomainAndStillCaps) {
+    FREECUT_REQUIRE_SHARED_MESHES();
+    const io::LoadResult duck = io::readMeshFile(test::sharedMesh("Duck.glb").string());
+    ASSERT_TRUE(duck.ok) << duck.error;
+    const StrokeSurfaceResult surface = buildRuledSurface(strokeFrom("duck_grazing_fold.json"));
+    ASSERT_EQ(surface.status, StrokeStatus::Ok);
+    test::expectValidSolidCut(duck.mesh, surface.surface, cutMesh(duck.mesh, surface.surface), "duck grazing");
+}
+
 }  // namespace
 }  // namespace freecut
 

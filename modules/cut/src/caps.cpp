@@ -16,6 +16,11 @@ namespace {
 /// Grid points closer than this fraction of the grid spacing to a loop are
 /// dropped: they would make slivers against the loop's own points.
 constexpr double kGridClearance = 0.5;
+/// A fold of the loop in (u, v) spans a few points; crossings between loop
+/// pieces at most this many segments apart are untangled, farther ones (two
+/// parts of the mesh meeting: a self-intersecting mesh) are a failure.
+constexpr std::size_t kUntangleReach = 8;
+constexpr int kUntangleAttempts = 4;
 /// Upper bound on Steiner points per cut, whatever the resolution asks.
 constexpr std::size_t kMaxGridPoints = std::size_t{1} << 18;
 
@@ -167,7 +172,11 @@ public:
         detail::CdtInput input;
         for (const glm::dvec2& p : cap_.parameters) input.points.push_back(scale_.toScaled(p));
         input.segments = constraints_;
-        const detail::CdtResult cdt = detail::triangulateConstrained(input);
+        detail::CdtResult cdt = detail::triangulateConstrained(input);
+        for (int attempt = 0; attempt < kUntangleAttempts && cdt.status == detail::CdtStatus::CrossingSegments; ++attempt) {
+            if (!untangleLocalCrossings(input.points)) break;
+            cdt = detail::triangulateConstrained(input);
+        }
         if (cdt.status != detail::CdtStatus::Ok) {
             result.status = CapStatus::TriangulationFailed;
             result.message = "cap triangulation failed: " + cdt.message;
@@ -225,6 +234,39 @@ private:
             cap_.positions.push_back(surface_.point(uv.x, uv.y));
             ++cap_.gridVertices;
         }
+    }
+
+    // Where a cut grazes the mesh (the view ray along the surface) the loop
+    // folds over in (u, v), and its straight pieces there can cross each
+    // other even though the loop itself is simple. The domain positions of a
+    // few loop points next to such a crossing are smoothed along the loop;
+    // their 3D positions (the cap's real vertices) stay exact, so the cap
+    // stays watertight. Returns whether anything was moved.
+    bool untangleLocalCrossings(std::vector<glm::dvec2>& planar) const {
+        bool moved = false;
+        for (std::size_t l = 0; l < loops_.points.size(); ++l) {
+            const std::size_t n = loops_.points[l].size();
+            const std::uint32_t offset = cap_.loopOffset[l];
+            auto at = [&](std::size_t i) -> glm::dvec2& { return planar[offset + i % n]; };
+            for (std::size_t i = 0; i < n; ++i) {
+                for (std::size_t gap = 2; gap <= kUntangleReach && gap + 1 < n; ++gap) {
+                    if (!segmentsCross(at(i), at(i + 1), at(i + gap), at(i + gap + 1))) continue;
+                    for (int pass = 0; pass < 4; ++pass) {
+                        for (std::size_t k = i + 1; k <= i + gap; ++k) at(k) = 0.5 * (at(k - 1) + at(k + 1));
+                    }
+                    moved = true;
+                }
+            }
+        }
+        return moved;
+    }
+
+    static bool segmentsCross(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c, const glm::dvec2& d) {
+        auto side = [](const glm::dvec2& p, const glm::dvec2& q, const glm::dvec2& r) {
+            return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
+        };
+        const double d1 = side(a, b, c), d2 = side(a, b, d), d3 = side(c, d, a), d4 = side(c, d, b);
+        return ((d1 > 0.0) != (d2 > 0.0)) && ((d3 > 0.0) != (d4 > 0.0));
     }
 
     // Replaces each cap edge that is also a piece edge by the other diagonal

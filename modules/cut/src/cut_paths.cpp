@@ -92,6 +92,7 @@ private:
 
 struct Event {
     double u = 0.0;
+    double v = 0.0;
     PathNode node;
     glm::dvec3 point{0.0};
 };
@@ -197,6 +198,7 @@ private:
                 const EdgeCrossing& crossing = paths_.crossings[c];
                 Event event;
                 event.u = crossing.hit.u;
+                event.v = crossing.hit.v;
                 event.point = crossing.hit.point;
                 if (crossing.hit.t == 0.0 || crossing.hit.t == 1.0) {
                     const std::uint32_t vertex = crossing.hit.t == 0.0 ? crossing.low : crossing.high;
@@ -236,35 +238,54 @@ private:
         chord.end = b.node;
         chord.interiorBegin = static_cast<std::uint32_t>(paths_.interior.size());
         chordInteriorBegin_ = paths_.interior.size();
-        if (surface_.curve.degree > 1) refine(tri, t, a.u, a.point, b.u, b.point, 0);
+        // Only a plane (a cylinder over a line) meets every triangle in a
+        // straight segment that is also straight in (u, v).
+        const bool affine = surface_.kind == SurfaceKind::Cylinder && surface_.curve.degree == 1;
+        if (!affine) refine(tri, t, {a.u, a.v, a.point}, {b.u, b.v, b.point}, 0);
         chord.interiorEnd = static_cast<std::uint32_t>(paths_.interior.size());
         paths_.chords.push_back(chord);
+    }
+
+    struct ChordEnd {
+        double u, v;
+        glm::dvec3 point;
+    };
+
+    // How far the true cut at parameter u strays from the straight piece
+    // between a and b, both in space and in (u, v): the caps triangulate the
+    // loops in (u, v), where a grazing cut's straight pieces could cross.
+    [[nodiscard]] bool strays(const TriangleFrame& tri, double u, const ChordEnd& a, const ChordEnd& b) const {
+        LineHit hit;
+        return generatorOnPlane(surface_, u, tri, hit) && deviates(hit, a, b);
+    }
+
+    [[nodiscard]] bool deviates(const LineHit& hit, const ChordEnd& a, const ChordEnd& b) const {
+        const double u = hit.u;
+        const double f = (u - a.u) / (b.u - a.u);
+        const glm::dvec3 straightInDomain = surface_.point(u, a.v + f * (b.v - a.v));
+        return distanceToSegment(hit.point, a.point, b.point) > options_.chordTolerance ||
+               glm::length(straightInDomain - hit.point) > options_.chordTolerance;
     }
 
     // Inserts points where the triangle's plane meets the surface until the
     // polyline is within the chord tolerance; quarter points are checked at
     // the top level so that an S-shaped stretch is not mistaken for straight.
-    void refine(const TriangleFrame& tri, std::uint32_t t, double ua, const glm::dvec3& pa, double ub,
-                const glm::dvec3& pb, int depth) {
+    void refine(const TriangleFrame& tri, std::uint32_t t, const ChordEnd& a, const ChordEnd& b, int depth) {
         constexpr int kMaxDepth = 12;
         if (depth >= kMaxDepth || paths_.interior.size() - chordInteriorBegin_ >= kMaxChordPointsPerTriangle) return;
-        const double um = 0.5 * (ua + ub);
+        if (!(b.u != a.u)) return;
+        const double um = 0.5 * (a.u + b.u);
         LineHit mid;
         if (!generatorOnPlane(surface_, um, tri, mid)) return;
-        bool needsSplit = distanceToSegment(mid.point, pa, pb) > options_.chordTolerance;
+        bool needsSplit = deviates(mid, a, b);
         if (!needsSplit && depth == 0) {
-            for (double f : {0.25, 0.75}) {
-                LineHit quarter;
-                if (generatorOnPlane(surface_, ua + f * (ub - ua), tri, quarter) &&
-                    distanceToSegment(quarter.point, pa, pb) > options_.chordTolerance) {
-                    needsSplit = true;
-                }
-            }
+            needsSplit = strays(tri, a.u + 0.25 * (b.u - a.u), a, b) || strays(tri, a.u + 0.75 * (b.u - a.u), a, b);
         }
         if (!needsSplit) return;
-        refine(tri, t, ua, pa, um, mid.point, depth + 1);
-        addInterior(tri, t, mid, pa, pb);
-        refine(tri, t, um, mid.point, ub, pb, depth + 1);
+        const ChordEnd middle{um, mid.v, mid.point};
+        refine(tri, t, a, middle, depth + 1);
+        addInterior(tri, t, mid, a.point, b.point);
+        refine(tri, t, middle, b, depth + 1);
     }
 
     void addInterior(const TriangleFrame& tri, std::uint32_t t, const LineHit& hit, const glm::dvec3& pa,
