@@ -186,3 +186,32 @@ TEST(CutCore, SShapedStrokeCutsAnSIntoTheTwelveTriangleCrate) {
 
 }  // namespace
 }  // namespace freecut
+
+namespace freecut {
+namespace {
+
+// On the crate's front face (two triangles split by the diagonal y = x) a
+// curve running just above the diagonal with a dip below it enters the lower
+// triangle through the diagonal and leaves it through the diagonal again.
+TEST(CutCore, CurveEnteringAndLeavingThroughTheSameEdge) {
+    const Mesh crate = test::makeBox(glm::dvec3(-1.0), glm::dvec3(1.0), 1);
+    std::vector<glm::dvec3> curve;
+    for (int i = 0; i <= 80; ++i) {
+        const double x = -1.2 + 2.4 * i / 80.0;
+        curve.emplace_back(x, x + 0.1 - 0.3 * std::exp(-(x - 0.3) * (x - 0.3) / 0.01), 3.0);
+    }
+    const RuledSurface surface = worldSurface(curve, {0.0, 0.0, -1.0}, StrokeMode::Freeform);
+    const CutResult open = cutMesh(crate, surface, test::openCut());
+    test::expectValidOpenCut(crate, surface, open, "same edge, open");
+    // Does the front face's diagonal get crossed twice? Look for two loop
+    // points on z = 1 with y = x.
+    int onDiagonal = 0;
+    for (const glm::dvec3& p : open.loopPoints.at(0)) {
+        if (std::abs(p.z - 1.0) < 1e-12 && std::abs(p.x - p.y) < 1e-9) ++onDiagonal;
+    }
+    EXPECT_EQ(onDiagonal, 2);
+    test::expectValidSolidCut(crate, surface, cutMesh(crate, surface), "same edge, capped");
+}
+
+}  // namespace
+}  // namespace freecut
