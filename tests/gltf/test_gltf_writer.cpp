@@ -179,9 +179,18 @@ TEST(GltfWriter, InvalidInputIsAnErrorNotACrash) {
     EXPECT_FALSE(unwritable.ok);
     EXPECT_NE(unwritable.error.find("/nonexistent/dir/x.glb"), std::string::npos) << unwritable.error;
 
+}
+
+TEST(GltfWriter, DracoOptionWritesTheRequiredExtension) {
     gltf::WriteOptions draco;
     draco.draco = true;
-    EXPECT_FALSE(gltf::encodeGlb({{"p", attributedBox(), {}}}, draco).ok) << "not silently written uncompressed";
+    const gltf::EncodeResult encoded = gltf::encodeGlb({{"p", attributedBox(), {}}}, draco);
+    ASSERT_TRUE(encoded.ok) << encoded.error;
+    const std::string text(encoded.bytes.begin(), encoded.bytes.end());
+    EXPECT_NE(text.find(R"("extensionsRequired":["KHR_draco_mesh_compression"])"), std::string::npos);
+    const gltf::ReadResult back = gltf::readGltfMemory(encoded.bytes, "box-draco.glb");
+    ASSERT_TRUE(back.ok) << back.error;
+    EXPECT_EQ(back.mesh.triangleCount(), attributedBox().triangleCount());
 }
 
 TEST(GltfWriter, EncodePngRejectsBadInput) {

@@ -410,29 +410,44 @@ bool isTriangleMode(int mode) {
     return mode == TINYGLTF_MODE_TRIANGLES || mode == TINYGLTF_MODE_TRIANGLE_STRIP || mode == TINYGLTF_MODE_TRIANGLE_FAN;
 }
 
-Mesh assembleScene(const tinygltf::Model& model, std::vector<std::string>& warnings) {
-    Mesh scene;
+/// Every triangle primitive one node instance draws, in scene space.
+Mesh readInstance(const tinygltf::Model& model, const MeshInstance& instance, std::size_t& ignoredPrimitives) {
+    Mesh combined;
+    const PreparedTransform transform = prepareTransform(instance.world);
+    const tinygltf::Mesh& mesh = model.meshes[static_cast<std::size_t>(instance.mesh)];
+    for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+        const tinygltf::Primitive& primitive = mesh.primitives[p];
+        if (!isTriangleMode(primitive.mode)) {
+            ++ignoredPrimitives;
+            continue;
+        }
+        const std::string what = "mesh " + std::to_string(instance.mesh) + " primitive " + std::to_string(p) +
+                                 " (node " + std::to_string(instance.node) + ")";
+        Mesh part = readPrimitive(model, primitive, what);
+        applyTransform(part, transform, what);
+        appendMesh(combined, part);
+    }
+    return combined;
+}
+
+/// One NodeMesh per node instance with triangles, in scene traversal order.
+std::vector<NodeMesh> assembleNodes(const tinygltf::Model& model, std::vector<std::string>& warnings) {
+    std::vector<NodeMesh> nodes;
     std::size_t ignoredPrimitives = 0;
     for (const MeshInstance& instance : meshInstances(model, warnings)) {
-        const PreparedTransform transform = prepareTransform(instance.world);
-        const tinygltf::Mesh& mesh = model.meshes[static_cast<std::size_t>(instance.mesh)];
-        for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
-            const tinygltf::Primitive& primitive = mesh.primitives[p];
-            if (!isTriangleMode(primitive.mode)) {
-                ++ignoredPrimitives;
-                continue;
-            }
-            const std::string what = "mesh " + std::to_string(instance.mesh) + " primitive " + std::to_string(p) +
-                                     " (node " + std::to_string(instance.node) + ")";
-            Mesh part = readPrimitive(model, primitive, what);
-            applyTransform(part, transform, what);
-            appendMesh(scene, part);
-        }
+        Mesh mesh = readInstance(model, instance, ignoredPrimitives);
+        if (!mesh.empty()) nodes.push_back({model.nodes[static_cast<std::size_t>(instance.node)].name, std::move(mesh)});
     }
     if (ignoredPrimitives > 0) {
         warnings.push_back(std::to_string(ignoredPrimitives) + " point or line primitive(s) ignored");
     }
-    if (scene.empty()) fail("no triangles: the scene has no triangle primitive with faces");
+    if (nodes.empty()) fail("no triangles: the scene has no triangle primitive with faces");
+    return nodes;
+}
+
+Mesh assembleScene(const tinygltf::Model& model, std::vector<std::string>& warnings) {
+    Mesh scene;
+    for (const NodeMesh& node : assembleNodes(model, warnings)) appendMesh(scene, node.mesh);
     return scene;
 }
 
@@ -444,12 +459,13 @@ std::vector<unsigned char> readWholeFile(const std::string& path) {
     return bytes;
 }
 
-/// Runs `read` and turns every failure into `result.error` prefixed by `name`.
-template <typename Read>
-ReadResult guardedRead(const std::string& name, Read&& read) {
-    ReadResult result;
+/// Runs `read(result)` and turns every failure into `result.error` prefixed by
+/// `name`; a failed result keeps only its error and warnings.
+template <typename Result, typename Read>
+Result guardedRead(const std::string& name, Read&& read) {
+    Result result;
     try {
-        result.mesh = read(result.warnings);
+        read(result);
         result.ok = true;
     } catch (const detail::FormatError& error) {
         result.error = name + ": " + error.what();
@@ -460,33 +476,59 @@ ReadResult guardedRead(const std::string& name, Read&& read) {
     } catch (...) {
         result.error = name + ": unknown error while reading";
     }
-    if (!result.ok) result.mesh = Mesh{};
-    return result;
+    if (result.ok) return result;
+    Result failed;
+    failed.error = std::move(result.error);
+    failed.warnings = std::move(result.warnings);
+    return failed;
 }
 
-}  // namespace
-
-ReadResult readGltfMemory(const std::vector<unsigned char>& bytes, const std::string& name, const std::string& baseDir) {
-    return guardedRead(name, [&](std::vector<std::string>& warnings) {
-        const tinygltf::Model model = parseModel(bytes, baseDir, warnings);
+/// `assemble(model, warnings)` over the parsed file in `bytes`.
+template <typename Result, typename Assemble>
+Result readMemory(const std::vector<unsigned char>& bytes, const std::string& name, const std::string& baseDir,
+                  Assemble&& assemble) {
+    return guardedRead<Result>(name, [&](Result& result) {
+        const tinygltf::Model model = parseModel(bytes, baseDir, result.warnings);
         checkRequiredExtensions(model);
-        return assembleScene(model, warnings);
+        assemble(model, result);
     });
 }
 
-ReadResult readGltfFile(const std::string& path) {
+/// The file's bytes and the folder its external URIs resolve from; an error result when unreadable.
+template <typename Result, typename Assemble>
+Result readFile(const std::string& path, Assemble&& assemble) {
     std::vector<unsigned char> bytes;
-    ReadResult opened = guardedRead(path, [&](std::vector<std::string>&) {
-        bytes = readWholeFile(path);
-        return Mesh{};
-    });
+    Result opened = guardedRead<Result>(path, [&](Result&) { bytes = readWholeFile(path); });
     if (!opened.ok) return opened;
     std::string baseDir;
     try {
         baseDir = std::filesystem::path(path).parent_path().string();
     } catch (...) {  // path conversion can throw on odd encodings; then URIs resolve from the working directory
     }
-    return readGltfMemory(bytes, path, baseDir);
+    return readMemory<Result>(bytes, path, baseDir, assemble);
 }
+
+void assembleSceneInto(const tinygltf::Model& model, ReadResult& result) {
+    result.mesh = assembleScene(model, result.warnings);
+}
+
+void assembleNodesInto(const tinygltf::Model& model, ReadNodesResult& result) {
+    result.nodes = assembleNodes(model, result.warnings);
+}
+
+}  // namespace
+
+ReadResult readGltfMemory(const std::vector<unsigned char>& bytes, const std::string& name, const std::string& baseDir) {
+    return readMemory<ReadResult>(bytes, name, baseDir, assembleSceneInto);
+}
+
+ReadResult readGltfFile(const std::string& path) { return readFile<ReadResult>(path, assembleSceneInto); }
+
+ReadNodesResult readGltfNodesMemory(const std::vector<unsigned char>& bytes, const std::string& name,
+                                    const std::string& baseDir) {
+    return readMemory<ReadNodesResult>(bytes, name, baseDir, assembleNodesInto);
+}
+
+ReadNodesResult readGltfNodes(const std::string& path) { return readFile<ReadNodesResult>(path, assembleNodesInto); }
 
 }  // namespace freecut::gltf

@@ -7,9 +7,10 @@
 // two primitives, one per MaterialSlot, each with only the vertices its
 // triangles use.
 //
-// Primitive encoding goes through encodePrimitive(): plain accessors today;
-// KHR_draco_mesh_compression will be a second encoder of the same
-// PrimitiveGeometry.
+// Primitive encoding goes through encodePrimitive(): plain accessors, or
+// KHR_draco_mesh_compression (draco_encode.h) where the accessors keep their
+// count, type and POSITION bounds but have no bufferView. All primitives of a
+// node share one position quantization grid, so the node stays watertight.
 
 #include <algorithm>
 #include <array>
@@ -22,9 +23,11 @@
 
 #include <glm/geometric.hpp>
 
+#include "draco_encode.h"
 #include "format_error.h"
 #include "freecut/gltf/gltf.h"
 #include "material_slots.h"
+#include "primitive_geometry.h"
 #include "tinygltf_config.h"
 
 namespace freecut::gltf {
@@ -32,8 +35,11 @@ namespace freecut::gltf {
 namespace {
 
 using detail::fail;
+using detail::PositionGrid;
+using detail::PrimitiveGeometry;
 
 constexpr const char* kGenerator = "freecut";
+constexpr const char* kDracoExtension = "KHR_draco_mesh_compression";
 constexpr std::size_t kViewAlignment = 4;  // glTF: accessor offsets must be multiples of the component size
 /// Below this length a normal or tangent is treated as missing and rebuilt.
 constexpr double kMinDirectionLength = 1e-12;
@@ -80,6 +86,22 @@ public:
         return pushAccessor(std::move(accessor));
     }
 
+    /// An accessor whose data lives in a Draco stream: count and type only, no bufferView.
+    int addDracoAccessor(int componentType, int type, std::size_t count) {
+        tinygltf::Accessor accessor;
+        accessor.componentType = componentType;
+        accessor.count = count;
+        accessor.type = type;
+        return pushAccessor(std::move(accessor));
+    }
+
+    /// Bounds given explicitly (Draco: those of the dequantized positions).
+    void setAccessorBounds(int accessor, const std::array<double, 3>& min, const std::array<double, 3>& max) {
+        tinygltf::Accessor& target = model_.accessors[static_cast<std::size_t>(accessor)];
+        target.minValues.assign(min.begin(), min.end());
+        target.maxValues.assign(max.begin(), max.end());
+    }
+
     int addIndexAccessor(const std::vector<std::uint32_t>& indices) {
         tinygltf::Accessor accessor;
         accessor.bufferView = addView(indices.data(), indices.size() * sizeof(std::uint32_t),
@@ -116,17 +138,6 @@ private:
 };
 
 // ---------------------------------------------------------------- geometry
-
-/// One material slot of one mesh, vertices compacted, attributes as stored floats.
-struct PrimitiveGeometry {
-    std::vector<float> positions;  ///< xyz per vertex
-    std::vector<float> normals;    ///< xyz, unit, or empty
-    std::vector<float> uvs;        ///< uv, or empty
-    std::vector<float> tangents;   ///< xyzw, unit xyz and w = +-1, or empty
-    std::vector<float> colors;     ///< rgba in [0,1], or empty
-    std::vector<std::uint32_t> indices;
-    [[nodiscard]] std::size_t vertexCount() const { return positions.size() / 3; }
-};
 
 template <typename Vec>
 void appendComponents(std::vector<float>& out, const Vec& v) {
@@ -226,9 +237,40 @@ tinygltf::Primitive encodePlainPrimitive(BufferBuilder& buffers, const Primitive
     return primitive;
 }
 
-/// The encoder seam: `options.draco` will choose a Draco encoder here.
-tinygltf::Primitive encodePrimitive(BufferBuilder& buffers, const PrimitiveGeometry& g, const WriteOptions&) {
-    return encodePlainPrimitive(buffers, g);
+detail::DracoSettings dracoSettings(const WriteOptions& options) {
+    return {options.positionBits, options.normalBits, options.uvBits, options.compressionLevel};
+}
+
+/// KHR_draco_mesh_compression: one Draco stream in one bufferView; the
+/// accessors describe what decoding yields.
+tinygltf::Primitive encodeCompressedPrimitive(BufferBuilder& buffers, const PrimitiveGeometry& g, const PositionGrid& grid,
+                                             const WriteOptions& options) {
+    const detail::DracoPrimitive draco = detail::encodeDracoPrimitive(g, grid, dracoSettings(options));
+    tinygltf::Primitive primitive;
+    primitive.mode = TINYGLTF_MODE_TRIANGLES;
+    tinygltf::Value::Object dracoAttributes;
+    auto declare = [&](const std::string& semantic, int dracoId, int type) {
+        if (dracoId < 0) return;
+        primitive.attributes[semantic] = buffers.addDracoAccessor(TINYGLTF_COMPONENT_TYPE_FLOAT, type, draco.vertexCount);
+        dracoAttributes[semantic] = tinygltf::Value(dracoId);
+    };
+    declare("POSITION", draco.positionId, TINYGLTF_TYPE_VEC3);
+    declare("NORMAL", draco.normalId, TINYGLTF_TYPE_VEC3);
+    declare("TEXCOORD_0", draco.uvId, TINYGLTF_TYPE_VEC2);
+    declare("TANGENT", draco.tangentId, TINYGLTF_TYPE_VEC4);
+    declare("COLOR_0", draco.colorId, TINYGLTF_TYPE_VEC4);
+    buffers.setAccessorBounds(primitive.attributes["POSITION"], draco.positionMin, draco.positionMax);
+    primitive.indices = buffers.addDracoAccessor(TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, draco.indexCount);
+    const int view = buffers.addView(draco.bytes.data(), draco.bytes.size(), 0);  // compressed data has no target
+    primitive.extensions[kDracoExtension] = tinygltf::Value(tinygltf::Value::Object{
+        {"bufferView", tinygltf::Value(view)}, {"attributes", tinygltf::Value(std::move(dracoAttributes))}});
+    return primitive;
+}
+
+/// The encoder seam: `options.draco` chooses the Draco encoder; `grid` is the node's.
+tinygltf::Primitive encodePrimitive(BufferBuilder& buffers, const PrimitiveGeometry& g, const PositionGrid& grid,
+                                    const WriteOptions& options) {
+    return options.draco ? encodeCompressedPrimitive(buffers, g, grid, options) : encodePlainPrimitive(buffers, g);
 }
 
 // ---------------------------------------------------------------- materials
@@ -303,15 +345,24 @@ int addMesh(tinygltf::Model& model, BufferBuilder& buffers, MaterialTable& mater
     if (const MeshDataError error = checkMeshData(node.mesh); error != MeshDataError::None) {
         fail("node '" + node.name + "': " + toString(error));
     }
+    constexpr std::array kSlots{MaterialSlot::Surface, MaterialSlot::Interior};
+    std::vector<PrimitiveGeometry> geometries;
+    for (const MaterialSlot slot : kSlots) {
+        geometries.push_back(extractSlot(node.mesh, slot));
+        requireFiniteFloats(geometries.back().positions, "node '" + node.name + "' position");
+        makeDirectionsValid(geometries.back());
+    }
+    // One grid for the whole node: shared rim vertices quantize identically.
+    const PositionGrid grid = detail::enclosingGrid(geometries);
+    if (options.draco) {
+        for (PrimitiveGeometry& geometry : geometries) detail::snapToGrid(geometry, grid, options.positionBits);
+    }
     tinygltf::Mesh mesh;
     mesh.name = node.name;
-    for (const MaterialSlot slot : {MaterialSlot::Surface, MaterialSlot::Interior}) {
-        PrimitiveGeometry geometry = extractSlot(node.mesh, slot);
-        if (geometry.indices.empty()) continue;
-        requireFiniteFloats(geometry.positions, "node '" + node.name + "' position");
-        makeDirectionsValid(geometry);
-        tinygltf::Primitive primitive = encodePrimitive(buffers, geometry, options);
-        primitive.material = materials.indexOf(slot);
+    for (std::size_t s = 0; s < kSlots.size(); ++s) {
+        if (geometries[s].indices.empty()) continue;
+        tinygltf::Primitive primitive = encodePrimitive(buffers, geometries[s], grid, options);
+        primitive.material = materials.indexOf(kSlots[s]);
         mesh.primitives.push_back(std::move(primitive));
     }
     if (mesh.primitives.empty()) return -1;
@@ -341,6 +392,10 @@ tinygltf::Model buildModel(const std::vector<ExportNode>& nodes, const WriteOpti
     }
     model.scenes.push_back(std::move(scene));
     model.defaultScene = 0;
+    if (options.draco && !model.meshes.empty()) {
+        model.extensionsUsed.push_back(kDracoExtension);
+        model.extensionsRequired.push_back(kDracoExtension);  // no uncompressed fallback is written
+    }
     return model;
 }
 
@@ -385,7 +440,6 @@ bool guarded(const std::string& context, std::string& error, Body&& body) {
 EncodeResult encodeGlb(const std::vector<ExportNode>& nodes, const WriteOptions& options) {
     EncodeResult result;
     result.ok = guarded("", result.error, [&] {
-        if (options.draco) fail("KHR_draco_mesh_compression export is not implemented yet (use draco = false)");
         result.bytes = serializeGlb(buildModel(nodes, options));
     });
     if (!result.ok) result.bytes.clear();

@@ -1,6 +1,6 @@
 #pragma once
 // glTF 2.0 (.gltf / .glb) reading and writing for freecut meshes, through
-// tinygltf, with KHR_draco_mesh_compression decoding (and, later, encoding).
+// tinygltf, with KHR_draco_mesh_compression decoding and encoding.
 // No exceptions cross this boundary: results carry ok + a message.
 
 #include <string>
@@ -34,6 +34,26 @@ struct ReadResult {
 [[nodiscard]] ReadResult readGltfMemory(const std::vector<unsigned char>& bytes, const std::string& name,
                                         const std::string& baseDir = "");
 
+struct NodeMesh {
+    std::string name;  ///< the node's name ("piece_0" in files from writeGlb); may be empty
+    Mesh mesh;         ///< the node's triangle primitives, node transforms applied (scene space)
+};
+
+struct ReadNodesResult {
+    bool ok = false;
+    std::vector<NodeMesh> nodes;  ///< one per node instance that has triangles, in scene order
+    std::string error;
+    std::vector<std::string> warnings;
+};
+
+/// readGltfFile without merging: one mesh per node, e.g. one per piece of a
+/// writeGlb file, so that each piece can be checked (closed, volume) alone.
+/// Same reading rules and errors as readGltfFile.
+[[nodiscard]] ReadNodesResult readGltfNodes(const std::string& path);
+/// Same from memory.
+[[nodiscard]] ReadNodesResult readGltfNodesMemory(const std::vector<unsigned char>& bytes, const std::string& name,
+                                                  const std::string& baseDir = "");
+
 struct ExportNode {
     std::string name;             ///< node (and mesh) name, e.g. "piece_0"
     Mesh mesh;                    ///< in the node's local frame
@@ -51,7 +71,14 @@ struct MaterialDesc {
 struct WriteOptions {
     MaterialDesc surface{"surface", {0.8f, 0.8f, 0.8f, 1.0f}, 0.0f, 0.8f, {}};  ///< slot Surface
     MaterialDesc interior{"interior", {0.85f, 0.3f, 0.25f, 1.0f}, 0.0f, 0.9f, {}};  ///< slot Interior
-    bool draco = false;   ///< KHR_draco_mesh_compression (export issue); false writes plain accessors
+    bool draco = false;   ///< KHR_draco_mesh_compression (in extensionsRequired); false writes plain accessors
+    // Draco settings (used when draco is true). Every primitive of one node
+    // shares one position grid, the node's bounding cube, so pieces stay
+    // watertight after decoding.
+    int positionBits = 14;     ///< POSITION quantization, bits per axis over the node's largest extent (1..30)
+    int normalBits = 10;       ///< NORMAL quantization, bits (octahedral, 1..30)
+    int uvBits = 12;           ///< TEXCOORD_0 quantization, bits per axis over the UV range (1..30)
+    int compressionLevel = 7;  ///< 0 (fastest encode) .. 10 (smallest file); Draco speed = 10 - level
 };
 
 struct WriteResult {
@@ -62,7 +89,10 @@ struct WriteResult {
 
 /// Writes one .glb: one node per ExportNode, each with a mesh of up to two
 /// primitives ("surface", "interior") split by MaterialSlot. POSITION (float),
-/// NORMAL, TEXCOORD_0, TANGENT, COLOR_0 when present; uint32 indices.
+/// NORMAL, TEXCOORD_0, TANGENT, COLOR_0 when present; uint32 indices. With
+/// options.draco each primitive is one KHR_draco_mesh_compression stream
+/// (TANGENT and COLOR_0 lossless); its accessors carry the decoded counts and
+/// the dequantized POSITION bounds.
 [[nodiscard]] WriteResult writeGlb(const std::string& path, const std::vector<ExportNode>& nodes,
                                    const WriteOptions& options = {});
 
