@@ -47,3 +47,9 @@ if(TARGET meshslice AND TARGET freecut_tools_tests)
   target_compile_definitions(freecut_tools_tests PRIVATE FREECUT_MESHSLICE_EXE="$<TARGET_FILE:meshslice>")
   add_dependencies(freecut_tools_tests meshslice)
 endif()
+
+# One single-run pass of the benchmark: it must run to the end; it asserts no times.
+if(TARGET slicebench)
+  add_test(NAME SliceBench.SmokeSingleRun COMMAND slicebench --runs 1)
+  set_tests_properties(SliceBench.SmokeSingleRun PROPERTIES TIMEOUT 300)
+endif()

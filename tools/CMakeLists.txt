@@ -15,3 +15,8 @@ add_executable(mkassets mkassets.cpp ${FREECUT_ASSETGEN_SOURCES})
 target_include_directories(mkassets PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mkassets PRIVATE freecut_gltf freecut_cut freecut_warnings)
 target_compile_definitions(mkassets PRIVATE FREECUT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+
+# slicebench: Tables 2 and 3 and the Newton comparison (tools/freecut bench).
+add_executable(slicebench slicebench.cpp)
+target_link_libraries(slicebench PRIVATE freecut_io freecut_cut nlohmann_json::nlohmann_json freecut_warnings)
+target_compile_definitions(slicebench PRIVATE FREECUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

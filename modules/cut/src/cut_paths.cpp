@@ -26,7 +26,9 @@ public:
     };
 
     void build(const Mesh& mesh, const Welding& welding, const CandidateResult& candidates,
-               const RuledSurface& surface, const SurfaceImage& image, double snapDistance, CutPaths& paths) {
+               const RuledSurface& surface, const SurfaceImage& image, const CutPathOptions& options, CutPaths& paths) {
+        const double snapDistance = options.snapDistance;
+        newton_ = options.newtonReference;
         ranges_.reserve(candidates.triangles.size() * 2);
         for (std::uint32_t t : candidates.triangles) {
             for (int k = 0; k < 3; ++k) {
@@ -65,7 +67,11 @@ private:
             for (std::uint32_t s = 0; s < surface.spans.size(); ++s) spans_.push_back(s);
         }
         hits_.clear();
-        intersectLineSpans(surface, p, d, spans_, hits_);
+        if (newton_) {
+            hits_ = intersectLineNewton(surface, p, d);
+        } else {
+            intersectLineSpans(surface, p, d, spans_, hits_);
+        }
         const double length = glm::length(d);
         const double snapT = length > 0.0 ? snapDistance / length : 0.0;
         Range range;
@@ -88,6 +94,7 @@ private:
     std::unordered_map<std::uint64_t, Range> ranges_;
     std::vector<std::uint32_t> spans_;
     std::vector<LineHit> hits_;
+    bool newton_ = false;
 };
 
 struct Event {
@@ -427,7 +434,7 @@ CutPaths traceCutPaths(const Mesh& mesh, const Welding& welding, const Candidate
                        const RuledSurface& surface, const SurfaceImage& image, const CutPathOptions& options) {
     CutPaths paths;
     EdgeCrossingTable table;
-    table.build(mesh, welding, candidates, surface, image, options.snapDistance, paths);
+    table.build(mesh, welding, candidates, surface, image, options, paths);
     PathTracer tracer(mesh, welding, surface, options, paths);
     for (std::uint32_t t : candidates.triangles) {
         tracer.traceTriangle(t, table);

@@ -52,6 +52,9 @@ struct CutOptions {
     /// Close every piece with its caps. false stops after the split and
     /// returns pieces with open cut boundaries (Piece::loops says where).
     bool caps = true;
+    /// Benchmark only (the paper's Figure 17): intersect edges by the general
+    /// Newton line–surface solve instead of PCI+LLI. Slower, may miss roots.
+    bool newtonIntersection = false;
     FitOptions fit;  ///< B-spline fitting limits
 };
 

@@ -86,6 +86,7 @@ struct CutPaths {
 struct CutPathOptions {
     double snapDistance = 0.0;     ///< world units; crossings this close to a vertex become the vertex
     double chordTolerance = 0.0;   ///< world units; max distance of the in-triangle cut from the true curve
+    bool newtonReference = false;  ///< benchmark only: intersect edges by the general Newton solve, not PCI+LLI
 };
 
 /// The cut loops as geometry: per loop, per node, the world point (bit-identical

@@ -1,0 +1,236 @@
+// slicebench [--scene NAME] [--runs N] [--csv FILE]
+//
+// The paper's Table 2 (milliseconds per stage, candidate faces) and Table 3
+// (intersection points and degenerate faces against the same curve
+// discretised into 30 and 100 segments), plus Figure 17 (PCI+LLI against the
+// general Newton line–surface solve in the intersection stage), on fixed
+// scenes: the meshes of ../shared/meshes and the project's assets, each with
+// a freeform and a straight stroke from tools/bench/. Medians of N runs after
+// one warm-up; a progress line on stderr; Markdown on stdout.
+
+#include <algorithm>
+#include <charconv>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "freecut/cut/cut.h"
+#include "freecut/io/mesh_io.h"
+#include "freecut/io/stroke_io.h"
+
+namespace {
+
+using freecut::CutOptions;
+using freecut::CutResult;
+using freecut::StageTimings;
+
+constexpr int kDefaultRuns = 20;
+constexpr int kCoarseSegments = 30;
+constexpr int kFineSegments = 100;
+
+struct Arguments {
+    std::string scene;
+    int runs = kDefaultRuns;
+    std::string csv;
+};
+
+struct Spread {
+    double median = 0.0, min = 0.0, max = 0.0;
+};
+
+Spread spreadOf(std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    return {n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]), values.front(), values.back()};
+}
+
+struct StageSpreads {
+    Spread ruledSurface, candidates, intersection, split, caps, merge, total;
+};
+
+struct Row {
+    std::string scene, stroke, status;
+    std::size_t triangles = 0, candidates = 0, points = 0, degenerate = 0, pieces = 0;
+    StageSpreads ms;
+    std::size_t points30 = 0, points100 = 0, degenerate30 = 0, degenerate100 = 0;
+    double newtonIntersectionMs = 0.0;
+    std::size_t newtonPoints = 0;
+};
+
+// The surface of the same curve sampled at n + 1 points and joined by lines.
+freecut::RuledSurface discretised(const freecut::RuledSurface& surface, int segments) {
+    std::vector<glm::dvec3> points;
+    for (int i = 0; i <= segments; ++i) points.push_back(freecut::evaluate(surface.curve, double(i) / segments));
+    freecut::BSpline polyline = freecut::makeUniformBSpline(points, 1);
+    return surface.kind == freecut::SurfaceKind::Cylinder ? freecut::makeCylinder(std::move(polyline), surface.direction)
+                                                          : freecut::makeCone(std::move(polyline), surface.apex);
+}
+
+StageSpreads timeCuts(const freecut::Mesh& mesh, const freecut::PreparedMesh& prepared, const freecut::Stroke& stroke,
+                      const CutOptions& options, int runs) {
+    std::vector<double> stages[7];
+    (void)freecut::cutMesh(mesh, prepared, stroke, options);  // warm-up
+    for (int r = 0; r < runs; ++r) {
+        const StageTimings ms = freecut::cutMesh(mesh, prepared, stroke, options).stats.ms;
+        const double values[7] = {ms.ruledSurface, ms.candidates, ms.intersection, ms.split, ms.caps, ms.merge, ms.total};
+        for (int k = 0; k < 7; ++k) stages[k].push_back(values[k]);
+    }
+    return {spreadOf(stages[0]), spreadOf(stages[1]), spreadOf(stages[2]), spreadOf(stages[3]),
+            spreadOf(stages[4]), spreadOf(stages[5]), spreadOf(stages[6])};
+}
+
+double medianIntersectionMs(const freecut::Mesh& mesh, const freecut::PreparedMesh& prepared,
+                            const freecut::RuledSurface& surface, const CutOptions& options, int runs,
+                            std::size_t& points) {
+    std::vector<double> values;
+    for (int r = 0; r < runs; ++r) {
+        const CutResult result = freecut::cutMesh(mesh, prepared, surface, options);
+        values.push_back(result.stats.ms.intersection);
+        points = result.stats.intersectionPoints;
+    }
+    return spreadOf(values).median;
+}
+
+Row benchScene(const std::string& scene, const std::string& strokeName, const freecut::Mesh& mesh,
+               const freecut::Stroke& stroke, int runs) {
+    Row row;
+    row.scene = scene;
+    row.stroke = strokeName;
+    row.triangles = mesh.triangleCount();
+    const freecut::PreparedMesh prepared = freecut::prepareMesh(mesh);
+    const CutOptions options;
+    const CutResult first = freecut::cutMesh(mesh, prepared, stroke, options);
+    row.status = freecut::toString(first.status);
+    row.candidates = first.stats.candidateFaces;
+    row.points = first.stats.intersectionPoints;
+    row.degenerate = first.stats.degenerateFaces;
+    row.pieces = first.pieces.size();
+    if (first.status != freecut::CutStatus::Cut) return row;
+    row.ms = timeCuts(mesh, prepared, stroke, options, runs);
+
+    const freecut::StrokeSurfaceResult surface = freecut::buildRuledSurface(stroke);
+    for (int segments : {kCoarseSegments, kFineSegments}) {
+        const CutResult polyline = freecut::cutMesh(mesh, prepared, discretised(surface.surface, segments), options);
+        (segments == kCoarseSegments ? row.points30 : row.points100) = polyline.stats.intersectionPoints;
+        (segments == kCoarseSegments ? row.degenerate30 : row.degenerate100) = polyline.stats.degenerateFaces;
+    }
+    CutOptions newton = options;
+    newton.newtonIntersection = true;
+    newton.caps = false;
+    row.newtonIntersectionMs = medianIntersectionMs(mesh, prepared, surface.surface, newton, std::max(3, runs / 4), row.newtonPoints);
+    return row;
+}
+
+std::string fixed(double value, int digits = 2) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
+    return buffer;
+}
+
+void printTables(const std::vector<Row>& rows, int runs) {
+    std::printf("## Table 2: milliseconds per stage (median of %d, [min-max] for the total)\n\n", runs);
+    std::printf("| scene | stroke | triangles | candidate faces | ruled surface | candidates | intersection | split | caps | merge | total | tris/ms | pieces |\n");
+    std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    for (const Row& r : rows) {
+        if (r.status != "cut") {
+            std::printf("| %s | %s | %zu | %zu | %s | | | | | | | | |\n", r.scene.c_str(), r.stroke.c_str(), r.triangles, r.candidates, r.status.c_str());
+            continue;
+        }
+        const StageSpreads& m = r.ms;
+        std::printf("| %s | %s | %zu | %zu | %s | %s | %s | %s | %s | %s | %s [%s-%s] | %s | %zu |\n", r.scene.c_str(), r.stroke.c_str(),
+                    r.triangles, r.candidates, fixed(m.ruledSurface.median).c_str(), fixed(m.candidates.median).c_str(),
+                    fixed(m.intersection.median).c_str(), fixed(m.split.median).c_str(), fixed(m.caps.median).c_str(),
+                    fixed(m.merge.median).c_str(), fixed(m.total.median).c_str(), fixed(m.total.min).c_str(),
+                    fixed(m.total.max).c_str(), fixed(double(r.triangles) / m.total.median, 0).c_str(), r.pieces);
+    }
+    std::printf("\n## Table 3: boundary quality on the same curve, and Figure 17: intersection stage, PCI+LLI vs Newton\n\n");
+    std::printf("| scene | stroke | points: freecut | 30 segments | 100 segments | degenerate: freecut | 30 seg. | 100 seg. | intersection ms: PCI+LLI | Newton | speed-up | Newton points |\n");
+    std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    for (const Row& r : rows) {
+        if (r.status != "cut") continue;
+        std::printf("| %s | %s | %zu | %zu | %zu | %zu | %zu | %zu | %s | %s | %sx | %zu |\n", r.scene.c_str(), r.stroke.c_str(), r.points,
+                    r.points30, r.points100, r.degenerate, r.degenerate30, r.degenerate100,
+                    fixed(r.ms.intersection.median, 3).c_str(), fixed(r.newtonIntersectionMs, 3).c_str(),
+                    fixed(r.newtonIntersectionMs / std::max(r.ms.intersection.median, 1e-9), 1).c_str(), r.newtonPoints);
+    }
+}
+
+bool writeCsv(const std::string& path, const std::vector<Row>& rows) {
+    std::ofstream out(path);
+    out << "scene,stroke,status,triangles,candidates,points,degenerate,pieces,ruled_surface_ms,candidates_ms,"
+           "intersection_ms,split_ms,caps_ms,merge_ms,total_ms,total_min_ms,total_max_ms,points_30,points_100,"
+           "degenerate_30,degenerate_100,newton_intersection_ms\n";
+    for (const Row& r : rows) {
+        const StageSpreads& m = r.ms;
+        out << r.scene << ',' << r.stroke << ',' << r.status << ',' << r.triangles << ',' << r.candidates << ',' << r.points << ','
+            << r.degenerate << ',' << r.pieces << ',' << m.ruledSurface.median << ',' << m.candidates.median << ','
+            << m.intersection.median << ',' << m.split.median << ',' << m.caps.median << ',' << m.merge.median << ','
+            << m.total.median << ',' << m.total.min << ',' << m.total.max << ',' << r.points30 << ',' << r.points100 << ','
+            << r.degenerate30 << ',' << r.degenerate100 << ',' << r.newtonIntersectionMs << '\n';
+    }
+    return static_cast<bool>(out);
+}
+
+int parseArguments(int argc, char** argv, Arguments& args) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if ((a == "--scene" || a == "--runs" || a == "--csv") && i + 1 < argc) {
+            const std::string v = argv[++i];
+            if (a == "--scene") args.scene = v;
+            if (a == "--csv") args.csv = v;
+            if (a == "--runs") {
+                const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), args.runs);
+                if (ec != std::errc() || ptr != v.data() + v.size() || args.runs < 1) return 2;
+            }
+        } else {
+            std::fprintf(stderr, "usage: slicebench [--scene NAME] [--runs N] [--csv FILE]\n");
+            return 2;
+        }
+    }
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    Arguments args;
+    if (const int usage = parseArguments(argc, argv, args); usage != 0) return usage;
+    const std::filesystem::path root = FREECUT_SOURCE_DIR;
+    std::ifstream scenesFile(root / "tools/bench/scenes.json");
+    const nlohmann::json scenes = nlohmann::json::parse(scenesFile, nullptr, false);
+    if (scenes.is_discarded()) {
+        std::fprintf(stderr, "slicebench: cannot read tools/bench/scenes.json\n");
+        return 1;
+    }
+    std::vector<Row> rows;
+    std::size_t index = 0;
+    for (const auto& [scene, path] : scenes.items()) {
+        ++index;
+        if (!args.scene.empty() && scene != args.scene) continue;
+        const freecut::io::LoadResult mesh = freecut::io::readMeshFile((root / path.get<std::string>()).string());
+        if (!mesh.ok) {
+            std::fprintf(stderr, "slicebench: skipping %s: %s\n", scene.c_str(), mesh.error.c_str());
+            continue;
+        }
+        for (const char* kind : {"freeform", "straight"}) {
+            std::fprintf(stderr, "\rslicebench: %zu/%zu %s (%s)          ", index, scenes.size(), scene.c_str(), kind);
+            const auto strokes = freecut::io::readStrokeFile((root / "tools/bench" / (scene + "-" + kind + ".json")).string());
+            if (!strokes.ok) {
+                std::fprintf(stderr, "\nslicebench: %s\n", strokes.error.c_str());
+                return 1;
+            }
+            rows.push_back(benchScene(scene, kind, mesh.mesh, strokes.strokes.front(), args.runs));
+        }
+    }
+    std::fprintf(stderr, "\n");
+    printTables(rows, args.runs);
+    if (!args.csv.empty() && !writeCsv(args.csv, rows)) {
+        std::fprintf(stderr, "slicebench: cannot write %s\n", args.csv.c_str());
+        return 1;
+    }
+    return 0;
+}
