@@ -1,14 +1,20 @@
-// meshslice INPUT --stroke STROKE.json [-o OUT.glb] [--report REPORT.json]
-//           [--tolerance X] [--resolution N] [--repeat N] [--no-draco]
+// meshslice INPUT --stroke STROKE.json [-o OUT.glb | -o DIR/ [--format stl|obj|glb]]
+//           [--report REPORT.json] [--tolerance X] [--resolution N] [--repeat N]
+//           [--no-draco] [--draco-position-bits N] [--draco-normal-bits N]
+//           [--draco-uv-bits N] [--draco-level N]
 //
 // Cuts a mesh file with the strokes of a stroke file (applied in order, each
-// to every piece the earlier ones made) and writes the pieces and a report.
+// to every piece the earlier ones made) and writes the pieces and a report:
+// one .glb with a node per piece (Draco-compressed unless --no-draco), or,
+// when -o names a folder (trailing '/' or an existing folder), one file per
+// piece, piece_0.stl ... (STL for 3D printing, OBJ, or one-node .glb each).
 // Exit codes: 0 cut and written; 1 bad input (nothing written); 2 usage;
 // 3 valid input but nothing was cut (the report says why; no mesh written).
 
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -33,6 +39,16 @@ constexpr int kExitBadInput = 1;
 constexpr int kExitUsage = 2;
 constexpr int kExitNothingCut = 3;
 
+/// Draco defaults (the issue's): fine enough that pieces fit to ~1/16000 of their size.
+constexpr int kDefaultPositionBits = 14;
+constexpr int kDefaultNormalBits = 10;
+constexpr int kDefaultUvBits = 12;
+constexpr int kDefaultDracoLevel = 7;
+constexpr int kMaxQuantizationBits = 30;  // Draco's limit
+constexpr int kMaxDracoLevel = 10;
+
+enum class PieceFormat { Glb, Stl, Obj };
+
 struct Arguments {
     std::string input;
     std::string strokeFile;
@@ -42,17 +58,30 @@ struct Arguments {
     int resolution = 0;
     int repeat = 0;
     bool draco = true;
+    int positionBits = kDefaultPositionBits;
+    int normalBits = kDefaultNormalBits;
+    int uvBits = kDefaultUvBits;
+    int dracoLevel = kDefaultDracoLevel;
+    std::optional<PieceFormat> format;  ///< set by --format; needs -o DIR/
 };
 
 void printUsage(std::FILE* to) {
     std::fprintf(to,
-                 "usage: meshslice INPUT --stroke STROKE.json [-o OUT.glb] [--report REPORT.json]\n"
-                 "                 [--tolerance X] [--resolution N] [--repeat N] [--no-draco]\n"
+                 "usage: meshslice INPUT --stroke STROKE.json [-o OUT.glb | -o DIR/ [--format stl|obj|glb]]\n"
+                 "                 [--report REPORT.json] [--tolerance X] [--resolution N] [--repeat N]\n"
+                 "                 [--no-draco] [--draco-position-bits N] [--draco-normal-bits N]\n"
+                 "                 [--draco-uv-bits N] [--draco-level N]\n"
+                 "  -o DIR/         one file per piece in DIR (piece_0.glb, ...; see --format)\n"
+                 "  --format F      file format per piece with -o DIR/: glb (default), stl or obj\n"
                  "  --tolerance X   B-spline fitting tolerance (pixels for screen strokes, world units\n"
                  "                  for world strokes), overriding the stroke file's\n"
                  "  --resolution N  cap grid resolution (N x N samples over the cap's domain; 0 = automatic)\n"
                  "  --repeat N      run each cut N more times after the first and report median times\n"
-                 "  --no-draco      write plain glTF accessors instead of Draco-compressed geometry\n");
+                 "  --no-draco      write plain glTF accessors instead of Draco-compressed geometry\n"
+                 "  --draco-position-bits N  position quantization bits, 1..30 (default 14)\n"
+                 "  --draco-normal-bits N    normal quantization bits, 1..30 (default 10)\n"
+                 "  --draco-uv-bits N        texture coordinate quantization bits, 1..30 (default 12)\n"
+                 "  --draco-level N          Draco compression level, 0 (fast) .. 10 (small) (default 7)\n");
 }
 
 template <typename T>
@@ -60,6 +89,44 @@ bool parseNumber(const std::string& text, T& value) {
     const char* end = text.data() + text.size();
     const auto [ptr, ec] = std::from_chars(text.data(), end, value);
     return ec == std::errc() && ptr == end;
+}
+
+std::optional<PieceFormat> parseFormat(const std::string& name) {
+    if (name == "glb") return PieceFormat::Glb;
+    if (name == "stl") return PieceFormat::Stl;
+    if (name == "obj") return PieceFormat::Obj;
+    return std::nullopt;
+}
+
+// An integer option in [low, high]; returns the usage error, or an empty string.
+std::string parseBoundedInt(const std::string& flag, const std::string& text, int low, int high, int& value) {
+    if (!parseNumber(text, value) || value < low || value > high) {
+        return flag + " needs an integer in " + std::to_string(low) + ".." + std::to_string(high);
+    }
+    return {};
+}
+
+// The Draco options and --format; returns the usage error, or an empty string.
+std::string parseExportOption(const std::string& flag, const std::string& v, Arguments& args) {
+    if (flag == "--draco-position-bits") return parseBoundedInt(flag, v, 1, kMaxQuantizationBits, args.positionBits);
+    if (flag == "--draco-normal-bits") return parseBoundedInt(flag, v, 1, kMaxQuantizationBits, args.normalBits);
+    if (flag == "--draco-uv-bits") return parseBoundedInt(flag, v, 1, kMaxQuantizationBits, args.uvBits);
+    if (flag == "--draco-level") return parseBoundedInt(flag, v, 0, kMaxDracoLevel, args.dracoLevel);
+    args.format = parseFormat(v);  // --format
+    return args.format ? "" : "--format needs stl, obj or glb";
+}
+
+bool isExportOption(const std::string& flag) {
+    return flag == "--draco-position-bits" || flag == "--draco-normal-bits" || flag == "--draco-uv-bits" ||
+           flag == "--draco-level" || flag == "--format";
+}
+
+// -o names a folder: a trailing separator, or a folder that exists.
+bool outputIsFolder(const std::string& output) {
+    if (output.empty()) return false;
+    if (output.back() == '/' || output.back() == '\\') return true;
+    std::error_code ignored;
+    return std::filesystem::is_directory(output, ignored);
 }
 
 // Returns the usage error, or an empty string.
@@ -90,6 +157,10 @@ std::string parseArguments(int argc, char** argv, Arguments& args) {
             if (a == "--repeat" && (!parseNumber(*v, args.repeat) || args.repeat < 0)) {
                 return "--repeat needs an integer >= 0";
             }
+        } else if (isExportOption(a)) {
+            const std::optional<std::string> v = value(a.c_str());
+            if (!v) return a + " needs a value";
+            if (std::string problem = parseExportOption(a, *v, args); !problem.empty()) return problem;
         } else if (a == "--no-draco") {
             args.draco = false;
         } else if (!a.empty() && a[0] == '-') {
@@ -102,6 +173,7 @@ std::string parseArguments(int argc, char** argv, Arguments& args) {
     }
     if (args.input.empty()) return "no input mesh";
     if (args.strokeFile.empty()) return "no --stroke file";
+    if (args.format && !outputIsFolder(args.output)) return "--format needs -o DIR/ (one file per piece)";
     return {};
 }
 
@@ -221,20 +293,82 @@ bool writeReport(const std::string& path, const Json& report) {
     return static_cast<bool>(out);
 }
 
-bool writePieces(const Arguments& args, const std::vector<Piece>& pieces, Json& report) {
-    if (args.output.empty()) return true;
-    std::vector<freecut::gltf::ExportNode> nodes;
-    for (std::size_t i = 0; i < pieces.size(); ++i) nodes.push_back({"piece_" + std::to_string(i), pieces[i].mesh, {}});
+freecut::gltf::WriteOptions exportOptions(const Arguments& args) {
     freecut::gltf::WriteOptions options;
-    // Draco encoding lands with the export issue; until then every file is
-    // plain glTF and --no-draco (already accepted) changes nothing.
-    options.draco = false;
-    const freecut::gltf::WriteResult written = freecut::gltf::writeGlb(args.output, nodes, options);
+    options.draco = args.draco;
+    options.positionBits = args.positionBits;
+    options.normalBits = args.normalBits;
+    options.uvBits = args.uvBits;
+    options.compressionLevel = args.dracoLevel;
+    return options;
+}
+
+freecut::gltf::ExportNode pieceNode(const std::vector<Piece>& pieces, std::size_t i) {
+    return {"piece_" + std::to_string(i), pieces[i].mesh, {}};
+}
+
+// One .glb at `path`; adds its size to `bytes`.
+bool writeGlbFile(const std::string& path, const std::vector<freecut::gltf::ExportNode>& nodes,
+                  const freecut::gltf::WriteOptions& options, std::size_t& bytes) {
+    const freecut::gltf::WriteResult written = freecut::gltf::writeGlb(path, nodes, options);
     if (!written.ok) {
         std::fprintf(stderr, "meshslice: %s\n", written.error.c_str());
         return false;
     }
-    report["output_bytes"] = written.bytes;
+    bytes += written.bytes;
+    return true;
+}
+
+const char* extensionOf(PieceFormat format) {
+    switch (format) {
+        case PieceFormat::Stl: return ".stl";
+        case PieceFormat::Obj: return ".obj";
+        case PieceFormat::Glb: break;
+    }
+    return ".glb";
+}
+
+// One file per piece in the output folder: piece_0.stl, piece_1.stl, ...
+bool writePieceFiles(const Arguments& args, const std::vector<Piece>& pieces, std::size_t& bytes) {
+    const PieceFormat format = args.format.value_or(PieceFormat::Glb);
+    const std::filesystem::path folder(args.output);
+    std::error_code error;
+    std::filesystem::create_directories(folder, error);
+    if (error) {
+        std::fprintf(stderr, "meshslice: cannot create %s: %s\n", args.output.c_str(), error.message().c_str());
+        return false;
+    }
+    const freecut::gltf::WriteOptions options = exportOptions(args);
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+        const freecut::gltf::ExportNode node = pieceNode(pieces, i);
+        const std::string path = (folder / (node.name + extensionOf(format))).string();
+        if (format == PieceFormat::Glb) {
+            if (!writeGlbFile(path, {node}, options, bytes)) return false;
+            continue;
+        }
+        std::string message;
+        const bool ok = format == PieceFormat::Stl ? freecut::io::writeStl(path, node.mesh, &message)
+                                                   : freecut::io::writeObj(path, node.mesh, &message);
+        if (!ok) {
+            std::fprintf(stderr, "meshslice: %s\n", message.c_str());
+            return false;
+        }
+        bytes += std::filesystem::file_size(path, error);
+    }
+    return true;
+}
+
+bool writePieces(const Arguments& args, const std::vector<Piece>& pieces, Json& report) {
+    if (args.output.empty()) return true;
+    std::size_t bytes = 0;
+    if (outputIsFolder(args.output)) {
+        if (!writePieceFiles(args, pieces, bytes)) return false;
+    } else {
+        std::vector<freecut::gltf::ExportNode> nodes;
+        for (std::size_t i = 0; i < pieces.size(); ++i) nodes.push_back(pieceNode(pieces, i));
+        if (!writeGlbFile(args.output, nodes, exportOptions(args), bytes)) return false;
+    }
+    report["output_bytes"] = bytes;
     return true;
 }
 

@@ -1,5 +1,6 @@
 // The meshslice CLI: exit codes, the report, and the pieces it writes.
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -56,6 +57,65 @@ TEST(Meshslice, ThreeStrokesCutTheCrateIntoEightClosedPieces) {
     for (const auto& piece : r["pieces"]) triangles += piece["triangles"].get<std::size_t>();
     EXPECT_EQ(back.mesh.triangleCount(), triangles);
     EXPECT_NEAR(signedVolume(back.mesh), r["input"]["volume"].get<double>(), 1e-5);
+}
+
+std::string crateCommand() {
+    return quotedPath(assetPath("crate.glb")) + " --stroke " + quotedPath(testDataPath("strokes/puzzle_three_strokes.json"));
+}
+
+/// Runs the crate puzzle with `options` and returns the report's output_bytes (0 on failure).
+std::size_t crateOutputBytes(const std::string& name, const std::string& options) {
+    const auto out = scratchDir() / (name + ".glb");
+    const auto report = scratchDir() / (name + ".json");
+    const RunResult run = runMeshslice(crateCommand() + " -o " + quotedPath(out) + " --report " + quotedPath(report) +
+                                       " " + options);
+    EXPECT_EQ(run.exitCode, 0) << run.err;
+    const nlohmann::json r = readJson(report);
+    if (r.is_discarded() || !r.contains("output_bytes")) return 0;
+    EXPECT_EQ(r["output_bytes"].get<std::size_t>(), std::filesystem::file_size(out));
+    return r["output_bytes"].get<std::size_t>();
+}
+
+TEST(Meshslice, DracoFlagsChangeTheOutput) {
+    const std::size_t draco = crateOutputBytes("crate-draco", "");
+    const std::size_t plain = crateOutputBytes("crate-plain", "--no-draco");
+    const std::size_t fine = crateOutputBytes("crate-fine", "--draco-position-bits 20 --draco-normal-bits 12 --draco-uv-bits 16");
+    const std::size_t fast = crateOutputBytes("crate-fast", "--draco-level 0");
+    std::printf("crate puzzle: plain %zu bytes, Draco %zu (finer bits %zu, level 0 %zu)\n", plain, draco, fine, fast);
+    EXPECT_LT(draco, plain) << "Draco is the default";
+    EXPECT_GT(fine, draco) << "more quantization bits, more bytes";
+    EXPECT_GT(fast, 0u);
+    for (const char* bad : {"--draco-position-bits 0", "--draco-normal-bits 31", "--draco-uv-bits x", "--draco-level 11",
+                            "--draco-level", "--format ply -o dir/"}) {
+        EXPECT_EQ(runMeshslice(crateCommand() + " " + bad).exitCode, 2) << bad;
+    }
+    EXPECT_EQ(runMeshslice(crateCommand() + " --format stl -o one-file.stl").exitCode, 2) << "--format needs a folder";
+}
+
+TEST(Meshslice, FolderOutputWritesOneClosedFilePerPiece) {
+    for (const std::string format : {"stl", "obj", "glb"}) {
+        SCOPED_TRACE(format);
+        const auto dir = scratchDir() / ("crate-pieces-" + format);
+        std::filesystem::remove_all(dir);
+        const auto report = scratchDir() / ("crate-pieces-" + format + ".json");
+        const RunResult run = runMeshslice(crateCommand() + " -o " + quotedPath(dir.string() + "/") + " --format " +
+                                           format + " --report " + quotedPath(report));
+        ASSERT_EQ(run.exitCode, 0) << run.err;
+        const nlohmann::json r = readJson(report);
+        ASSERT_EQ(r["pieces"].size(), 8u);
+        std::size_t bytes = 0;
+        for (std::size_t i = 0; i < 8; ++i) {
+            const auto file = dir / ("piece_" + std::to_string(i) + "." + format);
+            ASSERT_TRUE(std::filesystem::exists(file)) << file;
+            bytes += std::filesystem::file_size(file);
+            const io::LoadResult piece = io::readMeshFile(file.string());
+            ASSERT_TRUE(piece.ok) << piece.error;
+            EXPECT_TRUE(analyzeMesh(piece.mesh).closed) << file;
+            EXPECT_EQ(piece.mesh.triangleCount(), r["pieces"][i]["triangles"].get<std::size_t>()) << file;
+        }
+        EXPECT_FALSE(std::filesystem::exists(dir / ("piece_8." + format)));
+        EXPECT_EQ(r["output_bytes"].get<std::size_t>(), bytes);
+    }
 }
 
 TEST(Meshslice, ExitCodesSayWhatHappened) {
