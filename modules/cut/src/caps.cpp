@@ -64,12 +64,12 @@ private:
 };
 
 glm::dvec3 partialU(const RuledSurface& surface, double u, double v) {
-    const glm::dvec3 dc = derivative(surface.curve, u);
+    const glm::dvec3 dc = surface.curveDerivative(u);
     return surface.kind == SurfaceKind::Cylinder ? dc : v * dc;
 }
 
 glm::dvec3 partialV(const RuledSurface& surface, double u) {
-    return surface.kind == SurfaceKind::Cylinder ? surface.direction : evaluate(surface.curve, u) - surface.apex;
+    return surface.kind == SurfaceKind::Cylinder ? surface.direction : surface.curvePoint(u) - surface.apex;
 }
 
 // Ω scaled by the surface's mean metric, so that Delaunay triangles and a

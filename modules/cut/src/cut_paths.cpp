@@ -112,7 +112,7 @@ struct TriangleFrame {
 
 // Does the generator at u pass through the triangle (and, for a cone, in front of the apex)?
 bool generatorInside(const RuledSurface& surface, double u, const TriangleFrame& tri) {
-    const glm::dvec3 c = evaluate(surface.curve, u);
+    const glm::dvec3 c = surface.curvePoint(u);
     const glm::dvec3 o = surface.generatorOrigin(c);
     const glm::dvec3 g = surface.generatorDirection(c);
     int positive = 0, negative = 0;
@@ -133,7 +133,7 @@ bool generatorInside(const RuledSurface& surface, double u, const TriangleFrame&
 
 // The point where the generator at u meets the triangle's plane.
 bool generatorOnPlane(const RuledSurface& surface, double u, const TriangleFrame& tri, LineHit& hit) {
-    const glm::dvec3 c = evaluate(surface.curve, u);
+    const glm::dvec3 c = surface.curvePoint(u);
     const glm::dvec3 o = surface.generatorOrigin(c);
     const glm::dvec3 g = surface.generatorDirection(c);
     const double facing = glm::dot(g, tri.normal);

@@ -242,6 +242,29 @@ StrokeSurfaceResult buildFromWorld(const WorldStroke& stroke, const FitOptions& 
 
 }  // namespace
 
+namespace {
+
+// The span holding u (the last one whose start is at or before u).
+const PolynomialSpan& spanAt(const std::vector<PolynomialSpan>& spans, double u) {
+    const auto it = std::upper_bound(spans.begin(), spans.end(), u,
+                                     [](double value, const PolynomialSpan& span) { return value < span.u0; });
+    return it == spans.begin() ? spans.front() : *(it - 1);
+}
+
+}  // namespace
+
+glm::dvec3 RuledSurface::curvePoint(double u) const {
+    const PolynomialSpan& span = spanAt(spans, u);
+    return evaluateSpan(span, std::clamp((u - span.u0) / (span.u1 - span.u0), 0.0, 1.0));
+}
+
+glm::dvec3 RuledSurface::curveDerivative(double u) const {
+    const PolynomialSpan& span = spanAt(spans, u);
+    const double s = std::clamp((u - span.u0) / (span.u1 - span.u0), 0.0, 1.0);
+    const auto& a = span.coefficients;
+    return (a[1] + s * (2.0 * a[2] + 3.0 * s * a[3])) / (span.u1 - span.u0);
+}
+
 glm::dvec3 RuledSurface::point(double u, double v) const {
     const glm::dvec3 c = evaluate(curve, u);
     return kind == SurfaceKind::Cylinder ? c + v * direction : apex + v * (c - apex);

@@ -34,6 +34,10 @@ struct RuledSurface {
         return kind == SurfaceKind::Cylinder ? direction : curvePoint - apex;
     }
     [[nodiscard]] glm::dvec3 point(double u, double v) const;
+    /// C(u) and C'(u) from the power basis (cheaper than de Boor; same values
+    /// to rounding). Precondition: spans filled; u is clamped to the domain.
+    [[nodiscard]] glm::dvec3 curvePoint(double u) const;
+    [[nodiscard]] glm::dvec3 curveDerivative(double u) const;
     /// dR/du x dR/dv (not normalised). Zero where the surface is singular (cone apex).
     [[nodiscard]] glm::dvec3 normal(double u, double v) const;
 };
