@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "freecut/cut/cut.h"
+#include "freecut/cut/repair.h"
 #include "freecut/io/mesh_io.h"
 #include "freecut/io/stroke_io.h"
 
@@ -175,6 +176,13 @@ bool writeCsv(const std::string& path, const std::vector<Row>& rows) {
     return static_cast<bool>(out);
 }
 
+// A game repairs a mesh's safe defects once, when it loads it (dragon-100k's doubled face).
+void repairOnce(freecut::Mesh& mesh) {
+    const freecut::PreparedMesh prepared = freecut::prepareMesh(mesh);
+    if (prepared.closed) return;
+    mesh = freecut::removeDoubledFaces(mesh, prepared.welding).mesh;
+}
+
 int parseArguments(int argc, char** argv, Arguments& args) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -211,11 +219,12 @@ int main(int argc, char** argv) {
     for (const auto& [scene, path] : scenes.items()) {
         ++index;
         if (!args.scene.empty() && scene != args.scene) continue;
-        const freecut::io::LoadResult mesh = freecut::io::readMeshFile((root / path.get<std::string>()).string());
+        freecut::io::LoadResult mesh = freecut::io::readMeshFile((root / path.get<std::string>()).string());
         if (!mesh.ok) {
             std::fprintf(stderr, "slicebench: skipping %s: %s\n", scene.c_str(), mesh.error.c_str());
             continue;
         }
+        repairOnce(mesh.mesh);
         for (const char* kind : {"freeform", "straight"}) {
             std::fprintf(stderr, "\rslicebench: %zu/%zu %s (%s)          ", index, scenes.size(), scene.c_str(), kind);
             const auto strokes = freecut::io::readStrokeFile((root / "tools/bench" / (scene + "-" + kind + ".json")).string());

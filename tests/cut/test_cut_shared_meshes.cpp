@@ -8,6 +8,7 @@
 
 #include "cut_checks.h"
 #include "freecut/cut/cut.h"
+#include "freecut/cut/repair.h"
 #include "freecut/io/mesh_io.h"
 #include "random_strokes.h"
 #include "test_support.h"
@@ -82,18 +83,41 @@ INSTANTIATE_TEST_SUITE_P(Assets, AssetCut,
                                                                                 : name.substr(0, name.find('.'));
                          });
 
-TEST(SharedMeshCut, OpenAndNonManifoldInputIsRefusedUntouched) {
+TEST(SharedMeshCut, OpenInputIsRefusedUntouched) {
     FREECUT_REQUIRE_SHARED_MESHES();
-    for (const char* name : {"stanford-bunny-original.obj", "dragon-100k.ply"}) {
-        const io::LoadResult loaded = io::readMeshFile(test::sharedMesh(name).string());
-        ASSERT_TRUE(loaded.ok) << loaded.error;
-        const PreparedMesh prepared = prepareMesh(loaded.mesh);
-        std::mt19937_64 rng(5);
-        const Stroke stroke = test::randomStroke(prepared.bbox, rng, {test::StrokeShape::Wavy, test::StrokeView::World});
-        const CutResult result = cutMesh(loaded.mesh, prepared, stroke, test::openCut());
-        EXPECT_EQ(result.status, CutStatus::NotClosed) << name;
-        EXPECT_TRUE(result.pieces.empty());
-    }
+    const io::LoadResult loaded = io::readMeshFile(test::sharedMesh("stanford-bunny-original.obj").string());
+    ASSERT_TRUE(loaded.ok) << loaded.error;
+    const Mesh copy = loaded.mesh;
+    const PreparedMesh prepared = prepareMesh(loaded.mesh);
+    std::mt19937_64 rng(5);
+    const Stroke stroke = test::randomStroke(prepared.bbox, rng, {test::StrokeShape::Wavy, test::StrokeView::World});
+    const CutResult result = cutMesh(loaded.mesh, prepared, stroke);
+    EXPECT_EQ(result.status, CutStatus::NotClosed);
+    EXPECT_TRUE(result.pieces.empty());
+    EXPECT_EQ(loaded.mesh.indices, copy.indices);
+}
+
+// dragon-100k.ply has one doubled face (a zero-volume flap on one edge):
+// removing the pair is safe, and then the dragon cuts like any closed mesh.
+TEST(SharedMeshCut, DoubledFaceIsRepairedAndTheDragonCuts) {
+    FREECUT_REQUIRE_SHARED_MESHES();
+    const io::LoadResult loaded = io::readMeshFile(test::sharedMesh("dragon-100k.ply").string());
+    ASSERT_TRUE(loaded.ok) << loaded.error;
+    const PreparedMesh prepared = prepareMesh(loaded.mesh);
+    EXPECT_FALSE(prepared.closed);
+    const RepairResult repaired = removeDoubledFaces(loaded.mesh, prepared.welding);
+    EXPECT_EQ(repaired.removedTriangles, 2u);
+    EXPECT_TRUE(isValidSolid(analyzeMesh(repaired.mesh)));
+    std::mt19937_64 rng(11);
+    const Stroke stroke = test::randomStroke(prepared.bbox, rng, {test::StrokeShape::Wavy, test::StrokeView::Perspective});
+    const StrokeSurfaceResult surface = buildRuledSurface(stroke);
+    const CutResult result = cutMesh(loaded.mesh, prepared, surface.surface);
+    EXPECT_EQ(result.stats.repairedTriangles, 2u);
+    test::expectValidSolidCut(repaired.mesh, surface.surface, result, "dragon");
+
+    CutOptions strict;
+    strict.repairDoubledFaces = false;
+    EXPECT_EQ(cutMesh(loaded.mesh, prepared, surface.surface, strict).status, CutStatus::NotClosed);
 }
 
 }  // namespace

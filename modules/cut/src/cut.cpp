@@ -10,6 +10,7 @@
 #include "freecut/cut/assert.h"
 #include "freecut/cut/candidates.h"
 #include "freecut/cut/merge.h"
+#include "freecut/cut/repair.h"
 #include "freecut/cut/split.h"
 
 namespace freecut {
@@ -115,6 +116,15 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
     FREECUT_ASSERT(prepared.welding.canonical.size() == mesh.positions.size(), "prepared for another mesh");
     if (mesh.empty()) return failure(std::move(result), CutStatus::EmptyMesh, "the mesh has no triangles");
     if (options.requireClosed && !prepared.closed) {
+        if (options.repairDoubledFaces) {
+            RepairResult repaired = removeDoubledFaces(mesh, prepared.welding);
+            const PreparedMesh again = prepareMesh(repaired.mesh);
+            if (repaired.removedTriangles > 0 && again.closed) {
+                CutResult cut = cutMesh(repaired.mesh, again, surface, options);
+                cut.stats.repairedTriangles = repaired.removedTriangles;
+                return cut;
+            }
+        }
         return failure(std::move(result), CutStatus::NotClosed,
                        "the mesh is not closed and consistently oriented (an edge is not used once in each direction)");
     }

@@ -25,16 +25,22 @@
 //   intersect.h       PCI + LLI per edge line (and the Newton reference)
 //   cut_paths.h       crossings per mesh edge, the cut inside each triangle, loops
 //   split.h           re-triangulation, vertex duplication per side, pieces
+//   caps.h            constrained Delaunay caps in the surface's (u, v) domain
+//   merge.h           caps attached to the pieces on each side
+//   repair.h          safe input repairs (doubled faces)
 //   cut.h             all of the above in order, with CutStats and CutStatus
 // Validators (closed, manifold, oriented, volume, degenerate count, ...) are in validate.h.
 // Every tolerance is in tolerances.h (and kDegenerateAreaRelative in validate.h).
 
 #include "freecut/cut/bspline.h"
+#include "freecut/cut/caps.h"
 #include "freecut/cut/candidates.h"
 #include "freecut/cut/cut.h"
 #include "freecut/cut/cut_paths.h"
 #include "freecut/cut/intersect.h"
+#include "freecut/cut/merge.h"
 #include "freecut/cut/mesh.h"
+#include "freecut/cut/repair.h"
 #include "freecut/cut/ruled_surface.h"
 #include "freecut/cut/split.h"
 #include "freecut/cut/stroke.h"

@@ -42,6 +42,9 @@ struct CutOptions {
     /// Refuse open or non-manifold input with NotClosed (pieces of an open
     /// mesh cannot be closed by caps). false cuts it anyway.
     bool requireClosed = true;
+    /// Before refusing an input that is not closed, remove zero-volume
+    /// doubled faces (repair.h); cut when that closes it (stats.repairedTriangles).
+    bool repairDoubledFaces = true;
     /// Cap grid: N x N Steiner samples over the cap's (u,v) domain; 0 picks
     /// one that makes cap triangles about the size of the mesh's triangles
     /// near the cut. Used by the caps stage.
@@ -78,6 +81,7 @@ struct CutStats {
     std::size_t splitTriangles = 0;       ///< input triangles that were subdivided
     std::size_t loops = 0;
     std::size_t capVertices = 0;          ///< grid (Steiner) points inside the caps
+    std::size_t repairedTriangles = 0;    ///< doubled-face triangles removed from the input first
     StageTimings ms;
 };
 
