@@ -12,6 +12,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include "curve_support.h"
+
 #include "freecut/cut/ruled_surface.h"
 
 namespace freecut {
@@ -94,16 +96,7 @@ double distanceToLine(const glm::dvec3& p, const std::pair<glm::dvec3, glm::dvec
     return glm::length(glm::cross(p - line.first, direction));
 }
 
-std::vector<double> chordLengthParameters(const std::vector<glm::dvec2>& points) {
-    std::vector<double> t(points.size(), 0.0);
-    for (std::size_t i = 1; i < points.size(); ++i) {
-        t[i] = t[i - 1] + glm::distance(points[i - 1], points[i]);
-    }
-    for (double& x : t) {
-        x /= t.back();
-    }
-    return t;
-}
+using test::chordLengthParameters;
 
 glm::dvec3 forwardOf(const Camera& camera) { return glm::normalize(camera.target - camera.eye); }
 

@@ -11,6 +11,8 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include "curve_support.h"
+
 #include "freecut/cut/ruled_surface.h"
 #include "freecut/cut/stroke_fit.h"
 
@@ -78,16 +80,7 @@ Points noisySine(std::size_t count, double noise, unsigned seed = 1432) {
     return points;
 }
 
-std::vector<double> chordLengthParameters(const Points& points) {
-    std::vector<double> t(points.size(), 0.0);
-    for (std::size_t i = 1; i < points.size(); ++i) {
-        t[i] = t[i - 1] + glm::distance(points[i - 1], points[i]);
-    }
-    for (double& x : t) {
-        x /= t.back();
-    }
-    return t;
-}
+using test::chordLengthParameters;
 
 void expectWithinTolerance(const CurveFitResult& fit, double tolerance) {
     ASSERT_TRUE(isValid(fit.curve));
