@@ -53,3 +53,35 @@ if(TARGET slicebench)
   add_test(NAME SliceBench.SmokeSingleRun COMMAND slicebench --runs 1)
   set_tests_properties(SliceBench.SmokeSingleRun PROPERTIES TIMEOUT 300)
 endif()
+
+# Exported files checked by third-party tools (issue 5): the Khronos glTF
+# validator and glTF-Transform with the draco3d decoder, at the versions of the
+# committed package-lock.json. npm ci runs once per lock change at build time,
+# into the build folder (never the source tree); validate.mjs is copied beside
+# node_modules so that node resolves the packages there.
+if(TARGET freecut_gltf_tests)
+  set(FREECUT_VALIDATOR_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/gltf/validator)
+  set(FREECUT_VALIDATOR_DIR ${CMAKE_CURRENT_BINARY_DIR}/gltf-validator)
+  set(FREECUT_VALIDATOR_STAMP ${FREECUT_VALIDATOR_DIR}/npm-ci.stamp)
+  foreach(file package.json package-lock.json validate.mjs)
+    configure_file(${FREECUT_VALIDATOR_SOURCE}/${file} ${FREECUT_VALIDATOR_DIR}/${file} COPYONLY)
+  endforeach()
+  find_program(FREECUT_NODE_EXE node)
+  find_program(FREECUT_NPM_EXE npm)
+  if(FREECUT_NODE_EXE AND FREECUT_NPM_EXE)
+    add_custom_command(OUTPUT ${FREECUT_VALIDATOR_STAMP}
+      COMMAND ${CMAKE_COMMAND} -DNPM=${FREECUT_NPM_EXE} -DDIR=${FREECUT_VALIDATOR_DIR}
+              -DSTAMP=${FREECUT_VALIDATOR_STAMP} -P ${FREECUT_VALIDATOR_SOURCE}/npm_ci.cmake
+      DEPENDS ${FREECUT_VALIDATOR_DIR}/package.json ${FREECUT_VALIDATOR_DIR}/package-lock.json
+      COMMENT "npm ci: gltf-validator, @gltf-transform, draco3d into ${FREECUT_VALIDATOR_DIR}"
+      VERBATIM)
+    add_custom_target(freecut_gltf_validator ALL DEPENDS ${FREECUT_VALIDATOR_STAMP})
+    add_dependencies(freecut_gltf_tests freecut_gltf_validator)
+  else()
+    message(STATUS "node or npm not found: the glTF validation tests will skip (and fail under CI=true)")
+    set(FREECUT_NODE_EXE "")
+  endif()
+  target_compile_definitions(freecut_gltf_tests PRIVATE
+    FREECUT_NODE_EXE="${FREECUT_NODE_EXE}"
+    FREECUT_VALIDATOR_DIR="${FREECUT_VALIDATOR_DIR}")
+endif()
