@@ -22,6 +22,7 @@ namespace {
 
 constexpr int kMaxCompressionLevel = 10;  // Draco speeds run 0 (best compression) .. 10 (fastest)
 constexpr int kSpatialDimensions = 3;
+constexpr int kMaxQuantizationBits = 30;  // Draco's quantizers accept 1..30 bits per component
 /// A grid must have some extent even for a flat or single-point node.
 constexpr float kMinGridRange = 1e-6f;
 
@@ -68,10 +69,9 @@ std::unique_ptr<draco::Mesh> buildDracoMesh(const PrimitiveGeometry& g, Attribut
 
 void checkSettings(const DracoSettings& s) {
     auto checkBits = [](int bits, const char* what) {
-        // Draco's quantizers accept 1..30 bits per component.
-        constexpr int kMaxQuantizationBits = 30;
         if (bits < 1 || bits > kMaxQuantizationBits) {
-            fail(std::string("Draco ") + what + " bits must be 1..30, not " + std::to_string(bits));
+            fail(std::string("Draco ") + what + " bits must be 1.." + std::to_string(kMaxQuantizationBits) + ", not " +
+                 std::to_string(bits));
         }
     };
     checkBits(s.positionBits, "position");
@@ -130,13 +130,13 @@ int uniqueId(const draco::Mesh& mesh, int index) {
     return index < 0 ? -1 : static_cast<int>(mesh.attribute(index)->unique_id());
 }
 
-}  // namespace
+using GridCell = std::array<std::int64_t, 3>;
 
-std::size_t snapToGrid(PrimitiveGeometry& g, const PositionGrid& grid, int positionBits) {
-    if (positionBits < 1 || positionBits > 30) return 0;  // encodeDracoPrimitive reports the bad setting
+/// Each vertex's grid cell; its position moved onto the cell's point.
+std::vector<GridCell> snapPositions(PrimitiveGeometry& g, const PositionGrid& grid, int positionBits) {
     const double steps = static_cast<double>((std::uint32_t{1} << positionBits) - 1);
     const double step = grid.range / steps;
-    std::vector<std::array<std::int64_t, 3>> cells(g.vertexCount());
+    std::vector<GridCell> cells(g.vertexCount());
     for (std::size_t v = 0; v < g.vertexCount(); ++v) {
         for (std::size_t c = 0; c < 3; ++c) {
             const double offset = static_cast<double>(g.positions[3 * v + c]) - grid.origin[c];
@@ -144,19 +144,30 @@ std::size_t snapToGrid(PrimitiveGeometry& g, const PositionGrid& grid, int posit
             g.positions[3 * v + c] = static_cast<float>(grid.origin[c] + static_cast<double>(cells[v][c]) * step);
         }
     }
+    return cells;
+}
+
+/// Removes the triangles with two corners in one cell; returns how many.
+std::size_t dropCollapsedTriangles(std::vector<std::uint32_t>& indices, const std::vector<GridCell>& cells) {
     std::vector<std::uint32_t> kept;
-    kept.reserve(g.indices.size());
-    for (std::size_t i = 0; i + 2 < g.indices.size(); i += 3) {
-        const auto& a = cells[g.indices[i]];
-        const auto& b = cells[g.indices[i + 1]];
-        const auto& c = cells[g.indices[i + 2]];
+    kept.reserve(indices.size());
+    for (std::size_t i = 0; i + 2 < indices.size(); i += 3) {
+        const GridCell& a = cells[indices[i]];
+        const GridCell& b = cells[indices[i + 1]];
+        const GridCell& c = cells[indices[i + 2]];
         if (a == b || b == c || a == c) continue;
-        kept.insert(kept.end(), g.indices.begin() + static_cast<std::ptrdiff_t>(i),
-                    g.indices.begin() + static_cast<std::ptrdiff_t>(i + 3));
+        kept.insert(kept.end(), {indices[i], indices[i + 1], indices[i + 2]});
     }
-    const std::size_t dropped = (g.indices.size() - kept.size()) / 3;
-    g.indices = std::move(kept);
+    const std::size_t dropped = (indices.size() - kept.size()) / 3;
+    indices = std::move(kept);
     return dropped;
+}
+
+}  // namespace
+
+std::size_t snapToGrid(PrimitiveGeometry& g, const PositionGrid& grid, int positionBits) {
+    if (positionBits < 1 || positionBits > kMaxQuantizationBits) return 0;  // encodeDracoPrimitive reports it
+    return dropCollapsedTriangles(g.indices, snapPositions(g, grid, positionBits));
 }
 
 PositionGrid enclosingGrid(const std::vector<PrimitiveGeometry>& primitives) {
