@@ -44,9 +44,9 @@ inline std::vector<gltf::ExportNode> cutIcosphereNodes() {
     return cutIntoNodes(sphere, downwardStroke(arc, StrokeMode::Freeform));
 }
 
-/// assets/knot.glb (over 10k triangles) cut by a straight stroke through its middle.
-inline std::vector<gltf::ExportNode> cutKnotNodes(std::size_t& inputTriangles) {
-    const gltf::ReadResult knot = gltf::readGltfFile(assetPath("knot.glb").string());
+/// An asset (e.g. knot.glb, over 10k triangles) cut by a straight stroke through its middle.
+inline std::vector<gltf::ExportNode> cutAssetNodes(const std::string& asset, std::size_t& inputTriangles) {
+    const gltf::ReadResult knot = gltf::readGltfFile(assetPath(asset).string());
     if (!knot.ok) return {};
     inputTriangles = knot.mesh.triangleCount();
     const BoundingBox box = boundingBox(knot.mesh);
@@ -54,6 +54,10 @@ inline std::vector<gltf::ExportNode> cutKnotNodes(std::size_t& inputTriangles) {
     const double above = box.max.z + 1.0;
     const std::vector<glm::dvec3> line{{box.min.x - 1.0, centre.y + 0.01, above}, {box.max.x + 1.0, centre.y + 0.01, above}};
     return cutIntoNodes(knot.mesh, downwardStroke(line, StrokeMode::Line));
+}
+
+inline std::vector<gltf::ExportNode> cutKnotNodes(std::size_t& inputTriangles) {
+    return cutAssetNodes("knot.glb", inputTriangles);
 }
 
 }  // namespace freecut::test

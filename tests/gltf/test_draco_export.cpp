@@ -4,6 +4,7 @@
 // triangle counts, and move by at most half a quantization step.
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 
@@ -106,19 +107,21 @@ TEST(DracoExport, ReadGltfNodesAgreesWithTheMergedReader) {
     EXPECT_EQ(triangles, merged.mesh.triangleCount());
 }
 
-TEST(DracoExport, LargeMeshIsAtLeastFiveTimesSmaller) {
+class DracoLargeMesh : public testing::TestWithParam<const char*> {};
+
+TEST_P(DracoLargeMesh, IsAtLeastFiveTimesSmallerAndStaysClosed) {
     std::size_t inputTriangles = 0;
-    const std::vector<gltf::ExportNode> nodes = cutKnotNodes(inputTriangles);
-    ASSERT_GE(nodes.size(), 2u) << "the stroke cuts the knot";
+    const std::vector<gltf::ExportNode> nodes = cutAssetNodes(GetParam(), inputTriangles);
+    ASSERT_GE(nodes.size(), 2u) << "the stroke cuts " << GetParam();
     ASSERT_GT(inputTriangles, kLargeMeshTriangles);
     const gltf::EncodeResult plain = gltf::encodeGlb(nodes, {});
     const gltf::EncodeResult draco = gltf::encodeGlb(nodes, dracoOptions());
     ASSERT_TRUE(plain.ok && draco.ok) << plain.error << draco.error;
     const double ratio = static_cast<double>(plain.bytes.size()) / static_cast<double>(draco.bytes.size());
-    std::printf("knot.glb (%zu triangles) cut into %zu pieces: plain %zu bytes, Draco %zu bytes, ratio %.2f\n",
-                inputTriangles, nodes.size(), plain.bytes.size(), draco.bytes.size(), ratio);
+    std::printf("%s (%zu triangles) cut into %zu pieces: plain %zu bytes, Draco %zu bytes, ratio %.2f\n",
+                GetParam(), inputTriangles, nodes.size(), plain.bytes.size(), draco.bytes.size(), ratio);
     EXPECT_GE(ratio, kMinCompressionRatio);
-    const gltf::ReadNodesResult back = gltf::readGltfNodesMemory(draco.bytes, "knot-draco.glb");
+    const gltf::ReadNodesResult back = gltf::readGltfNodesMemory(draco.bytes, GetParam());
     ASSERT_TRUE(back.ok) << back.error;
     ASSERT_EQ(back.nodes.size(), nodes.size());
     for (std::size_t i = 0; i < nodes.size(); ++i) {
@@ -132,6 +135,13 @@ TEST(DracoExport, LargeMeshIsAtLeastFiveTimesSmaller) {
         EXPECT_GE(report.triangles, original - original / 100) << nodes[i].name;
     }
 }
+
+INSTANTIATE_TEST_SUITE_P(Assets, DracoLargeMesh, testing::Values("knot.glb", "sphere-hi.glb"),
+                         [](const testing::TestParamInfo<const char*>& asset) {
+                             std::string name = asset.param;
+                             std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(c); }, '_');
+                             return name;
+                         });
 
 TEST(DracoExport, FinerQuantizationIsCloserAndLarger) {
     const std::vector<gltf::ExportNode> nodes = cutIcosphereNodes();
