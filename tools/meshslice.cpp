@@ -134,14 +134,13 @@ std::string parseArguments(int argc, char** argv, Arguments& args) {
     std::vector<std::string> list(argv + 1, argv + argc);
     for (std::size_t i = 0; i < list.size(); ++i) {
         const std::string& a = list[i];
-        auto value = [&](const char* flag) -> std::optional<std::string> {
+        auto value = [&]() -> std::optional<std::string> {
             if (i + 1 >= list.size()) return std::nullopt;
-            (void)flag;
             return list[++i];
         };
         if (a == "--stroke" || a == "-o" || a == "--output" || a == "--report" || a == "--tolerance" ||
             a == "--resolution" || a == "--repeat") {
-            const std::optional<std::string> v = value(a.c_str());
+            const std::optional<std::string> v = value();
             if (!v) return a + " needs a value";
             if (a == "--stroke") args.strokeFile = *v;
             if (a == "-o" || a == "--output") args.output = *v;
@@ -158,7 +157,7 @@ std::string parseArguments(int argc, char** argv, Arguments& args) {
                 return "--repeat needs an integer >= 0";
             }
         } else if (isExportOption(a)) {
-            const std::optional<std::string> v = value(a.c_str());
+            const std::optional<std::string> v = value();
             if (!v) return a + " needs a value";
             if (std::string problem = parseExportOption(a, *v, args); !problem.empty()) return problem;
         } else if (a == "--no-draco") {

@@ -2,6 +2,7 @@
 // assets: several seeded strokes each (straight, wavy, zigzag; world,
 // perspective, orthographic), every invariant checked on every cut.
 
+#include <cctype>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -45,6 +46,15 @@ void cutSeveralTimes(const Mesh& mesh, const std::string& name) {
     EXPECT_GE(cuts, kStrokesPerMesh / 2) << name << ": strokes through the middle must mostly cut";
 }
 
+// A file name as a test name: every character that is not a letter or digit becomes '_'.
+std::string fileTestName(const ::testing::TestParamInfo<const char*>& file) {
+    std::string name = file.param;
+    for (char& c : name) {
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    }
+    return name;
+}
+
 class SharedMeshCut : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(SharedMeshCut, EveryCutKeepsTheInvariants) {
@@ -58,13 +68,7 @@ INSTANTIATE_TEST_SUITE_P(ClosedMeshes, SharedMeshCut,
                          ::testing::Values("fandisk.off", "xyz-calibration-cube-20mm.stl", "knot.ply", "bunny-8k.ply",
                                            "bunny-35k.off", "camel.off", "armadillo.obj", "spot.obj", "bob-small.ply",
                                            "fertility.off", "kitten.off", "Duck.glb", "BoxTextured.glb"),
-                         [](const ::testing::TestParamInfo<const char*>& info) {
-                             std::string name = info.param;
-                             for (char& c : name) {
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                             }
-                             return name;
-                         });
+                         fileTestName);
 
 class AssetCut : public ::testing::TestWithParam<const char*> {};
 
@@ -77,11 +81,7 @@ TEST_P(AssetCut, EveryCutKeepsTheInvariants) {
 INSTANTIATE_TEST_SUITE_P(Assets, AssetCut,
                          ::testing::Values("crate.glb", "box-3k.glb", "knot.glb", "fruit.glb", "capsule.glb", "rock.glb",
                                            "plank.glb"),
-                         [](const ::testing::TestParamInfo<const char*>& info) {
-                             std::string name = info.param;
-                             return name.substr(0, name.find('.')) == "box-3k" ? std::string("box3k")
-                                                                                : name.substr(0, name.find('.'));
-                         });
+                         fileTestName);
 
 TEST(SharedMeshCut, OpenInputIsRefusedUntouched) {
     FREECUT_REQUIRE_SHARED_MESHES();

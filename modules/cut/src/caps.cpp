@@ -199,9 +199,9 @@ public:
 
 private:
     void addLoopVertices() {
+        cap_.loopOffset = loops_.offsets();
         for (std::size_t l = 0; l < loops_.points.size(); ++l) {
-            const auto offset = static_cast<std::uint32_t>(cap_.positions.size());
-            cap_.loopOffset.push_back(offset);
+            const std::uint32_t offset = cap_.loopOffset[l];
             const std::size_t n = loops_.points[l].size();
             for (std::size_t i = 0; i < n; ++i) {
                 cap_.positions.push_back(loops_.points[l][i]);

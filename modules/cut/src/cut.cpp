@@ -57,12 +57,7 @@ double typicalEdgeLength(const SplitResult& split) {
 // Edges of the pieces' re-triangulated triangles that join two loop points
 // which are not neighbours on a loop, as cap vertex indices (loop by loop).
 std::vector<std::array<std::uint32_t, 2>> edgesBetweenLoopPoints(const SplitResult& split, const LoopGeometry& loops) {
-    std::vector<std::uint32_t> loopOffset;
-    std::uint32_t offset = 0;
-    for (const auto& loop : loops.points) {
-        loopOffset.push_back(offset);
-        offset += static_cast<std::uint32_t>(loop.size());
-    }
+    const std::vector<std::uint32_t> loopOffset = loops.offsets();
     std::vector<std::array<std::uint32_t, 2>> edges;
     for (const SplitPiece& piece : split.pieces) {
         std::unordered_map<std::uint32_t, std::uint32_t> capIndex;  // piece vertex -> cap vertex

@@ -400,6 +400,16 @@ std::size_t LoopGeometry::pointCount() const {
     return count;
 }
 
+std::vector<std::uint32_t> LoopGeometry::offsets() const {
+    std::vector<std::uint32_t> result;
+    std::uint32_t offset = 0;
+    for (const auto& loop : points) {
+        result.push_back(offset);
+        offset += static_cast<std::uint32_t>(loop.size());
+    }
+    return result;
+}
+
 LoopGeometry loopGeometry(const Mesh& mesh, const Welding& welding, const CutPaths& paths) {
     LoopGeometry geometry;
     std::unordered_map<std::uint32_t, std::size_t> snapped;

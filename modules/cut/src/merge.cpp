@@ -31,8 +31,9 @@ std::vector<std::array<std::uint32_t, 2>> piecesBySide(const std::vector<SplitPi
     return sides;
 }
 
-// Appends the region's triangles and the cap vertices they use to `mesh`.
-void appendCap(Mesh& mesh, const Cap& cap, const CapUse& use) {
+// Appends the region's triangles (`triangles`, indices into cap.triangles)
+// and the cap vertices they use to `mesh`.
+void appendCap(Mesh& mesh, const Cap& cap, const std::vector<std::uint32_t>& triangles, const CapUse& use) {
     const bool hadMaterials = !mesh.materials.empty();
     if (!hadMaterials) mesh.materials.assign(mesh.triangleCount(), MaterialSlot::Surface);
     std::unordered_map<std::uint32_t, std::uint32_t> local;
@@ -47,8 +48,7 @@ void appendCap(Mesh& mesh, const Cap& cap, const CapUse& use) {
         if (mesh.hasColors()) mesh.colors.emplace_back(1.0f);
         return it->second;
     };
-    for (std::size_t t = 0; t < cap.triangles.size(); ++t) {
-        if (cap.triangleRegion[t] != use.region) continue;
+    for (std::uint32_t t : triangles) {
         const auto& tri = cap.triangles[t];
         const std::uint32_t a = vertexOf(tri[0]), b = vertexOf(tri[1]), c = vertexOf(tri[2]);
         if (use.flipped) {
@@ -161,11 +161,13 @@ MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::siz
             appendMesh(merged.mesh, pieces[p].mesh);
         }
     }
+    std::vector<std::vector<std::uint32_t>> regionTriangles(cap.regions.size());
+    for (std::uint32_t t = 0; t < cap.triangles.size(); ++t) regionTriangles[cap.triangleRegion[t]].push_back(t);
     for (std::uint32_t p = 0; p < pieces.size(); ++p) {
         MergedPiece& merged = result.pieces[mergedOf.at(together.find(p))];
         for (const CapUse& use : uses[p]) {
             const std::size_t before = merged.mesh.triangleCount();
-            appendCap(merged.mesh, cap, use);
+            appendCap(merged.mesh, cap, regionTriangles[use.region], use);
             merged.capTriangles += merged.mesh.triangleCount() - before;
         }
     }

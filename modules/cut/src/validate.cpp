@@ -190,8 +190,6 @@ MeshReport analyzeMesh(const Mesh& mesh) {
     std::vector<bool> referenced(topo.welding.weldedCount, false);
     for (std::uint32_t index : mesh.indices) referenced[topo.welding.canonical[index]] = true;
     report.vertices = static_cast<std::size_t>(std::count(referenced.begin(), referenced.end(), true));
-    std::vector<bool> storedReferenced(mesh.positions.size(), false);
-    for (std::uint32_t index : mesh.indices) storedReferenced[index] = true;
     for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
         // A stored vertex is unreferenced when no triangle uses its welded position.
         if (!referenced[topo.welding.canonical[v]]) ++report.unreferencedVertices;

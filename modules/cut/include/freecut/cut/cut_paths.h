@@ -96,6 +96,9 @@ struct LoopGeometry {
     std::vector<std::vector<glm::dvec3>> points;
     std::vector<std::vector<glm::dvec2>> parameters;
     [[nodiscard]] std::size_t pointCount() const;
+    /// Index of each loop's node 0 when all loops' points are numbered in
+    /// order, loop by loop (how the caps number their boundary vertices).
+    [[nodiscard]] std::vector<std::uint32_t> offsets() const;
 };
 [[nodiscard]] LoopGeometry loopGeometry(const Mesh& mesh, const Welding& welding, const CutPaths& paths);
 
