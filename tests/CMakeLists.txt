@@ -26,6 +26,9 @@ freecut_add_test_suite(freecut_cut_tests cut freecut_cut freecut_io)
 freecut_add_test_suite(freecut_io_tests io freecut_io freecut_cut)
 freecut_add_test_suite(freecut_gltf_tests gltf freecut_gltf freecut_io freecut_cut)
 freecut_add_test_suite(freecut_tools_tests tools freecut_io freecut_cut)
+if(TARGET freecut_engine)
+  freecut_add_test_suite(freecut_engine_tests engine freecut_engine freecut_gltf freecut_io freecut_cut)
+endif()
 
 # The meshinfo tests run the built tool and parse its JSON line.
 if(TARGET meshinfo AND TARGET freecut_tools_tests)
