@@ -17,6 +17,9 @@ target_link_libraries(mkassets PRIVATE freecut_gltf freecut_cut freecut_warnings
 target_compile_definitions(mkassets PRIVATE FREECUT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 
 # slicebench: Tables 2 and 3 and the Newton comparison (tools/freecut bench).
-add_executable(slicebench slicebench.cpp)
+# memory_meter.cpp replaces the global operator new to count peak heap bytes; the
+# sweep's spheres come from the asset generator (the one that made sphere-hi.glb).
+add_executable(slicebench slicebench.cpp memory_meter.cpp assetgen/lathe.cpp assetgen/mesh_builder.cpp)
+target_include_directories(slicebench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slicebench PRIVATE freecut_io freecut_cut nlohmann_json::nlohmann_json freecut_warnings)
 target_compile_definitions(slicebench PRIVATE FREECUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

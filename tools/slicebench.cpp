@@ -1,4 +1,4 @@
-// slicebench [--scene NAME] [--runs N] [--csv FILE]
+// slicebench [--scene NAME] [--runs N] [--csv FILE] [--sweep FILE]
 //
 // The paper's Table 2 (milliseconds per stage, candidate faces) and Table 3
 // (intersection points and degenerate faces against the same curve
@@ -6,7 +6,13 @@
 // general Newton line–surface solve in the intersection stage), on fixed
 // scenes: the meshes of ../shared/meshes and the project's assets, each with
 // a freeform and a straight stroke from tools/bench/. Medians of N runs after
-// one warm-up; a progress line on stderr; Markdown on stdout.
+// one warm-up; a progress line on stderr; Markdown on stdout. Peak memory
+// of a cut: heap bytes in use at its peak beyond those before it (the pieces
+// it returns included), counted by memory_meter.
+//
+// --sweep FILE instead cuts UV spheres of 1k to 1M triangles (the generator
+// of assets/sphere-hi.glb) with the sphere-hi freeform stroke and writes the
+// medians per size as CSV (plotted by tools/bench/scaling.gnuplot).
 
 #include <algorithm>
 #include <charconv>
@@ -23,6 +29,9 @@
 #include "freecut/io/mesh_io.h"
 #include "freecut/io/stroke_io.h"
 
+#include "assetgen/shapes.h"
+#include "memory_meter.h"
+
 namespace {
 
 using freecut::CutOptions;
@@ -37,6 +46,7 @@ struct Arguments {
     std::string scene;
     int runs = kDefaultRuns;
     std::string csv;
+    std::string sweep;
 };
 
 struct Spread {
@@ -56,11 +66,32 @@ struct StageSpreads {
 struct Row {
     std::string scene, stroke, status;
     std::size_t triangles = 0, candidates = 0, points = 0, degenerate = 0, pieces = 0;
+    std::size_t meshBytes = 0, peakBytes = 0;
     StageSpreads ms;
     std::size_t points30 = 0, points100 = 0, degenerate30 = 0, degenerate100 = 0;
     double newtonIntersectionMs = 0.0;
     std::size_t newtonPoints = 0;
 };
+
+// What the mesh's arrays hold: positions, attributes, indices and materials.
+std::size_t meshBytes(const freecut::Mesh& mesh) {
+    return mesh.positions.size() * sizeof(glm::dvec3) + mesh.normals.size() * sizeof(glm::vec3) +
+           mesh.uvs.size() * sizeof(glm::vec2) + mesh.tangents.size() * sizeof(glm::vec4) +
+           mesh.colors.size() * sizeof(glm::vec4) + mesh.indices.size() * sizeof(std::uint32_t) +
+           mesh.materials.size() * sizeof(freecut::MaterialSlot);
+}
+
+// Heap bytes beyond those in use before the cut, at the cut's peak (its result included).
+std::size_t peakCutBytes(const freecut::Mesh& mesh, const freecut::PreparedMesh& prepared,
+                         const freecut::Stroke& stroke, const CutOptions& options) {
+    const std::size_t before = freecut::bench::liveHeapBytes();
+    freecut::bench::resetPeakHeapBytes();
+    {
+        const CutResult result = freecut::cutMesh(mesh, prepared, stroke, options);
+        (void)result;
+    }
+    return freecut::bench::peakHeapBytes() - before;
+}
 
 // The surface of the same curve sampled at n + 1 points and joined by lines.
 freecut::RuledSurface discretised(const freecut::RuledSurface& surface, int segments) {
@@ -112,6 +143,8 @@ Row benchScene(const std::string& scene, const std::string& strokeName, const fr
     row.pieces = first.pieces.size();
     if (first.status != freecut::CutStatus::Cut) return row;
     row.ms = timeCuts(mesh, prepared, stroke, options, runs);
+    row.meshBytes = meshBytes(mesh);
+    row.peakBytes = peakCutBytes(mesh, prepared, stroke, options);
 
     const freecut::StrokeSurfaceResult surface = freecut::buildRuledSurface(stroke);
     for (int segments : {kCoarseSegments, kFineSegments}) {
@@ -134,19 +167,22 @@ std::string fixed(double value, int digits = 2) {
 
 void printTables(const std::vector<Row>& rows, int runs) {
     std::printf("## Table 2: milliseconds per stage (median of %d, [min-max] for the total)\n\n", runs);
-    std::printf("| scene | stroke | triangles | candidate faces | ruled surface | candidates | intersection | split | caps | merge | total | tris/ms | pieces |\n");
-    std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    std::printf("| scene | stroke | triangles | candidate faces | ruled surface | candidates | intersection | split | caps | merge | total | tris/ms | pieces | peak MiB | peak / mesh |\n");
+    std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     for (const Row& r : rows) {
         if (r.status != "cut") {
-            std::printf("| %s | %s | %zu | %zu | %s | | | | | | | | |\n", r.scene.c_str(), r.stroke.c_str(), r.triangles, r.candidates, r.status.c_str());
+            std::printf("| %s | %s | %zu | %zu | %s | | | | | | | | | | |\n", r.scene.c_str(), r.stroke.c_str(), r.triangles, r.candidates, r.status.c_str());
             continue;
         }
         const StageSpreads& m = r.ms;
-        std::printf("| %s | %s | %zu | %zu | %s | %s | %s | %s | %s | %s | %s [%s-%s] | %s | %zu |\n", r.scene.c_str(), r.stroke.c_str(),
-                    r.triangles, r.candidates, fixed(m.ruledSurface.median).c_str(), fixed(m.candidates.median).c_str(),
-                    fixed(m.intersection.median).c_str(), fixed(m.split.median).c_str(), fixed(m.caps.median).c_str(),
-                    fixed(m.merge.median).c_str(), fixed(m.total.median).c_str(), fixed(m.total.min).c_str(),
-                    fixed(m.total.max).c_str(), fixed(double(r.triangles) / m.total.median, 0).c_str(), r.pieces);
+        std::printf("| %s | %s | %zu | %zu | %s | %s | %s | %s | %s | %s | %s [%s-%s] | %s | %zu | %s | %s |\n", r.scene.c_str(),
+                    r.stroke.c_str(), r.triangles, r.candidates, fixed(m.ruledSurface.median).c_str(),
+                    fixed(m.candidates.median).c_str(), fixed(m.intersection.median).c_str(), fixed(m.split.median).c_str(),
+                    fixed(m.caps.median).c_str(), fixed(m.merge.median).c_str(), fixed(m.total.median).c_str(),
+                    fixed(m.total.min).c_str(), fixed(m.total.max).c_str(),
+                    fixed(double(r.triangles) / m.total.median, 0).c_str(), r.pieces,
+                    fixed(double(r.peakBytes) / double(1 << 20)).c_str(),
+                    fixed(double(r.peakBytes) / double(std::max<std::size_t>(r.meshBytes, 1))).c_str());
     }
     std::printf("\n## Table 3: boundary quality on the same curve, and Figure 17: intersection stage, PCI+LLI vs Newton\n\n");
     std::printf("| scene | stroke | points: freecut | 30 segments | 100 segments | degenerate: freecut | 30 seg. | 100 seg. | intersection ms: PCI+LLI | Newton | speed-up | Newton points |\n");
@@ -164,14 +200,15 @@ bool writeCsv(const std::string& path, const std::vector<Row>& rows) {
     std::ofstream out(path);
     out << "scene,stroke,status,triangles,candidates,points,degenerate,pieces,ruled_surface_ms,candidates_ms,"
            "intersection_ms,split_ms,caps_ms,merge_ms,total_ms,total_min_ms,total_max_ms,points_30,points_100,"
-           "degenerate_30,degenerate_100,newton_intersection_ms\n";
+           "degenerate_30,degenerate_100,newton_intersection_ms,mesh_bytes,peak_bytes\n";
     for (const Row& r : rows) {
         const StageSpreads& m = r.ms;
         out << r.scene << ',' << r.stroke << ',' << r.status << ',' << r.triangles << ',' << r.candidates << ',' << r.points << ','
             << r.degenerate << ',' << r.pieces << ',' << m.ruledSurface.median << ',' << m.candidates.median << ','
             << m.intersection.median << ',' << m.split.median << ',' << m.caps.median << ',' << m.merge.median << ','
             << m.total.median << ',' << m.total.min << ',' << m.total.max << ',' << r.points30 << ',' << r.points100 << ','
-            << r.degenerate30 << ',' << r.degenerate100 << ',' << r.newtonIntersectionMs << '\n';
+            << r.degenerate30 << ',' << r.degenerate100 << ',' << r.newtonIntersectionMs << ',' << r.meshBytes << ','
+            << r.peakBytes << '\n';
     }
     return static_cast<bool>(out);
 }
@@ -186,18 +223,56 @@ void repairOnce(freecut::Mesh& mesh) {
 int parseArguments(int argc, char** argv, Arguments& args) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if ((a == "--scene" || a == "--runs" || a == "--csv") && i + 1 < argc) {
+        if ((a == "--scene" || a == "--runs" || a == "--csv" || a == "--sweep") && i + 1 < argc) {
             const std::string v = argv[++i];
             if (a == "--scene") args.scene = v;
             if (a == "--csv") args.csv = v;
+            if (a == "--sweep") args.sweep = v;
             if (a == "--runs") {
                 const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), args.runs);
                 if (ec != std::errc() || ptr != v.data() + v.size() || args.runs < 1) return 2;
             }
         } else {
-            std::fprintf(stderr, "usage: slicebench [--scene NAME] [--runs N] [--csv FILE]\n");
+            std::fprintf(stderr, "usage: slicebench [--scene NAME] [--runs N] [--csv FILE] [--sweep FILE]\n");
             return 2;
         }
+    }
+    return 0;
+}
+
+// Latitude bands of the sweep's UV spheres (2 * bands longitude slices, so
+// 4 * bands^2 triangles): about 1k, 2k, 4k, ... 1M triangles.
+constexpr int kSweepBands[] = {16, 23, 32, 45, 64, 91, 128, 181, 256, 362, 512};
+constexpr double kSweepRadius = 0.5;  // assets/sphere-hi.glb's radius, which its stroke is drawn for
+
+int runSweep(const std::filesystem::path& root, const Arguments& args) {
+    const auto strokes = freecut::io::readStrokeFile((root / "tools/bench/sphere-hi-freeform.json").string());
+    if (!strokes.ok) {
+        std::fprintf(stderr, "slicebench: %s\n", strokes.error.c_str());
+        return 1;
+    }
+    std::ofstream out(args.sweep);
+    out << "triangles,candidates,split_ms,caps_ms,merge_ms,total_ms,total_min_ms,total_max_ms,mesh_bytes,peak_bytes\n";
+    for (const int bands : kSweepBands) {
+        const freecut::Mesh mesh = freecut::assetgen::makeUvSphere(kSweepRadius, bands, 2 * bands);
+        std::fprintf(stderr, "\rslicebench: sweep %zu triangles          ", mesh.triangleCount());
+        const freecut::PreparedMesh prepared = freecut::prepareMesh(mesh);
+        const freecut::Stroke& stroke = strokes.strokes.front();
+        const CutResult first = freecut::cutMesh(mesh, prepared, stroke);
+        if (first.status != freecut::CutStatus::Cut) {
+            std::fprintf(stderr, "\nslicebench: sweep at %zu triangles: %s\n", mesh.triangleCount(), first.message.c_str());
+            return 1;
+        }
+        const StageSpreads ms = timeCuts(mesh, prepared, stroke, CutOptions{}, args.runs);
+        out << mesh.triangleCount() << ',' << first.stats.candidateFaces << ',' << ms.split.median << ','
+            << ms.caps.median << ',' << ms.merge.median << ',' << ms.total.median << ',' << ms.total.min << ','
+            << ms.total.max << ',' << meshBytes(mesh) << ',' << peakCutBytes(mesh, prepared, stroke, CutOptions{})
+            << '\n';
+    }
+    std::fprintf(stderr, "\n");
+    if (!out) {
+        std::fprintf(stderr, "slicebench: cannot write %s\n", args.sweep.c_str());
+        return 1;
     }
     return 0;
 }
@@ -208,6 +283,7 @@ int main(int argc, char** argv) {
     Arguments args;
     if (const int usage = parseArguments(argc, argv, args); usage != 0) return usage;
     const std::filesystem::path root = FREECUT_SOURCE_DIR;
+    if (!args.sweep.empty()) return runSweep(root, args);
     std::ifstream scenesFile(root / "tools/bench/scenes.json");
     const nlohmann::json scenes = nlohmann::json::parse(scenesFile, nullptr, false);
     if (scenes.is_discarded()) {
