@@ -14,6 +14,7 @@
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
 
 #include "freecut/cut/assert.h"
 
@@ -315,6 +316,17 @@ const char* toString(StrokeStatus status) {
 StrokeSurfaceResult buildRuledSurface(const Stroke& stroke, const FitOptions& options) {
     return stroke.kind == Stroke::Kind::Screen ? buildFromScreen(stroke.screen, options)
                                                : buildFromWorld(stroke.world, options);
+}
+
+RuledSurface transformRuledSurface(const RuledSurface& surface, const glm::dmat4& affine) {
+    FREECUT_ASSERT(affine[0][3] == 0.0 && affine[1][3] == 0.0 && affine[2][3] == 0.0 && affine[3][3] == 1.0,
+                   "transformRuledSurface needs an affine map");
+    BSpline curve = surface.curve;
+    for (glm::dvec3& point : curve.control) point = glm::dvec3(affine * glm::dvec4(point, 1.0));
+    if (surface.kind == SurfaceKind::Cylinder) {
+        return makeCylinder(std::move(curve), glm::dmat3(affine) * surface.direction);
+    }
+    return makeCone(std::move(curve), glm::dvec3(affine * glm::dvec4(surface.apex, 1.0)));
 }
 
 }  // namespace freecut

@@ -8,6 +8,7 @@
 
 #include <vector>
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
@@ -45,6 +46,14 @@ struct RuledSurface {
 /// Fills spans from curve. Precondition: isValid(curve); direction non-zero for a cylinder.
 [[nodiscard]] RuledSurface makeCylinder(BSpline curve, const glm::dvec3& direction);
 [[nodiscard]] RuledSurface makeCone(BSpline curve, const glm::dvec3& apex);
+
+/// The surface carried by the affine map `affine` (e.g. a world -> local
+/// inverse transform; non-uniform scale and shear allowed), exactly: B-splines
+/// are affine invariant, so the control points and the cone apex map by
+/// `affine`, the cylinder direction by its linear part, and the power basis is
+/// rebuilt. The result has the same parameters: R'(u, v) = affine * R(u, v).
+/// Preconditions: isValid(surface.curve); affine invertible with last row (0, 0, 0, 1).
+[[nodiscard]] RuledSurface transformRuledSurface(const RuledSurface& surface, const glm::dmat4& affine);
 
 enum class StrokeStatus {
     Ok,
