@@ -1,13 +1,18 @@
 // meshslice INPUT --stroke STROKE.json [-o OUT.glb | -o DIR/ [--format stl|obj|glb]]
 //           [--report REPORT.json] [--tolerance X] [--resolution N] [--repeat N]
 //           [--no-draco] [--draco-position-bits N] [--draco-normal-bits N]
-//           [--draco-uv-bits N] [--draco-level N]
+//           [--draco-uv-bits N] [--draco-level N] [--recenter]
 //
 // Cuts a mesh file with the strokes of a stroke file (applied in order, each
 // to every piece the earlier ones made) and writes the pieces and a report:
 // one .glb with a node per piece (Draco-compressed unless --no-draco), or,
 // when -o names a folder (trailing '/' or an existing folder), one file per
 // piece, piece_0.stl ... (STL for 3D printing, OBJ, or one-node .glb each).
+// glTF input keeps its surface material (and texture) on the pieces. With
+// Draco, every cut snaps at the export grid's resolution, so that no triangle
+// collapses in the file (the report's collapsed_triangles says if any did).
+// --recenter writes each piece around its volume centroid, with the node's
+// translation putting it back in place (as the engine spawns pieces).
 // Exit codes: 0 cut and written; 1 bad input (nothing written); 2 usage;
 // 3 valid input but nothing was cut (the report says why; no mesh written).
 
@@ -58,6 +63,7 @@ struct Arguments {
     int resolution = 0;
     int repeat = 0;
     bool draco = true;
+    bool recenter = false;  ///< --recenter: node translation = piece centroid
     int positionBits = kDefaultPositionBits;
     int normalBits = kDefaultNormalBits;
     int uvBits = kDefaultUvBits;
@@ -70,7 +76,7 @@ void printUsage(std::FILE* to) {
                  "usage: meshslice INPUT --stroke STROKE.json [-o OUT.glb | -o DIR/ [--format stl|obj|glb]]\n"
                  "                 [--report REPORT.json] [--tolerance X] [--resolution N] [--repeat N]\n"
                  "                 [--no-draco] [--draco-position-bits N] [--draco-normal-bits N]\n"
-                 "                 [--draco-uv-bits N] [--draco-level N]\n"
+                 "                 [--draco-uv-bits N] [--draco-level N] [--recenter]\n"
                  "  -o DIR/         one file per piece in DIR (piece_0.glb, ...; see --format)\n"
                  "  --format F      file format per piece with -o DIR/: glb (default), stl or obj\n"
                  "  --tolerance X   B-spline fitting tolerance (pixels for screen strokes, world units\n"
@@ -81,7 +87,8 @@ void printUsage(std::FILE* to) {
                  "  --draco-position-bits N  position quantization bits, 1..30 (default 14)\n"
                  "  --draco-normal-bits N    normal quantization bits, 1..30 (default 10)\n"
                  "  --draco-uv-bits N        texture coordinate quantization bits, 1..30 (default 12)\n"
-                 "  --draco-level N          Draco compression level, 0 (fast) .. 10 (small) (default 7)\n");
+                 "  --draco-level N          Draco compression level, 0 (fast) .. 10 (small) (default 7)\n"
+                 "  --recenter      glTF: each piece's mesh around its centroid, the node translated there\n");
 }
 
 template <typename T>
@@ -162,6 +169,8 @@ std::string parseArguments(int argc, char** argv, Arguments& args) {
             if (std::string problem = parseExportOption(a, *v, args); !problem.empty()) return problem;
         } else if (a == "--no-draco") {
             args.draco = false;
+        } else if (a == "--recenter") {
+            args.recenter = true;
         } else if (!a.empty() && a[0] == '-') {
             return "unknown option " + a;
         } else if (args.input.empty()) {
@@ -173,6 +182,9 @@ std::string parseArguments(int argc, char** argv, Arguments& args) {
     if (args.input.empty()) return "no input mesh";
     if (args.strokeFile.empty()) return "no --stroke file";
     if (args.format && !outputIsFolder(args.output)) return "--format needs -o DIR/ (one file per piece)";
+    if (args.recenter && args.format.value_or(PieceFormat::Glb) != PieceFormat::Glb) {
+        return "--recenter needs glTF output (STL and OBJ have no node to carry the translation)";
+    }
     return {};
 }
 
@@ -239,14 +251,21 @@ std::size_t capTriangleCount(const freecut::Mesh& mesh) {
 }
 
 // Applies one stroke to every piece; pieces it does not cut stay as they are.
+// With `quantizeBits` > 0 (a Draco export follows) each cut snaps at the export's
+// grid resolution, so that no cut triangle collapses in the file.
 Json applyStroke(std::vector<Piece>& pieces, const freecut::Stroke& stroke, const freecut::CutOptions& options,
-                 int repeat, bool& anyCut) {
+                 int quantizeBits, int repeat, bool& anyCut) {
     std::vector<Piece> next;
     freecut::CutStats total;
     std::optional<CutResult> firstFailure;
     bool cut = false;
     for (Piece& piece : pieces) {
-        CutResult result = timedCut(piece.mesh, stroke, options, repeat);
+        freecut::CutOptions pieceOptions = options;
+        if (quantizeBits > 0) {
+            pieceOptions.snapTolerance =
+                freecut::gltf::quantizationSnapTolerance(freecut::boundingBox(piece.mesh), quantizeBits);
+        }
+        CutResult result = timedCut(piece.mesh, stroke, pieceOptions, repeat);
         total.candidateFaces += result.stats.candidateFaces;
         total.intersectionPoints += result.stats.intersectionPoints;
         total.degenerateFaces += result.stats.degenerateFaces;
@@ -292,8 +311,16 @@ bool writeReport(const std::string& path, const Json& report) {
     return static_cast<bool>(out);
 }
 
-freecut::gltf::WriteOptions exportOptions(const Arguments& args) {
+/// The input's own materials (glTF input), kept for the pieces.
+struct InputMaterials {
+    std::optional<freecut::gltf::MaterialDesc> surface;
+    std::optional<freecut::gltf::MaterialDesc> interior;
+};
+
+freecut::gltf::WriteOptions exportOptions(const Arguments& args, const InputMaterials& materials) {
     freecut::gltf::WriteOptions options;
+    if (materials.surface) options.surface = *materials.surface;
+    if (materials.interior) options.interior = *materials.interior;
     options.draco = args.draco;
     options.positionBits = args.positionBits;
     options.normalBits = args.normalBits;
@@ -302,19 +329,31 @@ freecut::gltf::WriteOptions exportOptions(const Arguments& args) {
     return options;
 }
 
-freecut::gltf::ExportNode pieceNode(const std::vector<Piece>& pieces, std::size_t i) {
-    return {"piece_" + std::to_string(i), pieces[i].mesh, {}};
+/// The pieces go into Draco-compressed glTF files.
+bool writesDraco(const Arguments& args) {
+    if (args.output.empty() || !args.draco) return false;
+    return !outputIsFolder(args.output) || args.format.value_or(PieceFormat::Glb) == PieceFormat::Glb;
+}
+
+freecut::gltf::ExportNode pieceNode(const std::vector<Piece>& pieces, std::size_t i, bool recenter) {
+    freecut::gltf::ExportNode node{"piece_" + std::to_string(i), pieces[i].mesh, {}};
+    if (recenter) {
+        node.translation = freecut::volumeProperties(node.mesh).centroid;
+        for (glm::dvec3& p : node.mesh.positions) p -= node.translation;
+    }
+    return node;
 }
 
 // One .glb at `path`; adds its size to `bytes`.
 bool writeGlbFile(const std::string& path, const std::vector<freecut::gltf::ExportNode>& nodes,
-                  const freecut::gltf::WriteOptions& options, std::size_t& bytes) {
+                  const freecut::gltf::WriteOptions& options, std::size_t& bytes, std::size_t& collapsed) {
     const freecut::gltf::WriteResult written = freecut::gltf::writeGlb(path, nodes, options);
     if (!written.ok) {
         std::fprintf(stderr, "meshslice: %s\n", written.error.c_str());
         return false;
     }
     bytes += written.bytes;
+    collapsed += written.collapsedTriangles;
     return true;
 }
 
@@ -328,7 +367,8 @@ const char* extensionOf(PieceFormat format) {
 }
 
 // One file per piece in the output folder: piece_0.stl, piece_1.stl, ...
-bool writePieceFiles(const Arguments& args, const std::vector<Piece>& pieces, std::size_t& bytes) {
+bool writePieceFiles(const Arguments& args, const InputMaterials& materials, const std::vector<Piece>& pieces,
+                     std::size_t& bytes, std::size_t& collapsed) {
     const PieceFormat format = args.format.value_or(PieceFormat::Glb);
     const std::filesystem::path folder(args.output);
     std::error_code error;
@@ -337,12 +377,12 @@ bool writePieceFiles(const Arguments& args, const std::vector<Piece>& pieces, st
         std::fprintf(stderr, "meshslice: cannot create %s: %s\n", args.output.c_str(), error.message().c_str());
         return false;
     }
-    const freecut::gltf::WriteOptions options = exportOptions(args);
+    const freecut::gltf::WriteOptions options = exportOptions(args, materials);
     for (std::size_t i = 0; i < pieces.size(); ++i) {
-        const freecut::gltf::ExportNode node = pieceNode(pieces, i);
+        const freecut::gltf::ExportNode node = pieceNode(pieces, i, args.recenter);
         const std::string path = (folder / (node.name + extensionOf(format))).string();
         if (format == PieceFormat::Glb) {
-            if (!writeGlbFile(path, {node}, options, bytes)) return false;
+            if (!writeGlbFile(path, {node}, options, bytes, collapsed)) return false;
             continue;
         }
         std::string message;
@@ -357,17 +397,20 @@ bool writePieceFiles(const Arguments& args, const std::vector<Piece>& pieces, st
     return true;
 }
 
-bool writePieces(const Arguments& args, const std::vector<Piece>& pieces, Json& report) {
+bool writePieces(const Arguments& args, const InputMaterials& materials, const std::vector<Piece>& pieces,
+                 Json& report) {
     if (args.output.empty()) return true;
     std::size_t bytes = 0;
+    std::size_t collapsed = 0;
     if (outputIsFolder(args.output)) {
-        if (!writePieceFiles(args, pieces, bytes)) return false;
+        if (!writePieceFiles(args, materials, pieces, bytes, collapsed)) return false;
     } else {
         std::vector<freecut::gltf::ExportNode> nodes;
-        for (std::size_t i = 0; i < pieces.size(); ++i) nodes.push_back(pieceNode(pieces, i));
-        if (!writeGlbFile(args.output, nodes, exportOptions(args), bytes)) return false;
+        for (std::size_t i = 0; i < pieces.size(); ++i) nodes.push_back(pieceNode(pieces, i, args.recenter));
+        if (!writeGlbFile(args.output, nodes, exportOptions(args, materials), bytes, collapsed)) return false;
     }
     report["output_bytes"] = bytes;
+    if (writesDraco(args)) report["collapsed_triangles"] = collapsed;
     return true;
 }
 
@@ -409,14 +452,16 @@ int main(int argc, char** argv) {
                            {"closed", inputReport.closed}};
     freecut::CutOptions options;
     options.capResolution = args.resolution;
+    const InputMaterials materials{std::move(loaded.surfaceMaterial), std::move(loaded.interiorMaterial)};
+    const int quantizeBits = writesDraco(args) ? args.positionBits : 0;
     std::vector<Piece> pieces{{std::move(loaded.mesh)}};
     bool anyCut = false;
     Json cuts = Json::array();
-    for (const freecut::Stroke& stroke : strokes.strokes) cuts.push_back(applyStroke(pieces, stroke, options, args.repeat, anyCut));
+    for (const freecut::Stroke& stroke : strokes.strokes) cuts.push_back(applyStroke(pieces, stroke, options, quantizeBits, args.repeat, anyCut));
     report["status"] = anyCut ? "cut" : cuts.front()["status"];
     report["cuts"] = std::move(cuts);
     report["pieces"] = piecesJson(pieces);
-    if (anyCut && !writePieces(args, pieces, report)) return kExitBadInput;
+    if (anyCut && !writePieces(args, materials, pieces, report)) return kExitBadInput;
     if (!writeReport(args.report, report)) {
         std::fprintf(stderr, "meshslice: cannot write the report %s\n", args.report.c_str());
         return kExitBadInput;

@@ -43,7 +43,7 @@ Asset crate() {
     box.uv = [](const FacePoint& p) { return crateAtlasUv(p, kCrateCellTexels); };
     const RgbImage atlas = makeCrateAtlas(kCrateCellTexels, kCrateTextureSeed);
     gltf::MaterialDesc wood = material("crate", {1.0f, 1.0f, 1.0f}, 0.0f, 0.85f);
-    wood.pngTexture = gltf::encodePng(atlas.width, atlas.height, 3, atlas.pixels);
+    wood.textureImage = gltf::encodePng(atlas.width, atlas.height, 3, atlas.pixels);
     return {makeBox(box), wood};
 }
 

@@ -109,11 +109,15 @@ TEST(DracoExport, ReadGltfNodesAgreesWithTheMergedReader) {
 
 class DracoLargeMesh : public testing::TestWithParam<const char*> {};
 
-TEST_P(DracoLargeMesh, IsAtLeastFiveTimesSmallerAndStaysClosed) {
+/// Cut for export (snapping at the grid's resolution): every triangle of
+/// every piece survives quantization, and the file is much smaller.
+TEST_P(DracoLargeMesh, IsAtLeastFiveTimesSmallerAndKeepsEveryTriangle) {
     std::size_t inputTriangles = 0;
-    const std::vector<gltf::ExportNode> nodes = cutAssetNodes(GetParam(), inputTriangles);
+    const std::vector<gltf::ExportNode> nodes =
+        cutAssetNodes(GetParam(), inputTriangles, {.snapForPositionBits = kDefaultPositionBits});
     ASSERT_GE(nodes.size(), 2u) << "the stroke cuts " << GetParam();
     ASSERT_GT(inputTriangles, kLargeMeshTriangles);
+    for (const gltf::ExportNode& node : nodes) EXPECT_TRUE(isValidSolid(analyzeMesh(node.mesh))) << node.name;
     const gltf::EncodeResult plain = gltf::encodeGlb(nodes, {});
     const gltf::EncodeResult draco = gltf::encodeGlb(nodes, dracoOptions());
     ASSERT_TRUE(plain.ok && draco.ok) << plain.error << draco.error;
@@ -121,6 +125,7 @@ TEST_P(DracoLargeMesh, IsAtLeastFiveTimesSmallerAndStaysClosed) {
     std::printf("%s (%zu triangles) cut into %zu pieces: plain %zu bytes, Draco %zu bytes, ratio %.2f\n",
                 GetParam(), inputTriangles, nodes.size(), plain.bytes.size(), draco.bytes.size(), ratio);
     EXPECT_GE(ratio, kMinCompressionRatio);
+    EXPECT_EQ(draco.collapsedTriangles, 0u);
     const gltf::ReadNodesResult back = gltf::readGltfNodesMemory(draco.bytes, GetParam());
     ASSERT_TRUE(back.ok) << back.error;
     ASSERT_EQ(back.nodes.size(), nodes.size());
@@ -128,12 +133,29 @@ TEST_P(DracoLargeMesh, IsAtLeastFiveTimesSmallerAndStaysClosed) {
         const MeshReport report = analyzeMesh(back.nodes[i].mesh);
         EXPECT_TRUE(report.closed) << nodes[i].name << ": " << report.boundaryEdges << " open, "
                                    << report.nonManifoldEdges << " non-manifold edges";
-        // Cut slivers thinner than a quantization step collapse (snapToGrid);
-        // they are a handful of the thousands of triangles.
-        const std::size_t original = nodes[i].mesh.triangleCount();
-        EXPECT_LE(report.triangles, original);
-        EXPECT_GE(report.triangles, original - original / 100) << nodes[i].name;
+        EXPECT_EQ(report.triangles, nodes[i].mesh.triangleCount()) << nodes[i].name;
     }
+}
+
+/// Cut with the cutter's default snapping, slivers thinner than a grid cell
+/// collapse; the writer drops them (and says how many) so pieces stay closed.
+TEST_P(DracoLargeMesh, DropsAndCountsCollapsedSliversWhenNotCutForExport) {
+    std::size_t inputTriangles = 0;
+    const std::vector<gltf::ExportNode> nodes = cutAssetNodes(GetParam(), inputTriangles);
+    ASSERT_GE(nodes.size(), 2u) << "the stroke cuts " << GetParam();
+    const gltf::EncodeResult draco = gltf::encodeGlb(nodes, dracoOptions());
+    ASSERT_TRUE(draco.ok) << draco.error;
+    const gltf::ReadNodesResult back = gltf::readGltfNodesMemory(draco.bytes, GetParam());
+    ASSERT_TRUE(back.ok) << back.error;
+    ASSERT_EQ(back.nodes.size(), nodes.size());
+    std::size_t lost = 0;
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+        const MeshReport report = analyzeMesh(back.nodes[i].mesh);
+        EXPECT_TRUE(report.closed) << nodes[i].name;
+        ASSERT_LE(report.triangles, nodes[i].mesh.triangleCount());
+        lost += nodes[i].mesh.triangleCount() - report.triangles;
+    }
+    EXPECT_EQ(lost, draco.collapsedTriangles);
 }
 
 INSTANTIATE_TEST_SUITE_P(Assets, DracoLargeMesh, testing::Values("knot.glb", "sphere-hi.glb"),

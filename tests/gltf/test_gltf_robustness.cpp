@@ -34,7 +34,7 @@ void expectGracefulRead(const std::vector<unsigned char>& bytes, const std::stri
 
 std::vector<unsigned char> validGlb() {
     gltf::WriteOptions options;
-    options.surface.pngTexture = gltf::encodePng(1, 1, 3, {10, 20, 30});
+    options.surface.textureImage = gltf::encodePng(1, 1, 3, {10, 20, 30});
     return gltf::encodeGlb({{"piece", attributedBox(), glm::dvec3(0.5)}}, options).bytes;
 }
 

@@ -112,5 +112,18 @@ TEST(GltfValidator, LargeDracoPiecesAreValidAndDecodeElsewhere) {
     expectAcceptedByThirdPartyTools(nodes, "validator-knot-draco.glb", withDraco(true));
 }
 
+/// The runtime's export: recentred pieces (node translations) wearing the
+/// input's textured material, Draco-compressed.
+TEST(GltfValidator, TexturedRecentredDracoPiecesAreValid) {
+    FREECUT_REQUIRE_VALIDATOR();
+    const gltf::ReadResult crate = gltf::readGltfFile(assetPath("crate.glb").string());
+    ASSERT_TRUE(crate.ok && crate.surfaceMaterial) << crate.error;
+    const std::vector<gltf::ExportNode> nodes = cutCrateNodes(crate.mesh, /*recenter=*/true);
+    ASSERT_EQ(nodes.size(), 2u);
+    gltf::WriteOptions options = withDraco(true);
+    options.surface = *crate.surfaceMaterial;
+    expectAcceptedByThirdPartyTools(nodes, "validator-crate-textured.glb", options);
+}
+
 }  // namespace
 }  // namespace freecut::test

@@ -82,8 +82,8 @@ TEST(GltfWriter, NodesKeepTheirTranslationAndOrder) {
 
 TEST(GltfWriter, FileStructureIsValidGltf) {
     gltf::WriteOptions options;
-    options.surface.pngTexture = gltf::encodePng(2, 2, 3, std::vector<unsigned char>(12, 200));
-    ASSERT_FALSE(options.surface.pngTexture.empty());
+    options.surface.textureImage = gltf::encodePng(2, 2, 3, std::vector<unsigned char>(12, 200));
+    ASSERT_FALSE(options.surface.textureImage.empty());
     const std::vector<unsigned char> glb = encodeOrFail({{"piece", attributedBox(), glm::dvec3(0.0)}}, options);
     ASSERT_EQ(glb.size() % 4, 0u);
     const json document = glbJson(glb);

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "freecut/cut/validate.h"
+#include "freecut/gltf/gltf.h"
 #include "freecut/io/mesh_io.h"
 #include "run_command.h"
 #include "test_support.h"
@@ -55,8 +56,15 @@ TEST(Meshslice, ThreeStrokesCutTheCrateIntoEightClosedPieces) {
     ASSERT_TRUE(back.ok) << back.error;
     std::size_t triangles = 0;
     for (const auto& piece : r["pieces"]) triangles += piece["triangles"].get<std::size_t>();
-    EXPECT_EQ(back.mesh.triangleCount(), triangles);
+    EXPECT_EQ(back.mesh.triangleCount(), triangles) << "cut for export: no triangle collapses in Draco";
+    EXPECT_EQ(r["collapsed_triangles"], 0);
     EXPECT_NEAR(signedVolume(back.mesh), r["input"]["volume"].get<double>(), 1e-5);
+    // The pieces wear the input's material and texture; caps the interior one.
+    const io::LoadResult input = io::readMeshFile(assetPath("crate.glb").string());
+    ASSERT_TRUE(input.surfaceMaterial && back.surfaceMaterial && back.interiorMaterial);
+    EXPECT_EQ(back.surfaceMaterial->name, input.surfaceMaterial->name);
+    EXPECT_EQ(back.surfaceMaterial->textureImage, input.surfaceMaterial->textureImage);
+    EXPECT_EQ(back.interiorMaterial->name, "interior");
 }
 
 std::string crateCommand() {
@@ -90,6 +98,34 @@ TEST(Meshslice, DracoFlagsChangeTheOutput) {
         EXPECT_EQ(runMeshslice(crateCommand() + " " + bad).exitCode, 2) << bad;
     }
     EXPECT_EQ(runMeshslice(crateCommand() + " --format stl -o one-file.stl").exitCode, 2) << "--format needs a folder";
+}
+
+TEST(Meshslice, RecenteredPiecesCarryTheirCentroidAsNodeTranslation) {
+    const auto centred = scratchDir() / "crate-centred.glb";
+    const auto inPlace = scratchDir() / "crate-in-place.glb";
+    ASSERT_EQ(runMeshslice(crateCommand() + " --no-draco --recenter -o " + quotedPath(centred)).exitCode, 0);
+    ASSERT_EQ(runMeshslice(crateCommand() + " --no-draco -o " + quotedPath(inPlace)).exitCode, 0);
+    const gltf::ReadNodesResult a = gltf::readGltfNodes(centred.string());
+    const gltf::ReadNodesResult b = gltf::readGltfNodes(inPlace.string());
+    ASSERT_TRUE(a.ok && b.ok) << a.error << b.error;
+    ASSERT_EQ(a.nodes.size(), 8u);
+    ASSERT_EQ(a.nodes.size(), b.nodes.size());
+    std::ifstream file(centred, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    EXPECT_NE(bytes.find("\"translation\""), std::string::npos) << "the nodes carry the centroids";
+    // The reader applies node transforms: in scene space the pieces are where
+    // they were cut, to float precision of the stored local positions.
+    constexpr double kFloatSlack = 1e-6;
+    for (std::size_t i = 0; i < a.nodes.size(); ++i) {
+        const VolumeProperties moved = volumeProperties(a.nodes[i].mesh);
+        const VolumeProperties still = volumeProperties(b.nodes[i].mesh);
+        EXPECT_NEAR(glm::length(moved.centroid - still.centroid), 0.0, kFloatSlack) << a.nodes[i].name;
+        EXPECT_NEAR(moved.volume, still.volume, kFloatSlack);
+    }
+    EXPECT_EQ(runMeshslice(crateCommand() + " --recenter --format stl -o " + quotedPath(scratchDir().string() + "/rc/"))
+                  .exitCode,
+              2)
+        << "STL has no node to carry the translation";
 }
 
 TEST(Meshslice, FolderOutputWritesOneClosedFilePerPiece) {

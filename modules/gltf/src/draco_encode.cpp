@@ -10,11 +10,15 @@
 #include <memory>
 #include <string>
 
+#include <glm/geometric.hpp>
+
 #include <draco/compression/decode.h>
 #include <draco/compression/expert_encode.h>
 #include <draco/mesh/mesh.h>
 
 #include "format_error.h"
+#include "freecut/cut/tolerances.h"
+#include "freecut/gltf/gltf.h"
 
 namespace freecut::gltf::detail {
 
@@ -169,6 +173,27 @@ std::size_t snapToGrid(PrimitiveGeometry& g, const PositionGrid& grid, int posit
     if (positionBits < 1 || positionBits > kMaxQuantizationBits) return 0;  // encodeDracoPrimitive reports it
     return dropCollapsedTriangles(g.indices, snapPositions(g, grid, positionBits));
 }
+
+}  // namespace freecut::gltf::detail
+
+namespace freecut::gltf {
+
+double quantizationSnapTolerance(const BoundingBox& meshBox, int positionBits) {
+    // Grid origin and range are floats: a cell may come out a few ulps wider.
+    constexpr double kCellRoundingMargin = 1.01;
+    const glm::dvec3 size = meshBox.max - meshBox.min;
+    const double diagonal = glm::length(size);
+    if (!meshBox.valid || !(diagonal > 0.0) || !std::isfinite(diagonal) || positionBits < 1 || positionBits > detail::kMaxQuantizationBits) {
+        return kSnapRelative;
+    }
+    const double extent = std::max({size.x, size.y, size.z, static_cast<double>(detail::kMinGridRange)});
+    const double cell = extent / static_cast<double>((std::uint32_t{1} << positionBits) - 1);
+    return std::max(kSnapRelative, kCellRoundingMargin * std::sqrt(3.0) * cell / diagonal);
+}
+
+}  // namespace freecut::gltf
+
+namespace freecut::gltf::detail {
 
 PositionGrid enclosingGrid(const std::vector<PrimitiveGeometry>& primitives) {
     std::array<float, 3> low;

@@ -26,6 +26,7 @@
 #include "format_error.h"
 #include "freecut/gltf/gltf.h"
 #include "glb_container.h"
+#include "material_read.h"
 #include "material_slots.h"
 #include "tinygltf_config.h"
 
@@ -39,13 +40,6 @@ using detail::fail;
 constexpr const char* kDracoExtension = "KHR_draco_mesh_compression";
 
 // ---------------------------------------------------------------- loading
-
-/// Images are irrelevant to geometry: keep their bytes undecoded (faster, and
-/// a broken texture must not make the mesh unreadable).
-bool skipImageDecoding(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
-                       void*) {
-    return true;
-}
 
 void appendLines(const std::string& text, std::vector<std::string>& lines) {
     std::istringstream stream(text);
@@ -104,7 +98,7 @@ tinygltf::Model parseModel(const std::vector<unsigned char>& bytes, const std::s
     }
 
     tinygltf::TinyGLTF loader;
-    loader.SetImageLoader(skipImageDecoding, nullptr);
+    loader.SetImageLoader(detail::keepEncodedImage, nullptr);
     tinygltf::Model model;
     std::string error;
     std::string warning;
@@ -411,7 +405,8 @@ bool isTriangleMode(int mode) {
 }
 
 /// Every triangle primitive one node instance draws, in scene space.
-Mesh readInstance(const tinygltf::Model& model, const MeshInstance& instance, std::size_t& ignoredPrimitives) {
+Mesh readInstance(const tinygltf::Model& model, const MeshInstance& instance, std::size_t& ignoredPrimitives,
+                  std::vector<detail::PrimitiveMaterial>& materials) {
     Mesh combined;
     const PreparedTransform transform = prepareTransform(instance.world);
     const tinygltf::Mesh& mesh = model.meshes[static_cast<std::size_t>(instance.mesh)];
@@ -425,30 +420,35 @@ Mesh readInstance(const tinygltf::Model& model, const MeshInstance& instance, st
                                  " (node " + std::to_string(instance.node) + ")";
         Mesh part = readPrimitive(model, primitive, what);
         applyTransform(part, transform, what);
+        materials.push_back({primitive.material, detail::isInteriorMaterial(model, primitive.material)});
         appendMesh(combined, part);
     }
     return combined;
 }
 
-/// One NodeMesh per node instance with triangles, in scene traversal order.
-std::vector<NodeMesh> assembleNodes(const tinygltf::Model& model, std::vector<std::string>& warnings) {
+/// What a scene holds: one NodeMesh per node instance with triangles, in
+/// scene traversal order, and the materials of its slots.
+struct SceneContent {
     std::vector<NodeMesh> nodes;
+    detail::SceneMaterials materials;
+};
+
+SceneContent assembleNodes(const tinygltf::Model& model, std::vector<std::string>& warnings) {
+    SceneContent content;
     std::size_t ignoredPrimitives = 0;
+    std::vector<detail::PrimitiveMaterial> used;
     for (const MeshInstance& instance : meshInstances(model, warnings)) {
-        Mesh mesh = readInstance(model, instance, ignoredPrimitives);
-        if (!mesh.empty()) nodes.push_back({model.nodes[static_cast<std::size_t>(instance.node)].name, std::move(mesh)});
+        Mesh mesh = readInstance(model, instance, ignoredPrimitives, used);
+        if (!mesh.empty()) {
+            content.nodes.push_back({model.nodes[static_cast<std::size_t>(instance.node)].name, std::move(mesh)});
+        }
     }
     if (ignoredPrimitives > 0) {
         warnings.push_back(std::to_string(ignoredPrimitives) + " point or line primitive(s) ignored");
     }
-    if (nodes.empty()) fail("no triangles: the scene has no triangle primitive with faces");
-    return nodes;
-}
-
-Mesh assembleScene(const tinygltf::Model& model, std::vector<std::string>& warnings) {
-    Mesh scene;
-    for (const NodeMesh& node : assembleNodes(model, warnings)) appendMesh(scene, node.mesh);
-    return scene;
+    if (content.nodes.empty()) fail("no triangles: the scene has no triangle primitive with faces");
+    content.materials = detail::sceneMaterials(model, used, warnings);
+    return content;
 }
 
 std::vector<unsigned char> readWholeFile(const std::string& path) {
@@ -509,11 +509,17 @@ Result readFile(const std::string& path, Assemble&& assemble) {
 }
 
 void assembleSceneInto(const tinygltf::Model& model, ReadResult& result) {
-    result.mesh = assembleScene(model, result.warnings);
+    SceneContent content = assembleNodes(model, result.warnings);
+    for (const NodeMesh& node : content.nodes) appendMesh(result.mesh, node.mesh);
+    result.surfaceMaterial = std::move(content.materials.surface);
+    result.interiorMaterial = std::move(content.materials.interior);
 }
 
 void assembleNodesInto(const tinygltf::Model& model, ReadNodesResult& result) {
-    result.nodes = assembleNodes(model, result.warnings);
+    SceneContent content = assembleNodes(model, result.warnings);
+    result.nodes = std::move(content.nodes);
+    result.surfaceMaterial = std::move(content.materials.surface);
+    result.interiorMaterial = std::move(content.materials.interior);
 }
 
 }  // namespace

@@ -300,7 +300,7 @@ private:
                                tidy(desc.baseColor.a)};
         pbr.metallicFactor = tidy(desc.metallic);
         pbr.roughnessFactor = tidy(desc.roughness);
-        if (!desc.pngTexture.empty()) pbr.baseColorTexture.index = addTexture(desc);
+        if (!desc.textureImage.empty()) pbr.baseColorTexture.index = addTexture(desc);
         // std::string, not const char*: tinygltf::Value(const char*) would pick Value(bool).
         const tinygltf::Value tag{std::string(slotTag)};
         material.extras = tinygltf::Value(tinygltf::Value::Object{{detail::kSlotExtrasKey, tag}});
@@ -311,8 +311,8 @@ private:
     int addTexture(const MaterialDesc& desc) {
         tinygltf::Image image;
         image.name = desc.name;
-        image.mimeType = "image/png";
-        image.bufferView = buffers_.addView(desc.pngTexture.data(), desc.pngTexture.size(), 0);  // images have no target
+        image.mimeType = desc.textureMimeType;
+        image.bufferView = buffers_.addView(desc.textureImage.data(), desc.textureImage.size(), 0);  // images have no target
         model_.images.push_back(std::move(image));
         tinygltf::Texture texture;
         texture.sampler = samplerIndex();
@@ -341,7 +341,7 @@ private:
 
 /// The node's mesh (index into model.meshes), or -1 when it has no triangles.
 int addMesh(tinygltf::Model& model, BufferBuilder& buffers, MaterialTable& materials, const ExportNode& node,
-            const WriteOptions& options) {
+            const WriteOptions& options, std::size_t& collapsedTriangles) {
     if (const MeshDataError error = checkMeshData(node.mesh); error != MeshDataError::None) {
         fail("node '" + node.name + "': " + toString(error));
     }
@@ -355,7 +355,9 @@ int addMesh(tinygltf::Model& model, BufferBuilder& buffers, MaterialTable& mater
     // One grid for the whole node: shared rim vertices quantize identically.
     const PositionGrid grid = detail::enclosingGrid(geometries);
     if (options.draco) {
-        for (PrimitiveGeometry& geometry : geometries) detail::snapToGrid(geometry, grid, options.positionBits);
+        for (PrimitiveGeometry& geometry : geometries) {
+            collapsedTriangles += detail::snapToGrid(geometry, grid, options.positionBits);
+        }
     }
     tinygltf::Mesh mesh;
     mesh.name = node.name;
@@ -370,7 +372,8 @@ int addMesh(tinygltf::Model& model, BufferBuilder& buffers, MaterialTable& mater
     return static_cast<int>(model.meshes.size() - 1);
 }
 
-tinygltf::Model buildModel(const std::vector<ExportNode>& nodes, const WriteOptions& options) {
+tinygltf::Model buildModel(const std::vector<ExportNode>& nodes, const WriteOptions& options,
+                           std::size_t& collapsedTriangles) {
     tinygltf::Model model;
     model.asset.version = "2.0";
     model.asset.generator = kGenerator;
@@ -380,7 +383,7 @@ tinygltf::Model buildModel(const std::vector<ExportNode>& nodes, const WriteOpti
     for (const ExportNode& exportNode : nodes) {
         tinygltf::Node node;
         node.name = exportNode.name;
-        node.mesh = addMesh(model, buffers, materials, exportNode, options);
+        node.mesh = addMesh(model, buffers, materials, exportNode, options, collapsedTriangles);
         if (exportNode.translation != glm::dvec3(0.0)) {
             node.translation = {exportNode.translation.x, exportNode.translation.y, exportNode.translation.z};
             if (!std::all_of(node.translation.begin(), node.translation.end(), [](double v) { return std::isfinite(v); })) {
@@ -440,9 +443,12 @@ bool guarded(const std::string& context, std::string& error, Body&& body) {
 EncodeResult encodeGlb(const std::vector<ExportNode>& nodes, const WriteOptions& options) {
     EncodeResult result;
     result.ok = guarded("", result.error, [&] {
-        result.bytes = serializeGlb(buildModel(nodes, options));
+        result.bytes = serializeGlb(buildModel(nodes, options, result.collapsedTriangles));
     });
-    if (!result.ok) result.bytes.clear();
+    if (!result.ok) {
+        result.bytes.clear();
+        result.collapsedTriangles = 0;
+    }
     return result;
 }
 
@@ -454,7 +460,10 @@ WriteResult writeGlb(const std::string& path, const std::vector<ExportNode>& nod
         return result;
     }
     result.ok = guarded(path + ": ", result.error, [&] { writeFile(path, encoded.bytes); });
-    if (result.ok) result.bytes = encoded.bytes.size();
+    if (result.ok) {
+        result.bytes = encoded.bytes.size();
+        result.collapsedTriangles = encoded.collapsedTriangles;
+    }
     return result;
 }
 

@@ -30,7 +30,12 @@ LoadResult readGltf(const std::string& path) {
             return result;
         }
         // The glTF reader has its own checks; the same final gate applies to every format.
-        return detail::guardedLoad(path, [&] { return std::move(read.mesh); });
+        result = detail::guardedLoad(path, [&] { return std::move(read.mesh); });
+        if (result.ok) {
+            result.surfaceMaterial = std::move(read.surfaceMaterial);
+            result.interiorMaterial = std::move(read.interiorMaterial);
+        }
+        return result;
     } catch (const std::exception& error) {
         result.error = path + ": " + error.what();
     }

@@ -3,6 +3,7 @@
 // tinygltf, with KHR_draco_mesh_compression decoding and encoding.
 // No exceptions cross this boundary: results carry ok + a message.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,14 +11,36 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "freecut/cut/mesh.h"
+#include "freecut/cut/validate.h"
 
 namespace freecut::gltf {
+
+/// A glTF metallic-roughness material: what the writer emits for a slot and
+/// what the reader returns of an input's materials.
+struct MaterialDesc {
+    std::string name;
+    glm::vec4 baseColor{1.0f};  ///< baseColorFactor, linear RGBA
+    float metallic = 0.0f;      ///< metallicFactor, 0..1
+    float roughness = 0.8f;     ///< roughnessFactor, 0..1
+    /// Optional base-colour texture: the encoded image file's bytes, embedded
+    /// as they are (no re-encoding), of type textureMimeType.
+    std::vector<unsigned char> textureImage;
+    std::string textureMimeType = "image/png";  ///< "image/png" or "image/jpeg"
+};
 
 struct ReadResult {
     bool ok = false;
     Mesh mesh;            ///< every triangle primitive of the default scene, node transforms applied
     std::string error;    ///< when !ok: names the file and the reason
     std::vector<std::string> warnings;  ///< tinygltf's warnings and ours (skipped primitives, ...); also when ok
+    /// The input's own materials, for re-export (the cutter keeps only the
+    /// slot of each triangle): the material of the first triangle primitive
+    /// of the Surface slot, and of the Interior slot, in scene order, with
+    /// its base-colour texture when it has a PNG or JPEG one. Empty when no
+    /// primitive of that slot names a material. A scene with several
+    /// different surface materials says so in the warnings.
+    std::optional<MaterialDesc> surfaceMaterial;
+    std::optional<MaterialDesc> interiorMaterial;
 };
 
 /// Reads a .gltf or .glb file (Draco-compressed primitives included). Node
@@ -44,6 +67,8 @@ struct ReadNodesResult {
     std::vector<NodeMesh> nodes;  ///< one per node instance that has triangles, in scene order
     std::string error;
     std::vector<std::string> warnings;
+    std::optional<MaterialDesc> surfaceMaterial;   ///< as in ReadResult
+    std::optional<MaterialDesc> interiorMaterial;  ///< as in ReadResult
 };
 
 /// readGltfFile without merging: one mesh per node, e.g. one per piece of a
@@ -58,14 +83,6 @@ struct ExportNode {
     std::string name;             ///< node (and mesh) name, e.g. "piece_0"
     Mesh mesh;                    ///< in the node's local frame
     glm::dvec3 translation{0.0};  ///< node translation (pieces recentred on their centroid)
-};
-
-struct MaterialDesc {
-    std::string name;
-    glm::vec4 baseColor{1.0f};
-    float metallic = 0.0f;
-    float roughness = 0.8f;
-    std::vector<unsigned char> pngTexture;  ///< optional embedded base-colour texture (PNG bytes)
 };
 
 struct WriteOptions {
@@ -85,6 +102,10 @@ struct WriteResult {
     bool ok = false;
     std::size_t bytes = 0;   ///< size of the written file
     std::string error;
+    /// Draco only: triangles left out because two of their corners fell on
+    /// one quantization grid point (dropping them keeps the piece closed).
+    /// 0 when the pieces were cut with quantizationSnapTolerance.
+    std::size_t collapsedTriangles = 0;
 };
 
 /// Writes one .glb: one node per ExportNode, each with a mesh of up to two
@@ -100,13 +121,24 @@ struct EncodeResult {
     bool ok = false;
     std::vector<unsigned char> bytes;  ///< the .glb file's content
     std::string error;
+    std::size_t collapsedTriangles = 0;  ///< as in WriteResult
 };
 
 /// writeGlb without the file: the .glb bytes in memory (same content, byte for byte).
 [[nodiscard]] EncodeResult encodeGlb(const std::vector<ExportNode>& nodes, const WriteOptions& options = {});
 
+/// The CutOptions::snapTolerance (relative to the bounding-box diagonal, as
+/// CutOptions takes it) for cutting a mesh with bounding box `meshBox` whose
+/// pieces will be exported with Draco at `positionBits`: a new cut vertex
+/// closer than one quantization cell's diagonal to a mesh vertex snaps onto
+/// it, so no cut triangle collapses when quantized. (Each piece's grid spans
+/// at most the mesh's largest extent, and two points farther apart than a
+/// cell's diagonal never round to one grid point.) Never below the cutter's
+/// default kSnapRelative; that default for an empty box or bits outside 1..30.
+[[nodiscard]] double quantizationSnapTolerance(const BoundingBox& meshBox, int positionBits);
+
 /// Encodes 8-bit pixels (rows top to bottom, `channels` 1..4 interleaved) as
-/// PNG, e.g. for MaterialDesc::pngTexture. Deterministic; empty on bad input.
+/// PNG, e.g. for MaterialDesc::textureImage. Deterministic; empty on bad input.
 [[nodiscard]] std::vector<unsigned char> encodePng(int width, int height, int channels,
                                                    const std::vector<unsigned char>& pixels);
 

@@ -16,11 +16,13 @@
 // - a successful result always has at least one triangle and passes
 //   freecut::checkMeshData.
 
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 
 #include "freecut/cut/mesh.h"
+#include "freecut/gltf/gltf.h"
 
 namespace freecut::io {
 
@@ -28,6 +30,10 @@ struct LoadResult {
     bool ok = false;
     Mesh mesh;          ///< empty unless ok
     std::string error;  ///< when !ok: names the file, the place (line or byte) when known, and the reason
+    /// glTF input only: its materials of the Surface and Interior slots (see
+    /// gltf::ReadResult), so that pieces are exported with the input's look.
+    std::optional<gltf::MaterialDesc> surfaceMaterial;
+    std::optional<gltf::MaterialDesc> interiorMaterial;
 };
 
 /// Reads a mesh file, choosing the format by extension (case-insensitive):
