@@ -19,6 +19,7 @@ option(FREECUT_BUILD_TESTS "Build the GoogleTest suites" ${FREECUT_TOP_LEVEL})
 option(FREECUT_BUILD_DEMO "Build the demo game" ${FREECUT_TOP_LEVEL})
 option(FREECUT_BUILD_TOOLS "Build the command-line tools" ${FREECUT_TOP_LEVEL})
 option(FREECUT_BUILD_ENGINE "Build the engine runtime (engine/)" ${FREECUT_TOP_LEVEL})
+option(FREECUT_BUILD_RENDER "Build the engine's renderer (GLFW + OpenGL; needs FREECUT_BUILD_ENGINE)" ${FREECUT_TOP_LEVEL})
 option(FREECUT_ASSERTS "Keep freecut's internal asserts (programmer errors) on in Release" ON)
 option(FREECUT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 

@@ -29,6 +29,12 @@ freecut_add_test_suite(freecut_tools_tests tools freecut_io freecut_cut)
 if(TARGET freecut_engine)
   freecut_add_test_suite(freecut_engine_tests engine freecut_engine freecut_gltf freecut_io freecut_cut)
 endif()
+# The renderer's tests open hidden GL windows: on a private Xvfb (started by
+# support/xvfb_display.cpp with -displayfd) when DISPLAY is unset, Mesa llvmpipe.
+if(TARGET freecut_render)
+  freecut_add_test_suite(freecut_render_tests render freecut_render freecut_engine freecut_cut)
+  target_sources(freecut_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/xvfb_display.cpp)
+endif()
 
 # The meshinfo tests run the built tool and parse its JSON line.
 if(TARGET meshinfo AND TARGET freecut_tools_tests)
