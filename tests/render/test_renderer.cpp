@@ -104,6 +104,22 @@ TEST_F(GlTest, CutPieceInteriorSlotRendersInInteriorColourAtKnownPixel) {
     EXPECT_TRUE(dominated(outerSide, 'g')) << "surface " << outerSide.r << "," << outerSide.g << "," << outerSide.b;
 }
 
+// What the renderer draws at a world point lands on the pixel camera.h (the
+// cutter's mapping) gives for it.
+TEST_F(GlTest, DebugPointLandsOnTheCameraPixelOfItsWorldPosition) {
+    const Camera camera = cameraFrom({1.0, 2.0, 6.0});
+    const glm::dvec3 world(0.7, -0.4, 0.3);
+    const glm::dvec3 pixel = engine::worldToPixel(camera, world);
+    DebugDraw debug;
+    debug.point(glm::vec3(world), {1, 1, 1, 1}, 3.0f);
+    renderer().beginFrame(frameOnBlack(camera));
+    renderer().drawDebug(debug);
+    renderer().endFrame();
+    const TextureImage frame = window().readFramebuffer();
+    const Rgb hit = pixelAt(frame, static_cast<int>(pixel.x), static_cast<int>(pixel.y));
+    EXPECT_GT(hit.r + hit.g + hit.b, 600) << "at pixel " << pixel.x << ", " << pixel.y;
+}
+
 TEST_F(GlTest, FadedMeshBlendsWithTheBackground) {
     const std::uint32_t gpu = renderer().uploadMesh(makeBox(glm::dvec3(-1.0), glm::dvec3(1.0)));
     const auto centre = [&](float opacity) {

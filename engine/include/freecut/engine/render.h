@@ -26,7 +26,7 @@
 // renderer.h      GPU meshes (two material slots), Blinn-Phong, fade-out, debug draw
 // debug_draw.h    lines, points, translucent triangles, screen-space lines (plain data)
 // gpu_mesh_data.h Mesh -> interleaved vertices and per-slot index ranges (no GL)
-// camera_frame.h  freecut::Camera -> view and projection matrices
+// camera_frame.h  the engine camera (camera.h) -> a FrameSetup
 // image_file.h    PNG screenshots
 // render_system.h uploads only changed meshes, releases dead entities' meshes, draws
 
