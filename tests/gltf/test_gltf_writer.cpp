@@ -140,6 +140,24 @@ TEST(GltfWriter, EmptySlotsAreSkippedAndMissingNormalsRepaired) {
     }
 }
 
+TEST(GltfWriter, MeshesWithoutNormalsGetOutwardNormals) {
+    Mesh mesh = attributedBox();
+    mesh.normals.clear();  // e.g. a PLY or OFF input
+    const gltf::ReadResult read = gltf::readGltfMemory(encodeOrFail({{"piece", mesh, glm::dvec3(0.0)}}), "n.glb");
+    ASSERT_TRUE(read.ok) << read.error;
+    ASSERT_TRUE(read.mesh.hasNormals()) << "every primitive has NORMAL";
+    const glm::dvec3 centre = volumeProperties(mesh).centroid;
+    for (std::size_t v = 0; v < read.mesh.vertexCount(); ++v) {
+        EXPECT_NEAR(glm::length(read.mesh.normals[v]), 1.0f, 1e-6f);
+        EXPECT_GT(glm::dot(glm::dvec3(read.mesh.normals[v]), read.mesh.positions[v] - centre), 0.0) << "outward";
+    }
+    gltf::WriteOptions asStored;
+    asStored.computeMissingNormals = false;
+    const gltf::ReadResult bare = gltf::readGltfMemory(encodeOrFail({{"piece", mesh, glm::dvec3(0.0)}}, asStored), "b.glb");
+    ASSERT_TRUE(bare.ok) << bare.error;
+    EXPECT_FALSE(bare.mesh.hasNormals());
+}
+
 TEST(GltfWriter, RenamedInteriorMaterialStillReadsAsInterior) {
     gltf::WriteOptions options;
     options.interior.name = "flesh";

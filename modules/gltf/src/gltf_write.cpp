@@ -145,7 +145,9 @@ void appendComponents(std::vector<float>& out, const Vec& v) {
 }
 
 /// Triangles of `slot` with their vertices renumbered in first-use order.
-PrimitiveGeometry extractSlot(const Mesh& mesh, MaterialSlot slot) {
+/// With `normalsForAll`, a mesh without normals gets zero normals here, which
+/// makeDirectionsValid replaces by area-weighted face normals.
+PrimitiveGeometry extractSlot(const Mesh& mesh, MaterialSlot slot, bool normalsForAll) {
     PrimitiveGeometry geometry;
     constexpr std::uint32_t kUnused = std::numeric_limits<std::uint32_t>::max();
     std::vector<std::uint32_t> remap(mesh.vertexCount(), kUnused);
@@ -156,7 +158,11 @@ PrimitiveGeometry extractSlot(const Mesh& mesh, MaterialSlot slot) {
             if (remap[vertex] == kUnused) {
                 remap[vertex] = static_cast<std::uint32_t>(geometry.vertexCount());
                 appendComponents(geometry.positions, mesh.positions[vertex]);
-                if (mesh.hasNormals()) appendComponents(geometry.normals, mesh.normals[vertex]);
+                if (mesh.hasNormals()) {
+                    appendComponents(geometry.normals, mesh.normals[vertex]);
+                } else if (normalsForAll) {
+                    appendComponents(geometry.normals, glm::vec3(0.0f));
+                }
                 if (mesh.hasUVs()) appendComponents(geometry.uvs, mesh.uvs[vertex]);
                 if (mesh.hasTangents()) appendComponents(geometry.tangents, mesh.tangents[vertex]);
                 if (mesh.hasColors()) appendComponents(geometry.colors, mesh.colors[vertex]);
@@ -348,7 +354,7 @@ int addMesh(tinygltf::Model& model, BufferBuilder& buffers, MaterialTable& mater
     constexpr std::array kSlots{MaterialSlot::Surface, MaterialSlot::Interior};
     std::vector<PrimitiveGeometry> geometries;
     for (const MaterialSlot slot : kSlots) {
-        geometries.push_back(extractSlot(node.mesh, slot));
+        geometries.push_back(extractSlot(node.mesh, slot, options.computeMissingNormals));
         requireFiniteFloats(geometries.back().positions, "node '" + node.name + "' position");
         makeDirectionsValid(geometries.back());
     }

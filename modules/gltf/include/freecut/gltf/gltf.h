@@ -88,6 +88,9 @@ struct ExportNode {
 struct WriteOptions {
     MaterialDesc surface{"surface", {0.8f, 0.8f, 0.8f, 1.0f}, 0.0f, 0.8f, {}};  ///< slot Surface
     MaterialDesc interior{"interior", {0.85f, 0.3f, 0.25f, 1.0f}, 0.0f, 0.9f, {}};  ///< slot Interior
+    /// A mesh without normals gets area-weighted vertex normals (per vertex
+    /// record, per primitive), so that every primitive has NORMAL.
+    bool computeMissingNormals = true;
     bool draco = false;   ///< KHR_draco_mesh_compression (in extensionsRequired); false writes plain accessors
     // Draco settings (used when draco is true). Every primitive of one node
     // shares one position grid, the node's bounding cube, so pieces stay
