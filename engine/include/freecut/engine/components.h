@@ -99,12 +99,19 @@ struct Sliceable {
     MaterialLook interior{{0.85f, 0.3f, 0.25f, 1.0f}, nullptr, 16.0f};  ///< look of the caps of its pieces
     double density = 1000.0;                                            ///< kg/m^3 of the pieces' bodies
     double minPieceVolume = 1e-6;  ///< m^3 (world, scaled); smaller pieces fade out and despawn
+    float fadeSeconds = 1.0f;      ///< how long such a piece takes to fade out, s
 };
 
 /// A piece made by a cut.
 struct Piece {
     Entity parent = kNullEntity;   ///< the entity it was cut from (destroyed since: a stale id)
     std::uint32_t generation = 1;  ///< 1 for pieces of an original, parent's + 1 after
+};
+
+/// The entity fades out (MeshRenderer::opacity) and is destroyed (lifetimeSystem).
+struct FadeOut {
+    float duration = 1.0f;  ///< s; <= 0 despawns at the next lifetimeSystem
+    float elapsed = 0.0f;   ///< s
 };
 
 }  // namespace freecut::engine

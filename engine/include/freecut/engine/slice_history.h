@@ -1,0 +1,33 @@
+#pragma once
+// Undo for the slice system: what each slice replaced and what it spawned.
+
+#include <cstddef>
+#include <vector>
+
+#include "freecut/engine/registry.h"
+
+namespace freecut::engine {
+
+/// One slice step that cut at least one entity.
+struct SliceRecord {
+    std::vector<EntitySnapshot> replaced;  ///< every component of each entity the step destroyed
+    std::vector<Entity> spawned;           ///< the pieces it made
+};
+
+struct SliceHistory {
+    std::vector<SliceRecord> records;  ///< oldest first
+    std::size_t maxRecords = 64;       ///< older records are dropped beyond this many
+};
+
+/// Appends a record, dropping the oldest beyond maxRecords.
+void pushSliceRecord(SliceHistory& history, SliceRecord record);
+
+/// Undoes the most recent record: destroys its pieces that still exist
+/// (deferred) and recreates the entities it replaced with the same component
+/// values under new ids (the old ids stay stale). Render and physics handles
+/// (MeshRenderer::gpuMesh / uploadedVersion, RigidBody::bodyId) are reset so
+/// the systems make fresh ones. Returns the recreated entities, in the order
+/// they were cut; empty when the history is empty.
+std::vector<Entity> undoLastSlice(Registry& registry, SliceHistory& history);
+
+}  // namespace freecut::engine
