@@ -223,6 +223,23 @@ TEST_F(GlTest, ScreenshotIsWrittenAsPng) {
     EXPECT_FALSE(engine::writePng((scratchDir() / "empty.png").string(), TextureImage{}).ok);
 }
 
+TEST_F(GlTest, PollInputStartsAnInputFrameAndReadsTheWindow) {
+    engine::InputState input;
+    input.buttons[0] = true;  // as if the left button had been held last frame
+    input.keys['Z'] = true;
+    input.scroll = 3.0;
+    window().pollInput(input);
+    EXPECT_TRUE(input.previousButtons[0]);
+    EXPECT_FALSE(input.buttons[0]) << "nobody presses a button on this X server";
+    EXPECT_TRUE(engine::released(input, engine::MouseButton::Left));
+    EXPECT_TRUE(input.previousKeys['Z']);
+    EXPECT_FALSE(engine::keyHeld(input, 'Z'));
+    EXPECT_EQ(input.scroll, 0.0);
+    EXPECT_TRUE(std::isfinite(input.cursor.x) && std::isfinite(input.cursor.y));
+    EXPECT_EQ(window().framebufferSize(), glm::ivec2(kWidth, kHeight));
+    EXPECT_EQ(window().windowSize(), glm::ivec2(kWidth, kHeight));
+}
+
 TEST(Window, WithoutDisplayItSaysSoAndHowToRunHeadless) {
     const char* saved = std::getenv("DISPLAY");
     const std::string display = saved ? saved : "";

@@ -1,6 +1,7 @@
 #include "freecut/engine/render/window.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 
 #include "gl_api.h"
@@ -10,7 +11,7 @@
 namespace freecut::engine {
 namespace {
 
-static_assert(kKeyCount == GLFW_KEY_LAST + 1, "WindowInput keys are GLFW key codes");
+static_assert(kKeyCount > GLFW_KEY_LAST, "InputState keys are GLFW key codes");
 static_assert(GLFW_MOUSE_BUTTON_LEFT == 0 && GLFW_MOUSE_BUTTON_RIGHT == 1 && GLFW_MOUSE_BUTTON_MIDDLE == 2);
 
 std::string& lastGlfwError() {
@@ -51,12 +52,9 @@ void releaseGlfw() {
 }  // namespace
 
 struct Window::Events {
-    std::array<bool, kMouseButtonCount> pressed{};
-    std::array<bool, kMouseButtonCount> released{};
-    std::array<bool, kKeyCount> keyPressed{};
-    double scroll = 0.0;
-    glm::dvec2 lastMouse{0.0};
-    bool hasLastMouse = false;
+    std::array<bool, kMouseButtonCount> pressed{};  ///< went down since the last poll
+    std::array<bool, kKeyCount> keyPressed{};       ///< went down (not repeats) since the last poll
+    double scroll = 0.0;                            ///< wheel steps since the last poll
 };
 
 const char* toString(WindowStatus status) {
@@ -110,9 +108,8 @@ Window::OpenResult Window::open(const WindowOptions& options) {
         static_cast<Events*>(glfwGetWindowUserPointer(w))->scroll += dy;
     });
     glfwSetMouseButtonCallback(handle, [](GLFWwindow* w, int button, int action, int) {
-        if (button < 0 || button >= static_cast<int>(kMouseButtonCount)) return;
-        auto* events = static_cast<Events*>(glfwGetWindowUserPointer(w));
-        (action == GLFW_PRESS ? events->pressed : events->released)[static_cast<std::size_t>(button)] = true;
+        if (button < 0 || button >= static_cast<int>(kMouseButtonCount) || action != GLFW_PRESS) return;
+        static_cast<Events*>(glfwGetWindowUserPointer(w))->pressed[static_cast<std::size_t>(button)] = true;
     });
     glfwSetKeyCallback(handle, [](GLFWwindow* w, int key, int, int action, int) {
         if (key < 0 || key >= static_cast<int>(kKeyCount) || action != GLFW_PRESS) return;
@@ -128,28 +125,19 @@ Window::~Window() {
     releaseGlfw();
 }
 
-void Window::pollInput(WindowInput& input) {
+void Window::pollInput(InputState& input) {
+    beginInputFrame(input);
     glfwPollEvents();
     Events& events = *events_;
-    glfwGetCursorPos(window_, &input.mouse.x, &input.mouse.y);
-    input.mouseDelta = events.hasLastMouse ? input.mouse - events.lastMouse : glm::dvec2(0.0);
-    events.lastMouse = input.mouse;
-    events.hasLastMouse = true;
+    glfwGetCursorPos(window_, &input.cursor.x, &input.cursor.y);
     input.scroll = events.scroll;
     for (std::size_t b = 0; b < kMouseButtonCount; ++b) {
-        input.buttonDown[b] = glfwGetMouseButton(window_, static_cast<int>(b)) == GLFW_PRESS;
+        input.buttons[b] = events.pressed[b] || glfwGetMouseButton(window_, static_cast<int>(b)) == GLFW_PRESS;
     }
-    input.buttonPressed = events.pressed;
-    input.buttonReleased = events.released;
-    input.keyPressed = events.keyPressed;
-    for (std::size_t k = GLFW_KEY_SPACE; k < kKeyCount; ++k) {
-        input.keyDown[k] = glfwGetKey(window_, static_cast<int>(k)) == GLFW_PRESS;
+    for (std::size_t k = GLFW_KEY_SPACE; k <= GLFW_KEY_LAST; ++k) {
+        input.keys[k] = events.keyPressed[k] || glfwGetKey(window_, static_cast<int>(k)) == GLFW_PRESS;
     }
-    input.shift = input.keyDown[GLFW_KEY_LEFT_SHIFT] || input.keyDown[GLFW_KEY_RIGHT_SHIFT];
-    input.control = input.keyDown[GLFW_KEY_LEFT_CONTROL] || input.keyDown[GLFW_KEY_RIGHT_CONTROL];
-    input.windowSize = windowSize();
-    input.framebufferSize = framebufferSize();
-    events = Events{{}, {}, {}, 0.0, events.lastMouse, true};
+    events = Events{};
 }
 
 void Window::swapBuffers() {

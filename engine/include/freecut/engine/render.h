@@ -12,7 +12,7 @@
 //   Renderer::CreateResult created = Renderer::create();
 //   RenderSystemState renderState;
 //   DebugDraw debug;
-//   WindowInput input;
+//   InputState input;
 //   while (!opened.window->closeRequested()) {
 //       opened.window->pollInput(input);
 //       ... engine systems ...
@@ -22,7 +22,7 @@
 //       opened.window->swapBuffers();
 //   }
 //
-// window.h        GLFW window + GL context, WindowInput, framebuffer read-back
+// window.h        GLFW window + GL context, InputState from its events, framebuffer read-back
 // renderer.h      GPU meshes (two material slots), Blinn-Phong, fade-out, debug draw
 // debug_draw.h    lines, points, translucent triangles, screen-space lines (plain data)
 // gpu_mesh_data.h Mesh -> interleaved vertices and per-slot index ranges (no GL)

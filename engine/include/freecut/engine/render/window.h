@@ -1,7 +1,7 @@
 #pragma once
 // A GLFW 3.3 window with an OpenGL 3.3 core context: the only place GLFW is
-// used. It turns GLFW's events into plain per-frame input and reads the
-// framebuffer back for screenshots.
+// used. It turns GLFW's events into the engine's plain InputState (input.h)
+// and reads the framebuffer back for screenshots.
 //
 //   Window::OpenResult opened = Window::open({.width = 1280, .height = 720, .visible = false});
 //   if (opened.status != WindowStatus::Ok) { log(opened.message); return; }   // e.g. no display
@@ -13,13 +13,13 @@
 //       window.swapBuffers();
 //   }
 
-#include <array>
 #include <cstdint>
 #include <glm/vec2.hpp>
 #include <memory>
 #include <string>
 
 #include "freecut/engine/components.h"
+#include "freecut/engine/input.h"
 
 struct GLFWwindow;
 
@@ -43,28 +43,6 @@ enum class WindowStatus : std::uint8_t {
 };
 [[nodiscard]] const char* toString(WindowStatus status);
 
-/// Mouse buttons the engine uses, as WindowInput indices.
-enum class MouseButton : std::uint8_t { Left = 0, Right = 1, Middle = 2 };
-inline constexpr std::size_t kMouseButtonCount = 3;
-/// Keys are GLFW key codes (GLFW_KEY_*: printable keys are their upper-case ASCII code).
-inline constexpr std::size_t kKeyCount = 349;  // GLFW_KEY_LAST + 1
-
-/// One frame of window input, plain data.
-struct WindowInput {
-    glm::dvec2 mouse{0.0};       ///< cursor, window pixels, origin top-left, y down
-    glm::dvec2 mouseDelta{0.0};  ///< since the previous poll, pixels
-    double scroll = 0.0;         ///< wheel steps since the previous poll (up positive)
-    std::array<bool, kMouseButtonCount> buttonDown{};
-    std::array<bool, kMouseButtonCount> buttonPressed{};   ///< went down since the previous poll
-    std::array<bool, kMouseButtonCount> buttonReleased{};  ///< went up since the previous poll
-    std::array<bool, kKeyCount> keyDown{};
-    std::array<bool, kKeyCount> keyPressed{};  ///< went down (not repeats) since the previous poll
-    bool shift = false;
-    bool control = false;
-    glm::ivec2 windowSize{0};       ///< screen pixels
-    glm::ivec2 framebufferSize{0};  ///< GL pixels (differs from windowSize on HiDPI screens)
-};
-
 class Window {
 public:
     struct OpenResult {
@@ -78,8 +56,10 @@ public:
     Window(const Window&) = delete;
     Window& operator=(const Window&) = delete;
 
-    /// Processes pending events and fills `input` for this frame.
-    void pollInput(WindowInput& input);
+    /// Starts the input frame (beginInputFrame), processes pending events and
+    /// writes what is held now. A button or key pressed and released between
+    /// two polls counts as held for this one frame, so no click is lost.
+    void pollInput(InputState& input);
     void swapBuffers();
     [[nodiscard]] bool closeRequested() const;
     void requestClose();
