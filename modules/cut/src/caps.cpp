@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
+#include <array>
 
 #include <glm/geometric.hpp>
 
@@ -159,6 +159,86 @@ std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) {
     return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
 }
 
+// A loop segment's edge: its key and where it is (loop, node = segment start).
+struct ConstraintKey {
+    std::uint64_t key;
+    std::uint32_t loop, node;
+};
+
+// The inside cap triangles on each undirected edge (one or two), found by
+// binary search and kept current through diagonal flips.
+class EdgeFaces {
+public:
+    struct Edge {
+        std::uint64_t key = 0;
+        std::array<std::uint32_t, 2> faces{~0u, ~0u};  ///< increasing when count == 2
+        std::uint32_t count = 0;                        ///< 0: removed by a flip
+    };
+
+    explicit EdgeFaces(const std::vector<std::array<std::uint32_t, 3>>& triangles) {
+        std::vector<std::pair<std::uint64_t, std::uint32_t>> uses;
+        uses.reserve(3 * triangles.size());
+        for (std::uint32_t t = 0; t < triangles.size(); ++t) {
+            for (int k = 0; k < 3; ++k) uses.emplace_back(edgeKey(triangles[t][k], triangles[t][(k + 1) % 3]), t);
+        }
+        std::sort(uses.begin(), uses.end());
+        for (const auto& [key, t] : uses) {
+            if (edges_.empty() || edges_.back().key != key) edges_.push_back({key, {t, ~0u}, 0});
+            Edge& edge = edges_.back();
+            if (edge.count == 1) edge.faces[1] = t;
+            ++edge.count;
+        }
+    }
+
+    [[nodiscard]] const Edge* find(std::uint64_t key) const {
+        const auto it = std::lower_bound(edges_.begin(), edges_.end(), key,
+                                         [](const Edge& e, std::uint64_t k) { return e.key < k; });
+        if (it != edges_.end() && it->key == key && it->count > 0) return &*it;
+        for (const Edge& e : created_) {
+            if (e.key == key && e.count > 0) return &e;
+        }
+        return nullptr;
+    }
+
+    /// t1 = (p, q, x) and t2 = (q, p, y) became (x, p, y) and (y, q, x) (see flipEdge).
+    void flipped(std::uint32_t t1, std::uint32_t t2, const std::array<std::uint32_t, 3>& now1,
+                 const std::array<std::uint32_t, 3>& now2) {
+        const std::uint32_t x = now1[0], p = now1[1], y = now1[2], q = now2[1];
+        mutableFind(edgeKey(p, q))->count = 0;
+        moveFace(edgeKey(q, x), t1, t2);
+        moveFace(edgeKey(p, y), t2, t1);
+        created_.push_back({edgeKey(x, y), {std::min(t1, t2), std::max(t1, t2)}, 2});
+    }
+
+    /// Calls f(key, face0, face1) for every edge between two triangles.
+    template <typename F>
+    void forEachShared(F&& f) const {
+        for (const std::vector<Edge>* list : {&edges_, &created_}) {
+            for (const Edge& e : *list) {
+                if (e.count == 2) f(e.key, e.faces[0], e.faces[1]);
+            }
+        }
+    }
+
+private:
+    Edge* mutableFind(std::uint64_t key) { return const_cast<Edge*>(find(key)); }
+
+    void moveFace(std::uint64_t key, std::uint32_t from, std::uint32_t to) {
+        Edge* edge = mutableFind(key);
+        if (edge == nullptr) return;
+        for (std::uint32_t& face : edge->faces) {
+            if (face == from) {
+                face = to;
+                break;
+            }
+        }
+        if (edge->count == 2 && edge->faces[0] > edge->faces[1]) std::swap(edge->faces[0], edge->faces[1]);
+    }
+
+    std::vector<Edge> edges_;    // sorted by key
+    std::vector<Edge> created_;  // edges made by flips (few)
+};
+
 class CapBuilder {
 public:
     CapBuilder(const RuledSurface& surface, const LoopGeometry& loops, const CapOptions& options)
@@ -185,8 +265,9 @@ public:
         for (std::size_t t = 0; t < cdt.triangles.size(); ++t) {
             if (cdt.depth[t] % 2 == 1) cap_.triangles.push_back(cdt.triangles[t]);
         }
-        flipAwayFrom(pieceEdges, input.points);
-        findRegions();
+        EdgeFaces edgeFaces(cap_.triangles);
+        flipAwayFrom(pieceEdges, input.points, edgeFaces);
+        findRegions(edgeFaces);
         if (!insideAgreesWithMesh(segmentNormals)) {
             result.status = CapStatus::InsideMismatch;
             result.message = "the loops' inside (even-odd) disagrees with the mesh's normals";
@@ -207,11 +288,22 @@ private:
                 cap_.positions.push_back(loops_.points[l][i]);
                 cap_.parameters.push_back(loops_.parameters[l][i]);
                 constraints_.push_back({offset + static_cast<std::uint32_t>(i), offset + static_cast<std::uint32_t>((i + 1) % n)});
-                constraintKeys_.emplace(edgeKey(constraints_.back()[0], constraints_.back()[1]),
-                                        std::pair<std::uint32_t, std::uint32_t>(static_cast<std::uint32_t>(l),
-                                                                                static_cast<std::uint32_t>(i)));
+                constraintKeys_.push_back({edgeKey(constraints_.back()[0], constraints_.back()[1]),
+                                           static_cast<std::uint32_t>(l), static_cast<std::uint32_t>(i)});
             }
         }
+        // One entry per edge, the first listed (a loop of two points lists its edge twice).
+        std::stable_sort(constraintKeys_.begin(), constraintKeys_.end(),
+                         [](const ConstraintKey& x, const ConstraintKey& y) { return x.key < y.key; });
+        constraintKeys_.erase(std::unique(constraintKeys_.begin(), constraintKeys_.end(),
+                                          [](const ConstraintKey& x, const ConstraintKey& y) { return x.key == y.key; }),
+                              constraintKeys_.end());
+    }
+
+    [[nodiscard]] const ConstraintKey* constraintOf(std::uint64_t key) const {
+        const auto it = std::lower_bound(constraintKeys_.begin(), constraintKeys_.end(), key,
+                                         [](const ConstraintKey& c, std::uint64_t k) { return c.key < k; });
+        return it != constraintKeys_.end() && it->key == key ? &*it : nullptr;
     }
 
     void addGridVertices() {
@@ -271,20 +363,15 @@ private:
 
     // Replaces each cap edge that is also a piece edge by the other diagonal
     // of its two triangles, when their quadrilateral is strictly convex in Ω.
-    void flipAwayFrom(const std::vector<std::array<std::uint32_t, 2>>& pieceEdges, const std::vector<glm::dvec2>& planar) {
-        std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> facesOf;
-        bool stale = true;
+    void flipAwayFrom(const std::vector<std::array<std::uint32_t, 2>>& pieceEdges, const std::vector<glm::dvec2>& planar,
+                      EdgeFaces& edgeFaces) {
         for (const auto& [a, b] : pieceEdges) {
-            if (stale) {
-                facesOf.clear();
-                for (std::uint32_t t = 0; t < cap_.triangles.size(); ++t) {
-                    for (int k = 0; k < 3; ++k) facesOf[edgeKey(cap_.triangles[t][k], cap_.triangles[t][(k + 1) % 3])].push_back(t);
-                }
-                stale = false;
+            const EdgeFaces::Edge* edge = edgeFaces.find(edgeKey(a, b));
+            if (edge == nullptr || edge->count != 2) continue;
+            const auto [t1, t2] = edge->faces;
+            if (flipEdge(cap_.triangles[t1], cap_.triangles[t2], a, b, planar)) {
+                edgeFaces.flipped(t1, t2, cap_.triangles[t1], cap_.triangles[t2]);
             }
-            const auto it = facesOf.find(edgeKey(a, b));
-            if (it == facesOf.end() || it->second.size() != 2) continue;
-            stale = flipEdge(cap_.triangles[it->second[0]], cap_.triangles[it->second[1]], a, b, planar);
         }
     }
 
@@ -310,32 +397,29 @@ private:
     }
 
     // Regions: inside triangles connected across unconstrained edges.
-    void findRegions() {
+    void findRegions(const EdgeFaces& edgeFaces) {
         const std::size_t count = cap_.triangles.size();
         detail::UnionFind regions(count);
-        std::unordered_map<std::uint64_t, std::uint32_t> firstFace;
-        for (std::uint32_t t = 0; t < count; ++t) {
-            for (int k = 0; k < 3; ++k) {
-                const std::uint64_t key = edgeKey(cap_.triangles[t][k], cap_.triangles[t][(k + 1) % 3]);
-                if (constraintKeys_.count(key) != 0) continue;
-                const auto [it, fresh] = firstFace.try_emplace(key, t);
-                if (!fresh) regions.unite(it->second, t);
-            }
-        }
-        std::unordered_map<std::uint32_t, std::uint32_t> regionOfRoot;
+        edgeFaces.forEachShared([&](std::uint64_t key, std::uint32_t t1, std::uint32_t t2) {
+            if (constraintOf(key) == nullptr) regions.unite(t1, t2);
+        });
+        // Regions numbered in order of their first triangle.
+        std::vector<std::uint32_t> regionOfRoot(count, ~0u);
+        std::uint32_t regionCount = 0;
         cap_.triangleRegion.resize(count);
         for (std::uint32_t t = 0; t < count; ++t) {
-            const auto [it, fresh] = regionOfRoot.try_emplace(regions.find(t), static_cast<std::uint32_t>(regionOfRoot.size()));
-            cap_.triangleRegion[t] = it->second;
+            std::uint32_t& region = regionOfRoot[regions.find(t)];
+            if (region == ~0u) region = regionCount++;
+            cap_.triangleRegion[t] = region;
         }
-        cap_.regions.resize(regionOfRoot.size());
+        cap_.regions.resize(regionCount);
         boundaryFace_.assign(constraints_.size(), ~0u);
         for (std::uint32_t t = 0; t < count; ++t) {
             for (int k = 0; k < 3; ++k) {
                 const std::uint32_t a = cap_.triangles[t][k], b = cap_.triangles[t][(k + 1) % 3];
-                const auto it = constraintKeys_.find(edgeKey(a, b));
-                if (it == constraintKeys_.end()) continue;
-                const auto [loop, node] = it->second;
+                const ConstraintKey* constraint = constraintOf(edgeKey(a, b));
+                if (constraint == nullptr) continue;
+                const std::uint32_t loop = constraint->loop, node = constraint->node;
                 boundaryFace_[cap_.loopOffset[loop] + node] = t;
                 Cap::Region& region = cap_.regions[cap_.triangleRegion[t]];
                 const bool known = std::any_of(region.boundaries.begin(), region.boundaries.end(),
@@ -400,7 +484,7 @@ private:
     DomainScale scale_;
     Cap cap_;
     std::vector<std::array<std::uint32_t, 2>> constraints_;
-    std::unordered_map<std::uint64_t, std::pair<std::uint32_t, std::uint32_t>> constraintKeys_;  // -> (loop, node)
+    std::vector<ConstraintKey> constraintKeys_;  // sorted by key, one per loop segment's edge
     std::vector<std::uint32_t> boundaryFace_;  // per constraint: the inside triangle on it
 };
 

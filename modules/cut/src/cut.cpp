@@ -202,7 +202,11 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
         }
     }
     for (Piece& piece : result.pieces) {
-        const VolumeProperties properties = volumeProperties(piece.mesh);
+        // A closed piece's volume does not depend on the reference point, and
+        // the input box's centre (every piece lies in that box) saves a pass.
+        // An open piece keeps the reference of its own box.
+        const VolumeProperties properties =
+            options.caps ? volumeProperties(piece.mesh, 0.5 * (box.min + box.max)) : volumeProperties(piece.mesh);
         piece.volume = properties.volume;
         piece.centroid = properties.centroid;
     }

@@ -31,22 +31,52 @@ std::vector<std::array<std::uint32_t, 2>> piecesBySide(const std::vector<SplitPi
     return sides;
 }
 
+// Room for `vertices` and `triangles` more, so that appending the caps
+// moves the piece's arrays at most once. Materials become explicit.
+void reserveExtra(Mesh& mesh, std::size_t vertices, std::size_t triangles) {
+    if (mesh.materials.empty()) mesh.materials.assign(mesh.triangleCount(), MaterialSlot::Surface);
+    const std::size_t v = mesh.positions.size() + vertices;
+    mesh.positions.reserve(v);
+    if (mesh.hasNormals()) mesh.normals.reserve(v);
+    if (mesh.hasUVs()) mesh.uvs.reserve(v);
+    if (mesh.hasTangents()) mesh.tangents.reserve(v);
+    if (mesh.hasColors()) mesh.colors.reserve(v);
+    mesh.indices.reserve(mesh.indices.size() + 3 * triangles);
+    mesh.materials.reserve(mesh.materials.size() + triangles);
+}
+
+// Distinct cap vertices of each region.
+std::vector<std::size_t> regionVertexCounts(const Cap& cap, const std::vector<std::vector<std::uint32_t>>& regionTriangles) {
+    std::vector<std::size_t> counts(regionTriangles.size(), 0);
+    std::vector<std::uint32_t> seenIn(cap.positions.size(), ~0u);
+    for (std::uint32_t r = 0; r < regionTriangles.size(); ++r) {
+        for (std::uint32_t t : regionTriangles[r]) {
+            for (std::uint32_t c : cap.triangles[t]) {
+                if (seenIn[c] == r) continue;
+                seenIn[c] = r;
+                ++counts[r];
+            }
+        }
+    }
+    return counts;
+}
+
 // Appends the region's triangles (`triangles`, indices into cap.triangles)
-// and the cap vertices they use to `mesh`.
-void appendCap(Mesh& mesh, const Cap& cap, const std::vector<std::uint32_t>& triangles, const CapUse& use) {
-    const bool hadMaterials = !mesh.materials.empty();
-    if (!hadMaterials) mesh.materials.assign(mesh.triangleCount(), MaterialSlot::Surface);
-    std::unordered_map<std::uint32_t, std::uint32_t> local;
+// and the cap vertices they use to `mesh`. `local` (one entry per cap
+// vertex, all ~0u) is scratch and is left all ~0u again.
+void appendCap(Mesh& mesh, const Cap& cap, const std::vector<std::uint32_t>& triangles, const CapUse& use,
+               std::vector<std::uint32_t>& local) {
+    if (mesh.materials.empty()) mesh.materials.assign(mesh.triangleCount(), MaterialSlot::Surface);
     auto vertexOf = [&](std::uint32_t c) {
-        const auto [it, fresh] = local.try_emplace(c, static_cast<std::uint32_t>(mesh.positions.size()));
-        if (!fresh) return it->second;
+        if (local[c] != ~0u) return local[c];
+        local[c] = static_cast<std::uint32_t>(mesh.positions.size());
         const float sign = use.flipped ? -1.0f : 1.0f;
         mesh.positions.push_back(cap.positions[c]);
         if (mesh.hasNormals()) mesh.normals.push_back(sign * cap.normals[c]);
         if (mesh.hasUVs()) mesh.uvs.push_back(cap.uvs[c]);
         if (mesh.hasTangents()) mesh.tangents.push_back(glm::vec4(glm::vec3(cap.tangents[c]), sign));
         if (mesh.hasColors()) mesh.colors.emplace_back(1.0f);
-        return it->second;
+        return local[c];
     };
     for (std::uint32_t t : triangles) {
         const auto& tri = cap.triangles[t];
@@ -57,6 +87,9 @@ void appendCap(Mesh& mesh, const Cap& cap, const std::vector<std::uint32_t>& tri
             mesh.indices.insert(mesh.indices.end(), {a, b, c});
         }
         mesh.materials.push_back(MaterialSlot::Interior);
+    }
+    for (std::uint32_t t : triangles) {
+        for (std::uint32_t c : cap.triangles[t]) local[c] = ~0u;
     }
 }
 
@@ -94,6 +127,7 @@ void cancelCoincidentTriangles(MergedPiece& piece, const std::vector<std::uint32
     Mesh& mesh = piece.mesh;
     const std::size_t firstCap = mesh.triangleCount() - piece.capTriangles;
     std::unordered_map<TriangleKey, std::size_t, TriangleKeyHash> caps;
+    caps.reserve(piece.capTriangles);
     for (std::size_t t = firstCap; t < mesh.triangleCount(); ++t) caps.emplace(keyOf(mesh, t), t);
     std::vector<bool> removed(mesh.triangleCount(), false);
     for (std::uint32_t t : cutTriangles) {
@@ -163,11 +197,24 @@ MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::siz
     }
     std::vector<std::vector<std::uint32_t>> regionTriangles(cap.regions.size());
     for (std::uint32_t t = 0; t < cap.triangles.size(); ++t) regionTriangles[cap.triangleRegion[t]].push_back(t);
+    const std::vector<std::size_t> regionVertices = regionVertexCounts(cap, regionTriangles);
+    std::vector<std::array<std::size_t, 2>> extra(result.pieces.size(), {0, 0});  // vertices, triangles
+    for (std::uint32_t p = 0; p < pieces.size(); ++p) {
+        for (const CapUse& use : uses[p]) {
+            std::array<std::size_t, 2>& room = extra[mergedOf.at(together.find(p))];
+            room[0] += regionVertices[use.region];
+            room[1] += regionTriangles[use.region].size();
+        }
+    }
+    for (std::size_t m = 0; m < result.pieces.size(); ++m) {
+        if (extra[m][1] > 0) reserveExtra(result.pieces[m].mesh, extra[m][0], extra[m][1]);
+    }
+    std::vector<std::uint32_t> local(cap.positions.size(), ~0u);
     for (std::uint32_t p = 0; p < pieces.size(); ++p) {
         MergedPiece& merged = result.pieces[mergedOf.at(together.find(p))];
         for (const CapUse& use : uses[p]) {
             const std::size_t before = merged.mesh.triangleCount();
-            appendCap(merged.mesh, cap, regionTriangles[use.region], use);
+            appendCap(merged.mesh, cap, regionTriangles[use.region], use, local);
             merged.capTriangles += merged.mesh.triangleCount() - before;
         }
     }

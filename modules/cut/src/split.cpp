@@ -21,17 +21,16 @@ std::uint64_t pairKey(std::uint32_t a, std::uint32_t b) {
     return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
 }
 
-// The mesh being built: the input's vertices plus new ones, with a
-// topological (welded) id per vertex.
+// The mesh being built: the input's vertices (read in place, never copied)
+// followed by the new ones, with a topological (welded) id per vertex.
+// Vertex v < input.vertexCount() is the input's; later ones are in `added`.
 class RefinedMesh {
 public:
-    RefinedMesh(const Mesh& input, const Welding& welding, const CutPaths& paths) : paths_(paths) {
-        mesh.positions = input.positions;
-        mesh.normals = input.normals;
-        mesh.uvs = input.uvs;
-        mesh.tangents = input.tangents;
-        mesh.colors = input.colors;
-        welded = welding.canonical;
+    RefinedMesh(const Mesh& input, const Welding& welding, const CutPaths& paths)
+        : input_(input),
+          inputWelded_(welding.canonical),
+          paths_(paths),
+          inputVertices_(static_cast<std::uint32_t>(input.vertexCount())) {
         crossingWeldedBase_ = welding.weldedCount;
         interiorWeldedBase_ = crossingWeldedBase_ + static_cast<std::uint32_t>(paths.crossings.size());
         weldedCount = interiorWeldedBase_ + static_cast<std::uint32_t>(paths.interior.size());
@@ -44,6 +43,19 @@ public:
             case PathNode::Kind::Interior: return interiorWeldedBase_ + node.id;
         }
         return 0;
+    }
+
+    [[nodiscard]] std::size_t vertexCount() const { return inputVertices_ + added.positions.size(); }
+    [[nodiscard]] std::uint32_t inputVertexCount() const { return inputVertices_; }
+    [[nodiscard]] const Mesh& input() const { return input_; }
+    [[nodiscard]] std::uint32_t welded(std::uint32_t v) const {
+        return v < inputVertices_ ? inputWelded_[v] : addedWelded_[v - inputVertices_];
+    }
+    [[nodiscard]] const glm::dvec3& position(std::uint32_t v) const { return at(&Mesh::positions, v); }
+    /// The attribute array `member` of vertex v (present when the input has it).
+    template <typename T>
+    [[nodiscard]] const T& at(std::vector<T> Mesh::*member, std::uint32_t v) const {
+        return v < inputVertices_ ? (input_.*member)[v] : (added.*member)[v - inputVertices_];
     }
 
     /// The vertex for an edge crossing as seen from one triangle, whose
@@ -72,32 +84,36 @@ public:
 
     /// A copy of vertex v with the same attributes and a new topological id.
     std::uint32_t cloneVertex(std::uint32_t v, std::uint32_t topologicalId) {
-        const std::uint32_t copy = addVertex(mesh.positions[v], topologicalId);
+        const std::uint32_t copy = addVertex(position(v), topologicalId);
         copyAttributes(copy, v);
         return copy;
     }
 
-    Mesh mesh;
-    std::vector<std::uint32_t> welded;
+    Mesh added;  ///< the new vertices' positions and attributes (no triangles)
     std::uint32_t weldedCount = 0;
 
 private:
     std::uint32_t addVertex(const glm::dvec3& position, std::uint32_t topologicalId) {
-        const auto v = static_cast<std::uint32_t>(mesh.positions.size());
-        mesh.positions.push_back(position);
-        welded.push_back(topologicalId);
-        if (!mesh.normals.empty()) mesh.normals.emplace_back(0.0f);
-        if (!mesh.uvs.empty()) mesh.uvs.emplace_back(0.0f);
-        if (!mesh.tangents.empty()) mesh.tangents.emplace_back(0.0f);
-        if (!mesh.colors.empty()) mesh.colors.emplace_back(0.0f);
+        const auto v = static_cast<std::uint32_t>(vertexCount());
+        added.positions.push_back(position);
+        addedWelded_.push_back(topologicalId);
+        if (input_.hasNormals()) added.normals.emplace_back(0.0f);
+        if (input_.hasUVs()) added.uvs.emplace_back(0.0f);
+        if (input_.hasTangents()) added.tangents.emplace_back(0.0f);
+        if (input_.hasColors()) added.colors.emplace_back(0.0f);
         return v;
     }
 
+    template <typename T>
+    T& addedAt(std::vector<T> Mesh::*member, std::uint32_t v) {
+        return (added.*member)[v - inputVertices_];
+    }
+
     void copyAttributes(std::uint32_t to, std::uint32_t from) {
-        if (!mesh.normals.empty()) mesh.normals[to] = mesh.normals[from];
-        if (!mesh.uvs.empty()) mesh.uvs[to] = mesh.uvs[from];
-        if (!mesh.tangents.empty()) mesh.tangents[to] = mesh.tangents[from];
-        if (!mesh.colors.empty()) mesh.colors[to] = mesh.colors[from];
+        if (input_.hasNormals()) addedAt(&Mesh::normals, to) = at(&Mesh::normals, from);
+        if (input_.hasUVs()) addedAt(&Mesh::uvs, to) = at(&Mesh::uvs, from);
+        if (input_.hasTangents()) addedAt(&Mesh::tangents, to) = at(&Mesh::tangents, from);
+        if (input_.hasColors()) addedAt(&Mesh::colors, to) = at(&Mesh::colors, from);
     }
 
     void interpolate(std::uint32_t v, std::pair<std::uint32_t, std::uint32_t> from, std::pair<double, double> w) {
@@ -105,6 +121,7 @@ private:
         interpolate3(v, corners, {w.first, w.second, 0.0});
     }
 
+    // Corners are input vertices (the crossed triangle's own).
     template <typename T>
     static T blend(const std::vector<T>& values, const std::uint32_t corners[3], const glm::dvec3& w) {
         return static_cast<float>(w.x) * values[corners[0]] + static_cast<float>(w.y) * values[corners[1]] +
@@ -112,23 +129,27 @@ private:
     }
 
     void interpolate3(std::uint32_t v, const std::uint32_t corners[3], const glm::dvec3& w) {
-        if (!mesh.normals.empty()) {
-            const glm::vec3 n = blend(mesh.normals, corners, w);
+        if (input_.hasNormals()) {
+            const glm::vec3 n = blend(input_.normals, corners, w);
             const float length = glm::length(n);
-            mesh.normals[v] = length > 0.0f ? n / length : mesh.normals[corners[0]];
+            addedAt(&Mesh::normals, v) = length > 0.0f ? n / length : input_.normals[corners[0]];
         }
-        if (!mesh.uvs.empty()) mesh.uvs[v] = blend(mesh.uvs, corners, w);
-        if (!mesh.colors.empty()) mesh.colors[v] = blend(mesh.colors, corners, w);
-        if (!mesh.tangents.empty()) {
-            glm::vec4 tangent = blend(mesh.tangents, corners, w);
+        if (input_.hasUVs()) addedAt(&Mesh::uvs, v) = blend(input_.uvs, corners, w);
+        if (input_.hasColors()) addedAt(&Mesh::colors, v) = blend(input_.colors, corners, w);
+        if (input_.hasTangents()) {
+            glm::vec4 tangent = blend(input_.tangents, corners, w);
             const glm::vec3 xyz(tangent);
             const float length = glm::length(xyz);
-            const glm::vec4& fallback = mesh.tangents[corners[0]];
-            mesh.tangents[v] = length > 0.0f ? glm::vec4(xyz / length, fallback.w) : fallback;
+            const glm::vec4& fallback = input_.tangents[corners[0]];
+            addedAt(&Mesh::tangents, v) = length > 0.0f ? glm::vec4(xyz / length, fallback.w) : fallback;
         }
     }
 
+    const Mesh& input_;
+    const std::vector<std::uint32_t>& inputWelded_;
     const CutPaths& paths_;
+    std::uint32_t inputVertices_ = 0;
+    std::vector<std::uint32_t> addedWelded_;
     std::uint32_t crossingWeldedBase_ = 0;
     std::uint32_t interiorWeldedBase_ = 0;
     struct SeamCopy {
@@ -413,12 +434,13 @@ SplitStatus subdivideTriangle(SplitContext& ctx, const Welding& welding, const C
         return static_cast<std::uint32_t>(vertexOf[n]);
     };
     const MaterialSlot material = ctx.input.material(t);
-    const std::vector<glm::dvec3>& positions = ctx.refined.mesh.positions;
+    const RefinedMesh& refined = ctx.refined;
     for (const auto& tri : local) {
         const std::uint32_t a = vertexFor(tri[0]), b = vertexFor(tri[1]), c = vertexFor(tri[2]);
         ctx.newIndices.insert(ctx.newIndices.end(), {a, b, c});
         ctx.newMaterials.push_back(material);
-        const double area = 0.5 * glm::length(glm::cross(positions[b] - positions[a], positions[c] - positions[a]));
+        const glm::dvec3& pa = refined.position(a);
+        const double area = 0.5 * glm::length(glm::cross(refined.position(b) - pa, refined.position(c) - pa));
         if (area < degenerateArea) ++result.degenerateTriangles;
     }
     for (const std::vector<int>& chord : sub.chords()) {
@@ -463,7 +485,7 @@ private:
 
     [[nodiscard]] bool isMarked(std::uint64_t key) const { return std::binary_search(marked_.begin(), marked_.end(), key); }
     [[nodiscard]] std::uint32_t weldedAt(std::uint32_t triangle, int k) const {
-        return refined_.welded[indices_[3 * triangle + k]];
+        return refined_.welded(indices_[3 * triangle + k]);
     }
 
     void findLoopTriangles() {
@@ -518,7 +540,7 @@ private:
             const std::uint32_t t = loopTriangles_[local];
             for (int k = 0; k < 3; ++k) {
                 const std::uint32_t vertex = indices_[3 * t + k];
-                if (!onLoop_[refined_.welded[vertex]]) continue;
+                if (!onLoop_[refined_.welded(vertex)]) continue;
                 const std::uint32_t root = corners.find(3 * local + k);
                 const auto [group, fresh] = groupId.try_emplace(root, nextId);
                 if (fresh) ++nextId;
@@ -536,7 +558,7 @@ private:
 
     [[nodiscard]] std::uint32_t topologyOf(std::uint32_t triangle, int k, std::int64_t local) const {
         if (local >= 0 && cornerTopology_[3 * local + k] != ~0u) return cornerTopology_[3 * local + k];
-        return refined_.welded[indices_[3 * triangle + k]];
+        return refined_.welded(indices_[3 * triangle + k]);
     }
 
     void findComponents() {
@@ -561,30 +583,67 @@ private:
 
     // Every vertex belongs to exactly one piece (vertices on a cut were given
     // one copy per side), so one local index per vertex serves all pieces.
+    // Local vertices are numbered in order of first use; every array is
+    // sized once and filled in place.
     void buildPieces(SplitResult& result) {
         result.pieces.resize(pieceCount_);
-        localVertex_.assign(refined_.mesh.positions.size(), ~0u);
         const bool anyInterior = std::any_of(materials_.begin(), materials_.end(),
                                              [](MaterialSlot m) { return m != MaterialSlot::Surface; });
+        numberVertices(result, anyInterior);
+        std::vector<std::size_t> cursor(pieceCount_, 0);
         for (std::uint32_t t = 0; t < pieceOfTriangle_.size(); ++t) {
-            SplitPiece& split = result.pieces[pieceOfTriangle_[t]];
-            Mesh& piece = split.mesh;
-            if (t >= firstCutTriangle_) split.cutTriangles.push_back(static_cast<std::uint32_t>(piece.triangleCount()));
-            for (int k = 0; k < 3; ++k) piece.indices.push_back(localIndex(piece, indices_[3 * t + k]));
-            if (anyInterior) piece.materials.push_back(materials_[t]);
+            const std::uint32_t p = pieceOfTriangle_[t];
+            SplitPiece& split = result.pieces[p];
+            const std::size_t local = cursor[p]++;
+            if (t >= firstCutTriangle_) split.cutTriangles.push_back(static_cast<std::uint32_t>(local));
+            for (int k = 0; k < 3; ++k) split.mesh.indices[3 * local + k] = localVertex_[indices_[3 * t + k]];
+            if (anyInterior) split.mesh.materials[local] = materials_[t];
+        }
+        fillVertices(result);
+    }
+
+    // The local index and piece of every used vertex; each piece's arrays sized.
+    void numberVertices(SplitResult& result, bool withMaterials) {
+        const std::size_t vertexCount = refined_.vertexCount();
+        localVertex_.assign(vertexCount, ~0u);
+        pieceOfVertex_.assign(vertexCount, ~0u);
+        std::vector<std::uint32_t> vertices(pieceCount_, 0), triangles(pieceCount_, 0);
+        for (std::uint32_t t = 0; t < pieceOfTriangle_.size(); ++t) {
+            const std::uint32_t p = pieceOfTriangle_[t];
+            ++triangles[p];
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t v = indices_[3 * t + k];
+                if (localVertex_[v] != ~0u) continue;
+                localVertex_[v] = vertices[p]++;
+                pieceOfVertex_[v] = p;
+            }
+        }
+        const Mesh& input = refined_.input();
+        for (std::size_t p = 0; p < pieceCount_; ++p) {
+            Mesh& mesh = result.pieces[p].mesh;
+            mesh.indices.resize(3 * std::size_t{triangles[p]});
+            if (withMaterials) mesh.materials.resize(triangles[p]);
+            mesh.positions.resize(vertices[p]);
+            if (input.hasNormals()) mesh.normals.resize(vertices[p]);
+            if (input.hasUVs()) mesh.uvs.resize(vertices[p]);
+            if (input.hasTangents()) mesh.tangents.resize(vertices[p]);
+            if (input.hasColors()) mesh.colors.resize(vertices[p]);
         }
     }
 
-    std::uint32_t localIndex(Mesh& piece, std::uint32_t v) {
-        if (localVertex_[v] != ~0u) return localVertex_[v];
-        const Mesh& all = refined_.mesh;
-        localVertex_[v] = static_cast<std::uint32_t>(piece.positions.size());
-        piece.positions.push_back(all.positions[v]);
-        if (!all.normals.empty()) piece.normals.push_back(all.normals[v]);
-        if (!all.uvs.empty()) piece.uvs.push_back(all.uvs[v]);
-        if (!all.tangents.empty()) piece.tangents.push_back(all.tangents[v]);
-        if (!all.colors.empty()) piece.colors.push_back(all.colors[v]);
-        return localVertex_[v];
+    // One pass over the vertices in order: the input's arrays are read front to back.
+    void fillVertices(SplitResult& result) {
+        const Mesh& input = refined_.input();
+        for (std::uint32_t v = 0; v < localVertex_.size(); ++v) {
+            if (pieceOfVertex_[v] == ~0u) continue;
+            Mesh& mesh = result.pieces[pieceOfVertex_[v]].mesh;
+            const std::uint32_t local = localVertex_[v];
+            mesh.positions[local] = refined_.position(v);
+            if (input.hasNormals()) mesh.normals[local] = refined_.at(&Mesh::normals, v);
+            if (input.hasUVs()) mesh.uvs[local] = refined_.at(&Mesh::uvs, v);
+            if (input.hasTangents()) mesh.tangents[local] = refined_.at(&Mesh::tangents, v);
+            if (input.hasColors()) mesh.colors[local] = refined_.at(&Mesh::colors, v);
+        }
     }
 
     // For every loop and each side of it: the piece on that side and its vertex per node.
@@ -629,9 +688,8 @@ private:
     }
 
     [[nodiscard]] glm::dvec3 triangleNormal(std::uint32_t t) const {
-        const std::vector<glm::dvec3>& p = refined_.mesh.positions;
-        const glm::dvec3& a = p[indices_[3 * t]];
-        return glm::cross(p[indices_[3 * t + 1]] - a, p[indices_[3 * t + 2]] - a);
+        const glm::dvec3& a = refined_.position(indices_[3 * t]);
+        return glm::cross(refined_.position(indices_[3 * t + 1]) - a, refined_.position(indices_[3 * t + 2]) - a);
     }
 
     RefinedMesh& refined_;
@@ -647,6 +705,7 @@ private:
     std::vector<std::uint32_t> pieceOfTriangle_;
     std::size_t pieceCount_ = 0;
     std::vector<std::uint32_t> localVertex_;
+    std::vector<std::uint32_t> pieceOfVertex_;
 };
 
 }  // namespace
@@ -675,6 +734,7 @@ SplitResult splitMesh(const Mesh& mesh, const Welding& welding, const CutPaths& 
     std::vector<std::uint32_t> indices;
     std::vector<MaterialSlot> materials;
     indices.reserve(mesh.indices.size() + ctx.newIndices.size());
+    materials.reserve(mesh.triangleCount() + ctx.newMaterials.size());
     for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
         if (ctx.replaced[t]) continue;
         indices.insert(indices.end(), mesh.indices.begin() + 3 * t, mesh.indices.begin() + 3 * t + 3);

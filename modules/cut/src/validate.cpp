@@ -56,11 +56,9 @@ struct VolumeMoments {
     glm::dvec3 reference{0.0};
 };
 
-VolumeMoments volumeMoments(const Mesh& mesh) {
+VolumeMoments volumeMoments(const Mesh& mesh, const glm::dvec3& reference) {
     VolumeMoments m;
-    const BoundingBox box = boundingBox(mesh);
-    if (!box.valid) return m;
-    m.reference = 0.5 * (box.min + box.max);
+    m.reference = reference;
     for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
         const glm::dvec3 a = mesh.positions[mesh.indices[3 * t]] - m.reference;
         const glm::dvec3 b = mesh.positions[mesh.indices[3 * t + 1]] - m.reference;
@@ -74,13 +72,26 @@ VolumeMoments volumeMoments(const Mesh& mesh) {
     return m;
 }
 
+VolumeMoments volumeMoments(const Mesh& mesh) {
+    const BoundingBox box = boundingBox(mesh);
+    if (!box.valid) return {};
+    return volumeMoments(mesh, 0.5 * (box.min + box.max));
+}
+
+VolumeProperties propertiesOf(const VolumeMoments& m) {
+    return {m.volume, m.volume == 0.0 ? m.reference : m.reference + m.firstMoment / m.volume};
+}
+
 }  // namespace
 
 double signedVolume(const Mesh& mesh) { return volumeMoments(mesh).volume; }
 
 VolumeProperties volumeProperties(const Mesh& mesh) {
-    const VolumeMoments m = volumeMoments(mesh);
-    return {m.volume, m.volume == 0.0 ? m.reference : m.reference + m.firstMoment / m.volume};
+    return propertiesOf(volumeMoments(mesh));
+}
+
+VolumeProperties volumeProperties(const Mesh& mesh, const glm::dvec3& reference) {
+    return propertiesOf(volumeMoments(mesh, reference));
 }
 
 glm::dvec3 volumeCentroid(const Mesh& mesh) { return volumeProperties(mesh).centroid; }

@@ -65,6 +65,10 @@ struct VolumeProperties {
 };
 /// Volume and centroid in one pass (both of the above).
 [[nodiscard]] VolumeProperties volumeProperties(const Mesh& mesh);
+/// The same, summed about `reference` instead of the bbox centre (saves the
+/// bbox pass): any point near the mesh keeps the sums well conditioned.
+/// Centroid = reference if the volume is 0.
+[[nodiscard]] VolumeProperties volumeProperties(const Mesh& mesh, const glm::dvec3& reference);
 [[nodiscard]] double triangleArea(const Mesh& mesh, std::size_t triangle);
 [[nodiscard]] std::size_t degenerateTriangleCount(const Mesh& mesh, double areaThreshold);
 /// The absolute threshold for `mesh`: kDegenerateAreaRelative * diagonal^2.
