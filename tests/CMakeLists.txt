@@ -62,6 +62,10 @@ if(TARGET slicebench)
   add_test(NAME SliceBench.SmokeSingleRun COMMAND slicebench --runs 1)
   set_tests_properties(SliceBench.SmokeSingleRun PROPERTIES TIMEOUT 300)
 endif()
+if(TARGET enginebench)
+  add_test(NAME EngineBench.SmokeSingleRun COMMAND enginebench --runs 1)
+  set_tests_properties(EngineBench.SmokeSingleRun PROPERTIES TIMEOUT 300)
+endif()
 
 # Exported files checked by third-party tools (issue 5): the Khronos glTF
 # validator and glTF-Transform with the draco3d decoder, at the versions of the

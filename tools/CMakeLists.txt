@@ -23,3 +23,10 @@ add_executable(slicebench slicebench.cpp memory_meter.cpp assetgen/lathe.cpp ass
 target_include_directories(slicebench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slicebench PRIVATE freecut_io freecut_cut nlohmann_json::nlohmann_json freecut_warnings)
 target_compile_definitions(slicebench PRIVATE FREECUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# enginebench: the engine's slice system step per cut (cut + spawn + colliders + bodies) on the assets.
+if(TARGET freecut_engine)
+  add_executable(enginebench enginebench.cpp)
+  target_link_libraries(enginebench PRIVATE freecut_engine freecut_warnings)
+  target_compile_definitions(enginebench PRIVATE FREECUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -38,12 +38,13 @@ void bounds(const Mesh& mesh, glm::dvec3& low, glm::dvec3& high) {
     }
 }
 
-/// Hull points in the body frame, pulled towards the centre of mass by the margin Bullet adds back.
-Collider makeCollider(const std::vector<glm::dvec3>& bodyPoints) {
+/// Hulls in the body frame, each pulled towards its own centre by the margin Bullet adds back around it.
+Collider makeCollider(const std::vector<glm::dvec3>& bodyPoints, const std::vector<std::uint32_t>& indices,
+                      double volume) {
     Collider collider;
-    const std::vector<glm::dvec3> hull = simplifiedHull(bodyPoints);
-    glm::dvec3 low = hull.front(), high = hull.front();
-    for (const glm::dvec3& p : hull) {
+    const std::vector<std::vector<glm::dvec3>> hulls = colliderHulls(bodyPoints, indices, volume);
+    glm::dvec3 low = bodyPoints.front(), high = bodyPoints.front();
+    for (const glm::dvec3& p : bodyPoints) {
         low = glm::min(low, p);
         high = glm::max(high, p);
     }
@@ -51,10 +52,15 @@ Collider makeCollider(const std::vector<glm::dvec3>& bodyPoints) {
     const double margin =
         std::min(kMaxCollisionMargin, kMarginPerHalfExtent * 0.5 * std::min({extent.x, extent.y, extent.z}));
     collider.margin = static_cast<float>(margin);
-    for (const glm::dvec3& p : hull) {
-        const double length = glm::length(p);
-        const glm::dvec3 inside = length > margin ? p * (1.0 - margin / length) : glm::dvec3(0.0);
-        collider.hullPoints.emplace_back(inside);
+    for (const std::vector<glm::dvec3>& hull : hulls) {
+        glm::dvec3 centre(0.0);
+        for (const glm::dvec3& p : hull) centre += p;
+        centre /= static_cast<double>(hull.size());
+        std::vector<glm::vec3>& points = collider.hulls.emplace_back();
+        for (const glm::dvec3& p : hull) {
+            const double length = glm::distance(p, centre);
+            points.emplace_back(length > margin ? centre + (p - centre) * (1.0 - margin / length) : centre);
+        }
     }
     return collider;
 }
@@ -104,7 +110,7 @@ PhysicalMesh makePhysicalMesh(Mesh mesh, const glm::vec3& scale, double density)
     bodyPoints.reserve(mesh.positions.size());
     const glm::dmat3 toBody = glm::transpose(axes.axes);
     for (const glm::dvec3& p : mesh.positions) bodyPoints.push_back(toBody * (p * s));
-    result.collider = makeCollider(bodyPoints);
+    result.collider = makeCollider(bodyPoints, mesh.indices, mass.volume);
 
     glm::dvec3 low, high;
     bounds(mesh, low, high);

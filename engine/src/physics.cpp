@@ -44,7 +44,9 @@ struct Written {
 
 struct Body {
     Entity entity;
-    std::unique_ptr<btConvexHullShape> shape;
+    std::vector<std::unique_ptr<btConvexHullShape>> hulls;
+    std::unique_ptr<btCompoundShape> compound;  ///< with several hulls
+    btCollisionShape* shape = nullptr;          ///< the compound or the single hull
     std::unique_ptr<btRigidBody> rigidBody;
     Written written;
 };
@@ -86,17 +88,30 @@ struct PhysicsWorld::Impl {
         bodies.erase(it);
     }
 
+    static void makeShape(Body& body, const Collider& collider) {
+        for (const std::vector<glm::vec3>& points : collider.hulls) {
+            auto& hull = body.hulls.emplace_back(std::make_unique<btConvexHullShape>());
+            for (const glm::vec3& p : points) hull->addPoint(toBullet(p), false);
+            hull->recalcLocalAabb();
+            hull->setMargin(collider.margin);
+        }
+        if (body.hulls.size() == 1) {
+            body.shape = body.hulls.front().get();
+            return;
+        }
+        body.compound = std::make_unique<btCompoundShape>(true, static_cast<int>(body.hulls.size()));
+        for (auto& hull : body.hulls) body.compound->addChildShape(btTransform::getIdentity(), hull.get());
+        body.shape = body.compound.get();
+    }
+
     void create(Entity entity, Transform& transform, RigidBody& rigidBody, const Collider& collider) {
         Body body;
         body.entity = entity;
-        body.shape = std::make_unique<btConvexHullShape>();
-        for (const glm::vec3& p : collider.hullPoints) body.shape->addPoint(toBullet(p), false);
-        body.shape->recalcLocalAabb();
-        body.shape->setMargin(collider.margin);
+        makeShape(body, collider);
         const bool dynamic = rigidBody.mass > 0.0;
         const btScalar mass = dynamic ? btScalar(rigidBody.mass) : btScalar(0);
         const btVector3 inertia = dynamic ? toBullet(rigidBody.principalInertia) : btVector3(0, 0, 0);
-        btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, body.shape.get(), inertia);
+        btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, body.shape, inertia);
         info.m_startWorldTransform = bodyPose(transform, rigidBody);
         info.m_friction = rigidBody.friction;
         info.m_restitution = rigidBody.restitution;
@@ -169,7 +184,7 @@ void syncBodies(Registry& registry, PhysicsWorld& physics) {
     std::unordered_set<std::uint32_t> keep;
     registry.each<Transform, RigidBody, Collider>(
         [&](Entity entity, Transform& transform, RigidBody& rigidBody, const Collider& collider) {
-            if (transform.parent != kNullEntity || collider.hullPoints.empty()) return;
+            if (transform.parent != kNullEntity || collider.pointCount() == 0) return;
             auto it = impl.bodies.find(rigidBody.bodyId);
             if (it == impl.bodies.end() || it->second.entity != entity) {
                 impl.create(entity, transform, rigidBody, collider);

@@ -240,7 +240,8 @@ void spawnPieces(Registry& registry, Entity entity, const RuledSurface& worldSur
         const glm::dvec3 localCentroid = piece.localCentroid;
         const glm::dvec3 centroid = transformPoint(world, localCentroid);
         const bool tiny = piece.meshData.volume * scaleDeterminant < parent.sliceable.minPieceVolume;
-        cut.report.hullPoints.push_back(piece.collider.hullPoints.size());
+        cut.report.hullPoints.push_back(piece.collider.pointCount());
+        cut.report.hulls.push_back(piece.collider.hulls.size());
         const Entity spawned = spawnPhysicalMesh(registry, std::move(piece), pieceDesc(parent, tiny));
         registry.emplace<Piece>(spawned, Piece{entity, parent.generation + 1});
         if (tiny) registry.emplace<FadeOut>(spawned, FadeOut{parent.sliceable.fadeSeconds, 0.0f});

@@ -57,7 +57,8 @@ TEST(Physics, SpawnKeepsTheWorldGeometryAndPutsTheOriginAtTheCentreOfMass) {
     std::sort(&moments.x, &moments.x + 3);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(moments[i], expected[i], 1e-9 * expected[2]);
     const Collider& collider = registry.get<Collider>(spawned.entity);
-    EXPECT_EQ(collider.hullPoints.size(), 8u) << "a box's hull is its corners";
+    ASSERT_EQ(collider.hulls.size(), 1u) << "a convex body has one hull";
+    EXPECT_EQ(collider.hulls.front().size(), 8u) << "a box's hull is its corners";
 }
 
 TEST(Physics, PrincipalAxesOfATiltedBodyRoundTripThroughBullet) {
@@ -84,6 +85,47 @@ TEST(Physics, HullsHaveAtMost64PointsAndStayInsideTheMesh) {
     EXPECT_GE(hull.size(), 40u) << "a round body keeps most of its 64 directions";
     for (const glm::dvec3& p : hull) EXPECT_LE(glm::length(p), 0.5 + 1e-12);
     EXPECT_TRUE(simplifiedHull({}).empty());
+}
+
+TEST(Physics, ConvexHullVolumeOfACubeAndOfASphere) {
+    EXPECT_NEAR(convexHullVolume(freecut::test::makeBox({0, 0, 0}, {1, 2, 3}, 3).positions), 6.0, 1e-5);
+    const Mesh sphere = freecut::test::makeIcosphere(1.0, 3);
+    // Bullet's hull computer works in float and merges nearly coplanar faces: 1e-3 relative.
+    EXPECT_NEAR(convexHullVolume(sphere.positions), computeMassProperties(sphere).volume, 1e-3 * 4.19);
+    EXPECT_EQ(convexHullVolume({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}), 0.0);
+}
+
+TEST(Physics, StronglyConcaveBodiesGetACompoundOfHulls) {
+    const Mesh torus = freecut::test::makeTorus(1.0, 0.25, 48, 16);
+    const std::vector<std::vector<glm::dvec3>> hulls =
+        colliderHulls(torus.positions, torus.indices, computeMassProperties(torus).volume);
+    EXPECT_GT(hulls.size(), 4u);
+    EXPECT_LE(hulls.size(), kMaxCompoundHulls);
+    double hullVolume = 0.0;
+    for (const std::vector<glm::dvec3>& hull : hulls) {
+        EXPECT_LE(hull.size(), kMaxHullPoints);
+        hullVolume += convexHullVolume(hull);
+    }
+    EXPECT_LT(hullVolume, kConcaveHullVolumeRatio * computeMassProperties(torus).volume)
+        << "the compound hugs the torus far closer than its single hull";
+    const Mesh box = freecut::test::makeBox({0, 0, 0}, {1, 1, 1}, 4);
+    EXPECT_EQ(colliderHulls(box.positions, box.indices, 1.0).size(), 1u);
+    EXPECT_TRUE(colliderHulls({}, {}, 0.0).empty());
+}
+
+TEST(Physics, ATorusRestsOnItsRingNotOnItsHull) {
+    Registry registry;
+    PhysicsWorld physics;
+    // Stood on edge and tipped: it falls flat; resting on its single hull it would span the hole.
+    const Entity e = spawnSliceable(registry, freecut::test::makeTorus(0.5, 0.12, 48, 16),
+                                    placedAt({0.0f, 1.0f, 0.0f}, glm::angleAxis(0.2f, glm::vec3(1, 0, 0))))
+                         .entity;
+    ASSERT_GT(registry.get<Collider>(e).hulls.size(), 1u);
+    simulate(registry, physics, 5.0);
+    const double size = test::worldSize(registry, e);
+    const double lowest = test::lowestWorldY(registry, e);
+    EXPECT_GE(lowest, -0.01 * size) << "sank into the ground";
+    EXPECT_LE(lowest, 0.05 * size) << "not on the ground";
 }
 
 TEST(Physics, ABoxFallsAndRestsOnTheGroundWithoutSinking) {

@@ -75,19 +75,26 @@ void expectValidPieceEntity(Registry& registry, Entity e, const std::string& lab
     EXPECT_GT(report.volume, 0.0) << label;
     EXPECT_TRUE(registry.has<RigidBody>(e) && registry.has<Collider>(e)) << label << ": every piece has a body";
     EXPECT_GT(registry.get<RigidBody>(e).mass, 0.0) << label;
-    EXPECT_LE(registry.get<Collider>(e).hullPoints.size(), kMaxHullPoints) << label;
-    EXPECT_GE(registry.get<Collider>(e).hullPoints.size(), 4u) << label;
+    const Collider& collider = registry.get<Collider>(e);
+    EXPECT_GE(collider.hulls.size(), 1u) << label;
+    EXPECT_LE(collider.hulls.size(), kMaxCompoundHulls) << label;
+    for (const std::vector<glm::vec3>& hull : collider.hulls) {
+        EXPECT_LE(hull.size(), kMaxHullPoints) << label;
+        EXPECT_GE(hull.size(), 4u) << label;
+    }
     EXPECT_TRUE(registry.has<Piece>(e) && registry.has<MeshRenderer>(e) && registry.has<Transform>(e)) << label;
     EXPECT_LE(glm::length(volumeCentroid(*data.mesh)), 1e-9 * (1.0 + glm::length(data.boundsMax - data.boundsMin)))
         << label << ": the piece's origin is its centre of mass";
 }
 
 void printCut(const char* scene, const SliceCut& cut) {
-    std::size_t hull = 0;
+    std::size_t hull = 0, hulls = 0;
     for (std::size_t n : cut.hullPoints) hull += n;
+    for (std::size_t n : cut.hulls) hulls += n;
     std::printf(
-        "[slice %s] %zu pieces, %.2f ms (cut %.2f, spawn+hulls %.2f, bodies %.2f), cutMesh %.2f ms, hull points %zu\n",
-        scene, cut.pieces.size(), cut.totalMs, cut.cutMs, cut.spawnMs, cut.bodyMs, cut.stats.ms.total, hull);
+        "[slice %s] %zu pieces, %.2f ms (cut %.2f, spawn+hulls %.2f, bodies %.2f), cutMesh %.2f ms, %zu hulls of %zu "
+        "points\n",
+        scene, cut.pieces.size(), cut.totalMs, cut.cutMs, cut.spawnMs, cut.bodyMs, cut.stats.ms.total, hulls, hull);
 }
 
 TEST(Slice, MovingBoxKeepsMassAndMomentumAndPiecesComeToRest) {

@@ -86,11 +86,18 @@ struct RigidBody {
     std::uint32_t bodyId = 0;                          ///< physics world's handle, 0 = not created (physics system)
 };
 
-/// Convex hull collision shape, in the body frame (centre of mass origin,
+/// Convex hull collision shape: one hull, or a compound of hulls for a
+/// strongly concave piece; points in the body frame (centre of mass origin,
 /// principal axes), scale already applied.
 struct Collider {
-    std::vector<glm::vec3> hullPoints;  ///< at most kMaxHullPoints (collider.h)
-    float margin = 0.0f;                ///< collision margin, metres (Bullet keeps it inside the hull)
+    std::vector<std::vector<glm::vec3>> hulls;  ///< each at most kMaxHullPoints points (collider.h)
+    float margin = 0.0f;                        ///< collision margin, metres (Bullet adds it around each hull)
+
+    [[nodiscard]] std::size_t pointCount() const {
+        std::size_t count = 0;
+        for (const std::vector<glm::vec3>& hull : hulls) count += hull.size();
+        return count;
+    }
 };
 
 /// The entity can be cut by the slice system.

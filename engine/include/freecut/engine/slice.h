@@ -32,12 +32,13 @@ struct SliceCut {
     PhysicalMeshStatus pieceStatus = PhysicalMeshStatus::Ok;  ///< a piece that could not get a body blocks the cut
     std::string message;                                      ///< why nothing was cut (the entity is untouched)
     std::vector<Entity> pieces;                               ///< the spawned entities (cut only)
-    std::vector<std::size_t> hullPoints;                      ///< collider points per piece
-    CutStats stats;                                           ///< the cutter's counts and stage timings
-    double cutMs = 0.0;                                       ///< surface transform + cutMesh
-    double spawnMs = 0.0;  ///< pieces' recentring, preparation, mass properties, hulls, entities
-    double bodyMs = 0.0;   ///< Bullet bodies (when sliceSystem got a PhysicsWorld)
-    double totalMs = 0.0;  ///< the whole step for this entity
+    std::vector<std::size_t> hullPoints;                      ///< collider points per piece (all its hulls)
+    std::vector<std::size_t> hulls;  ///< convex hulls per piece (more than 1: a compound collider)
+    CutStats stats;                  ///< the cutter's counts and stage timings
+    double cutMs = 0.0;              ///< surface transform + cutMesh
+    double spawnMs = 0.0;            ///< pieces' recentring, preparation, mass properties, hulls, entities
+    double bodyMs = 0.0;             ///< Bullet bodies (when sliceSystem got a PhysicsWorld)
+    double totalMs = 0.0;            ///< the whole step for this entity
 };
 
 struct SliceReport {
