@@ -301,7 +301,7 @@ SliceReport sliceSurface(Registry& registry, const RuledSurface& worldSurface, c
             continue;
         }
         if (!cut.pieces.empty()) {
-            if (history) record.replaced.push_back(registry.snapshot(entity));
+            if (history) record.replaced.push_back({entity, registry.snapshot(entity)});
             spawnPieces(registry, entity, worldSurface, options, cut);
             record.spawned.insert(record.spawned.end(), cut.report.pieces.begin(), cut.report.pieces.end());
             cut.report.spawnMs = millisecondsSince(entityStart) - cut.report.cutMs;

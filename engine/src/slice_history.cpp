@@ -1,5 +1,7 @@
 #include "freecut/engine/slice_history.h"
 
+#include <algorithm>
+
 #include "freecut/engine/components.h"
 
 namespace freecut::engine {
@@ -19,8 +21,11 @@ std::vector<Entity> undoLastSlice(Registry& registry, SliceHistory& history) {
     const SliceRecord record = std::move(history.records.back());
     history.records.pop_back();
     for (Entity piece : record.spawned) registry.destroy(piece);
-    for (const EntitySnapshot& snapshot : record.replaced) {
-        const Entity entity = registry.restore(snapshot);
+    for (const ReplacedEntity& replaced : record.replaced) {
+        const Entity entity = registry.restore(replaced.components);
+        for (SliceRecord& older : history.records) {
+            std::replace(older.spawned.begin(), older.spawned.end(), replaced.id, entity);
+        }
         if (MeshRenderer* renderer = registry.tryGet<MeshRenderer>(entity)) {
             renderer->gpuMesh = 0;
             renderer->uploadedVersion = 0;

@@ -130,8 +130,7 @@ TEST(Slice, MovingBoxKeepsMassAndMomentumAndPiecesComeToRest) {
         << "momentum before the separating impulse";
     EXPECT_EQ(physics.bodyCount(), 2u) << "the bodies were made in the slice step";
 
-    // Pieces (pushed apart this time) fall and rest on the ground within 5 s.
-    for (Entity piece : cut.pieces) registry.get<RigidBody>(piece).linearVelocity += glm::vec3(0.0f, 0.0f, 0.0f);
+    // The pieces, still moving and spinning as the box did, fall and rest on the ground within 5 s.
     for (int frame = 0; frame < 300; ++frame) physicsSystem(registry, physics, 1.0 / 60.0);
     for (Entity piece : cut.pieces) {
         const double size = test::worldSize(registry, piece);
@@ -145,8 +144,7 @@ TEST(Slice, MovingBoxKeepsMassAndMomentumAndPiecesComeToRest) {
 
 TEST(Slice, SeparatingImpulsePushesPiecesApartAlongTheSurfaceNormal) {
     Registry registry;
-    const Entity box = spawnMovingBox(registry);
-    const glm::vec3 before = registry.get<RigidBody>(box).linearVelocity;
+    spawnMovingBox(registry);
     SliceOptions options;
     options.separationSpeed = 2.0;
     const SliceReport report =
@@ -161,7 +159,6 @@ TEST(Slice, SeparatingImpulsePushesPiecesApartAlongTheSurfaceNormal) {
     const float leftPush = registry.get<RigidBody>(pieces[0]).linearVelocity.x;
     const float rightPush = registry.get<RigidBody>(pieces[1]).linearVelocity.x;
     EXPECT_GT(side * (rightPush - leftPush), 3.0f) << "about 2 m/s each, away from each other";
-    (void)before;
 }
 
 TEST(Slice, EightRecursiveCutsOfTheKnotKeepEveryPieceValidAndTheMass) {
@@ -193,11 +190,7 @@ TEST(Slice, EightRecursiveCutsOfTheKnotKeepEveryPieceValidAndTheMass) {
             }
             ++entitiesCut;
             if (entitiesCut <= 3) printCut("knot", cut);
-            for (Entity piece : cut.pieces) {
-                expectValidPieceEntity(registry, piece, "knot stroke " + std::to_string(k));
-                EXPECT_EQ(registry.get<Piece>(piece).generation,
-                          registry.has<Piece>(piece) ? registry.get<Piece>(piece).generation : 0u);
-            }
+            for (Entity piece : cut.pieces) expectValidPieceEntity(registry, piece, "knot stroke " + std::to_string(k));
         }
         EXPECT_NEAR(test::totalMass(registry), mass, kMassRelative * mass) << "after stroke " << k;
     }
@@ -275,6 +268,40 @@ TEST(Slice, UndoRestoresTheReplacedEntities) {
     EXPECT_TRUE(undoLastSlice(registry, history).empty()) << "nothing left to undo";
 }
 
+TEST(Slice, PiecesOfPiecesCountGenerationsAndUndoGoesBackStepByStep) {
+    Registry registry;
+    const Entity box = spawnMovingBox(registry);
+    const CameraView camera = frontCamera(glm::dvec3(kBoxPosition));
+    SliceHistory history;
+    // Off the view centre: a cap in the plane x = 0 through the eye (x = 0 too) is seen exactly edge-on, and
+    // the cutter then reports EndsInsideMesh for the second stroke (a modules/cut limitation, reported).
+    const SliceReport first = sliceSystem(registry, verticalStroke(camera, 650.0), {}, &history);
+    registry.flush();
+    ASSERT_EQ(first.cutCount(), 1u);
+    // A horizontal stroke across both halves cuts each of them again.
+    const SliceReport second = sliceSystem(registry, lineStroke(camera, {300, 350}, {980, 352}), {}, &history);
+    registry.flush();
+    for (const SliceCut& cut : second.cuts) EXPECT_TRUE(cut.cut) << cut.message;
+    ASSERT_EQ(second.cutCount(), 2u) << second.cuts.size() << " crossed, " << second.missed << " missed, "
+                                     << second.outsideBounds << " outside";
+    for (const SliceCut& cut : second.cuts) {
+        for (Entity piece : cut.pieces) {
+            EXPECT_EQ(registry.get<Piece>(piece).generation, 2u);
+            EXPECT_EQ(registry.get<Piece>(piece).parent, cut.original);
+        }
+    }
+    EXPECT_EQ(registry.aliveCount(), 4u);
+    EXPECT_EQ(undoLastSlice(registry, history).size(), 2u);
+    registry.flush();
+    EXPECT_EQ(registry.aliveCount(), 2u);
+    registry.each<Piece>([](Entity, const Piece& piece) { EXPECT_EQ(piece.generation, 1u); });
+    EXPECT_EQ(undoLastSlice(registry, history).size(), 1u);
+    registry.flush();
+    EXPECT_EQ(registry.aliveCount(), 1u);
+    EXPECT_TRUE(registry.entitiesWith<Piece>().empty()) << "back to the original box (new id)";
+    EXPECT_FALSE(registry.valid(box));
+}
+
 TEST(Slice, TheBoundsTestSkipsFarEntitiesAndNeverMissesATouchingOne) {
     Registry registry;
     spawnMovingBox(registry);
@@ -314,6 +341,23 @@ TEST(Slice, NonUniformlyScaledEntitiesKeepTheirMass) {
     for (Entity piece : report.cuts.front().pieces) {
         expectValidPieceEntity(registry, piece, "scaled piece");
         EXPECT_EQ(registry.get<Transform>(piece).scale, glm::vec3(2.0f, 0.5f, 1.5f));
+    }
+}
+
+TEST(Slice, EntitiesWithoutABodyGivePiecesWithoutABody) {
+    Registry registry;
+    SpawnDesc desc;
+    desc.transform.position = kBoxPosition;
+    desc.withBody = false;
+    const Entity box =
+        spawnSliceable(registry, freecut::test::makeBox({-0.5, -0.3, -0.4}, {0.5, 0.3, 0.4}), desc).entity;
+    ASSERT_TRUE(registry.alive(box));
+    EXPECT_FALSE(registry.has<RigidBody>(box));
+    const SliceReport report = sliceSystem(registry, verticalStroke(frontCamera(glm::dvec3(kBoxPosition)), 640.0));
+    ASSERT_EQ(report.cutCount(), 1u);
+    for (Entity piece : report.cuts.front().pieces) {
+        EXPECT_FALSE(registry.has<RigidBody>(piece) || registry.has<Collider>(piece));
+        EXPECT_TRUE(registry.has<Sliceable>(piece) && registry.has<MeshData>(piece) && registry.has<Piece>(piece));
     }
 }
 

@@ -8,9 +8,15 @@
 
 namespace freecut::engine {
 
+/// An entity a slice step destroyed: its id then and every component it had.
+struct ReplacedEntity {
+    Entity id;
+    EntitySnapshot components;
+};
+
 /// One slice step that cut at least one entity.
 struct SliceRecord {
-    std::vector<EntitySnapshot> replaced;  ///< every component of each entity the step destroyed
+    std::vector<ReplacedEntity> replaced;  ///< the entities the step destroyed
     std::vector<Entity> spawned;           ///< the pieces it made
 };
 
@@ -27,7 +33,9 @@ void pushSliceRecord(SliceHistory& history, SliceRecord record);
 /// values under new ids (the old ids stay stale). Render and physics handles
 /// (MeshRenderer::gpuMesh / uploadedVersion, RigidBody::bodyId) are reset so
 /// the systems make fresh ones. Returns the recreated entities, in the order
-/// they were cut; empty when the history is empty.
+/// they were cut; empty when the history is empty. Older records that list a
+/// recreated entity among their pieces are updated to its new id, so undoing
+/// step after step walks back to the originals.
 std::vector<Entity> undoLastSlice(Registry& registry, SliceHistory& history);
 
 }  // namespace freecut::engine
