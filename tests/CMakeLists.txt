@@ -35,6 +35,16 @@ if(TARGET freecut_render)
   freecut_add_test_suite(freecut_render_tests render freecut_render freecut_engine freecut_cut)
   target_sources(freecut_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/xvfb_display.cpp)
 endif()
+# The demo's scripted mode runs the built game under the same private Xvfb.
+if(TARGET freecut_demo)
+  freecut_add_test_suite(freecut_demo_tests demo freecut_demo_lib freecut_gltf freecut_cut)
+  find_package(nlohmann_json REQUIRED)
+  pkg_check_modules(TEST_STB REQUIRED IMPORTED_TARGET stb)
+  target_sources(freecut_demo_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/xvfb_display.cpp)
+  target_link_libraries(freecut_demo_tests PRIVATE nlohmann_json::nlohmann_json PkgConfig::TEST_STB)
+  target_compile_definitions(freecut_demo_tests PRIVATE FREECUT_DEMO_EXE="$<TARGET_FILE:freecut_demo>")
+  add_dependencies(freecut_demo_tests freecut_demo)
+endif()
 
 # The meshinfo tests run the built tool and parse its JSON line.
 if(TARGET meshinfo AND TARGET freecut_tools_tests)

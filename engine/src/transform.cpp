@@ -45,7 +45,14 @@ void transformSystem(Registry& registry) {
 glm::dmat4 worldToLocal(const Transform& transform) {
     FREECUT_ASSERT(transform.scale.x != 0.0f && transform.scale.y != 0.0f && transform.scale.z != 0.0f,
                    "a zero scale has no inverse");
-    return glm::inverse(glm::dmat4(transform.world));
+    // Inverted as an affine map (linear part, then translation) so that the
+    // last row is exactly (0, 0, 0, 1): a general 4x4 inverse leaves rounding
+    // there for rotated frames, which transformRuledSurface rejects.
+    const glm::dmat4 world(transform.world);
+    const glm::dmat3 inverseLinear = glm::inverse(glm::dmat3(world));
+    glm::dmat4 local(inverseLinear);
+    local[3] = glm::dvec4(-(inverseLinear * glm::dvec3(world[3])), 1.0);
+    return local;
 }
 
 }  // namespace freecut::engine

@@ -14,6 +14,9 @@ namespace {
 // Xvfb writes its display number once it accepts connections; a loaded
 // 2-core machine can take a few seconds to get there.
 constexpr int kXvfbStartTimeoutMs = 20000;
+// Two servers starting at once (ctest -j) can both probe the same display
+// number; the loser exits instead of moving on, so a failed start is retried.
+constexpr int kXvfbStartAttempts = 4;
 
 pid_t& xvfbPid() {
     static pid_t pid = 0;
@@ -82,7 +85,9 @@ DisplayStatus startXvfb() {
 DisplayStatus findDisplay() {
     const char* display = std::getenv("DISPLAY");
     if (display && *display) return {true, display, {}};
-    return startXvfb();
+    DisplayStatus status;
+    for (int attempt = 0; attempt < kXvfbStartAttempts && !status.ok; ++attempt) status = startXvfb();
+    return status;
 }
 
 }  // namespace
