@@ -129,8 +129,9 @@ void drawBodies(Game& game, engine::DebugDraw& debug) {
             [&](engine::Entity, const engine::Transform& transform, const engine::RigidBody& body,
                 const engine::Collider& collider) {
                 const glm::quat toWorld = transform.rotation * glm::quat(body.principalRotation);
-                for (const glm::vec3& p : collider.hullPoints) {
-                    debug.point(transform.position + toWorld * p, kColliderColour, 4.0f);
+                for (const std::vector<glm::vec3>& hull : collider.hulls) {
+                    for (const glm::vec3& p : hull)
+                        debug.point(transform.position + toWorld * p, kColliderColour, 4.0f);
                 }
             });
     }
