@@ -28,9 +28,9 @@ class RefinedMesh {
 public:
     RefinedMesh(const Mesh& input, const Welding& welding, const CutPaths& paths)
         : input_(input),
-          inputWelded_(welding.canonical),
           paths_(paths),
-          inputVertices_(static_cast<std::uint32_t>(input.vertexCount())) {
+          inputVertices_(static_cast<std::uint32_t>(input.vertexCount())),
+          welded_(welding.canonical) {
         crossingWeldedBase_ = welding.weldedCount;
         interiorWeldedBase_ = crossingWeldedBase_ + static_cast<std::uint32_t>(paths.crossings.size());
         weldedCount = interiorWeldedBase_ + static_cast<std::uint32_t>(paths.interior.size());
@@ -49,7 +49,7 @@ public:
     [[nodiscard]] std::uint32_t inputVertexCount() const { return inputVertices_; }
     [[nodiscard]] const Mesh& input() const { return input_; }
     [[nodiscard]] std::uint32_t welded(std::uint32_t v) const {
-        return v < inputVertices_ ? inputWelded_[v] : addedWelded_[v - inputVertices_];
+        return welded_[v];
     }
     [[nodiscard]] const glm::dvec3& position(std::uint32_t v) const { return at(&Mesh::positions, v); }
     /// The attribute array `member` of vertex v (present when the input has it).
@@ -96,7 +96,7 @@ private:
     std::uint32_t addVertex(const glm::dvec3& position, std::uint32_t topologicalId) {
         const auto v = static_cast<std::uint32_t>(vertexCount());
         added.positions.push_back(position);
-        addedWelded_.push_back(topologicalId);
+        welded_.push_back(topologicalId);
         if (input_.hasNormals()) added.normals.emplace_back(0.0f);
         if (input_.hasUVs()) added.uvs.emplace_back(0.0f);
         if (input_.hasTangents()) added.tangents.emplace_back(0.0f);
@@ -146,10 +146,11 @@ private:
     }
 
     const Mesh& input_;
-    const std::vector<std::uint32_t>& inputWelded_;
     const CutPaths& paths_;
     std::uint32_t inputVertices_ = 0;
-    std::vector<std::uint32_t> addedWelded_;
+    // Per vertex (input's, then new): its topological id. A copy of the
+    // welding (4 bytes a vertex) so that every lookup is one array access.
+    std::vector<std::uint32_t> welded_;
     std::uint32_t crossingWeldedBase_ = 0;
     std::uint32_t interiorWeldedBase_ = 0;
     struct SeamCopy {
@@ -576,8 +577,12 @@ private:
         for (std::uint32_t t = 0; t < triangles; ++t) {
             const std::int64_t local = next < loopTriangles_.size() && loopTriangles_[next] == t ? next++ : -1;
             std::uint32_t& piece = pieceOfRoot[ids.find(topologyOf(t, 0, local))];
-            if (piece == ~0u) piece = static_cast<std::uint32_t>(pieceCount_++);
+            if (piece == ~0u) {
+                piece = static_cast<std::uint32_t>(pieceCount_++);
+                trianglesOfPiece_.push_back(0);
+            }
             pieceOfTriangle_[t] = piece;
+            ++trianglesOfPiece_[piece];
         }
     }
 
@@ -589,46 +594,39 @@ private:
         result.pieces.resize(pieceCount_);
         const bool anyInterior = std::any_of(materials_.begin(), materials_.end(),
                                              [](MaterialSlot m) { return m != MaterialSlot::Surface; });
-        numberVertices(result, anyInterior);
-        std::vector<std::size_t> cursor(pieceCount_, 0);
-        for (std::uint32_t t = 0; t < pieceOfTriangle_.size(); ++t) {
-            const std::uint32_t p = pieceOfTriangle_[t];
-            SplitPiece& split = result.pieces[p];
-            const std::size_t local = cursor[p]++;
-            if (t >= firstCutTriangle_) split.cutTriangles.push_back(static_cast<std::uint32_t>(local));
-            for (int k = 0; k < 3; ++k) split.mesh.indices[3 * local + k] = localVertex_[indices_[3 * t + k]];
-            if (anyInterior) split.mesh.materials[local] = materials_[t];
+        for (std::size_t p = 0; p < pieceCount_; ++p) {
+            result.pieces[p].mesh.indices.resize(3 * std::size_t{trianglesOfPiece_[p]});
+            if (anyInterior) result.pieces[p].mesh.materials.resize(trianglesOfPiece_[p]);
         }
-        fillVertices(result);
-    }
-
-    // The local index and piece of every used vertex; each piece's arrays sized.
-    void numberVertices(SplitResult& result, bool withMaterials) {
         const std::size_t vertexCount = refined_.vertexCount();
         localVertex_.assign(vertexCount, ~0u);
         pieceOfVertex_.assign(vertexCount, ~0u);
         std::vector<std::uint32_t> vertices(pieceCount_, 0), triangles(pieceCount_, 0);
         for (std::uint32_t t = 0; t < pieceOfTriangle_.size(); ++t) {
             const std::uint32_t p = pieceOfTriangle_[t];
-            ++triangles[p];
+            SplitPiece& split = result.pieces[p];
+            const std::uint32_t local = triangles[p]++;
+            if (t >= firstCutTriangle_) split.cutTriangles.push_back(local);
             for (int k = 0; k < 3; ++k) {
                 const std::uint32_t v = indices_[3 * t + k];
-                if (localVertex_[v] != ~0u) continue;
-                localVertex_[v] = vertices[p]++;
-                pieceOfVertex_[v] = p;
+                if (localVertex_[v] == ~0u) {
+                    localVertex_[v] = vertices[p]++;
+                    pieceOfVertex_[v] = p;
+                }
+                split.mesh.indices[3 * std::size_t{local} + k] = localVertex_[v];
             }
+            if (anyInterior) split.mesh.materials[local] = materials_[t];
         }
         const Mesh& input = refined_.input();
         for (std::size_t p = 0; p < pieceCount_; ++p) {
             Mesh& mesh = result.pieces[p].mesh;
-            mesh.indices.resize(3 * std::size_t{triangles[p]});
-            if (withMaterials) mesh.materials.resize(triangles[p]);
             mesh.positions.resize(vertices[p]);
             if (input.hasNormals()) mesh.normals.resize(vertices[p]);
             if (input.hasUVs()) mesh.uvs.resize(vertices[p]);
             if (input.hasTangents()) mesh.tangents.resize(vertices[p]);
             if (input.hasColors()) mesh.colors.resize(vertices[p]);
         }
+        fillVertices(result);
     }
 
     // One pass over the vertices in order: the input's arrays are read front to back.
@@ -706,6 +704,7 @@ private:
     std::size_t pieceCount_ = 0;
     std::vector<std::uint32_t> localVertex_;
     std::vector<std::uint32_t> pieceOfVertex_;
+    std::vector<std::uint32_t> trianglesOfPiece_;
 };
 
 }  // namespace
