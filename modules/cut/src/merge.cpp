@@ -62,10 +62,13 @@ std::vector<std::size_t> regionVertexCounts(const Cap& cap, const std::vector<st
 }
 
 // Appends the region's triangles (`triangles`, indices into cap.triangles)
-// and the cap vertices they use to `mesh`. `local` (one entry per cap
-// vertex, all ~0u) is scratch and is left all ~0u again.
+// and the cap vertices they use to `mesh`; the mesh triangles made of three
+// loop points go to `loopOnly` too. `local` (one entry per cap vertex, all
+// ~0u) is scratch and is left all ~0u again.
 void appendCap(Mesh& mesh, const Cap& cap, const std::vector<std::uint32_t>& triangles, const CapUse& use,
-               std::vector<std::uint32_t>& local) {
+               std::vector<std::uint32_t>& local, std::vector<std::uint32_t>& loopOnly) {
+    // Loop points come first in the cap's vertex pool, grid points after them.
+    const std::size_t loopPoints = cap.positions.size() - cap.gridVertices;
     if (mesh.materials.empty()) mesh.materials.assign(mesh.triangleCount(), MaterialSlot::Surface);
     auto vertexOf = [&](std::uint32_t c) {
         if (local[c] != ~0u) return local[c];
@@ -81,6 +84,9 @@ void appendCap(Mesh& mesh, const Cap& cap, const std::vector<std::uint32_t>& tri
     for (std::uint32_t t : triangles) {
         const auto& tri = cap.triangles[t];
         const std::uint32_t a = vertexOf(tri[0]), b = vertexOf(tri[1]), c = vertexOf(tri[2]);
+        if (tri[0] < loopPoints && tri[1] < loopPoints && tri[2] < loopPoints) {
+            loopOnly.push_back(static_cast<std::uint32_t>(mesh.triangleCount()));
+        }
         if (use.flipped) {
             mesh.indices.insert(mesh.indices.end(), {a, c, b});
         } else {
@@ -121,14 +127,16 @@ glm::dvec3 faceNormal(const Mesh& mesh, std::size_t t) {
     return glm::cross(mesh.positions[mesh.indices[3 * t + 1]] - a, mesh.positions[mesh.indices[3 * t + 2]] - a);
 }
 
-// Removes each cap triangle (among the last `capCount`) that coincides with one
-// of the piece's re-triangulated triangles, together with that triangle.
-void cancelCoincidentTriangles(MergedPiece& piece, const std::vector<std::uint32_t>& cutTriangles) {
+// Removes each cap triangle that coincides with one of the piece's
+// re-triangulated triangles, together with that triangle. Only cap triangles
+// of three loop points (`loopOnlyCaps`, increasing) can: a piece triangle
+// has no grid point.
+void cancelCoincidentTriangles(MergedPiece& piece, const std::vector<std::uint32_t>& cutTriangles,
+                               const std::vector<std::uint32_t>& loopOnlyCaps) {
     Mesh& mesh = piece.mesh;
-    const std::size_t firstCap = mesh.triangleCount() - piece.capTriangles;
     std::unordered_map<TriangleKey, std::size_t, TriangleKeyHash> caps;
-    caps.reserve(piece.capTriangles);
-    for (std::size_t t = firstCap; t < mesh.triangleCount(); ++t) caps.emplace(keyOf(mesh, t), t);
+    caps.reserve(loopOnlyCaps.size());
+    for (std::uint32_t t : loopOnlyCaps) caps.emplace(keyOf(mesh, t), t);
     std::vector<bool> removed(mesh.triangleCount(), false);
     for (std::uint32_t t : cutTriangles) {
         const auto it = caps.find(keyOf(mesh, t));
@@ -210,15 +218,19 @@ MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::siz
         if (extra[m][1] > 0) reserveExtra(result.pieces[m].mesh, extra[m][0], extra[m][1]);
     }
     std::vector<std::uint32_t> local(cap.positions.size(), ~0u);
+    std::vector<std::vector<std::uint32_t>> loopOnlyCaps(result.pieces.size());
     for (std::uint32_t p = 0; p < pieces.size(); ++p) {
-        MergedPiece& merged = result.pieces[mergedOf.at(together.find(p))];
+        const std::uint32_t m = mergedOf.at(together.find(p));
+        MergedPiece& merged = result.pieces[m];
         for (const CapUse& use : uses[p]) {
             const std::size_t before = merged.mesh.triangleCount();
-            appendCap(merged.mesh, cap, regionTriangles[use.region], use, local);
+            appendCap(merged.mesh, cap, regionTriangles[use.region], use, local, loopOnlyCaps[m]);
             merged.capTriangles += merged.mesh.triangleCount() - before;
         }
     }
-    for (std::size_t m = 0; m < result.pieces.size(); ++m) cancelCoincidentTriangles(result.pieces[m], cutTriangles[m]);
+    for (std::size_t m = 0; m < result.pieces.size(); ++m) {
+        cancelCoincidentTriangles(result.pieces[m], cutTriangles[m], loopOnlyCaps[m]);
+    }
     return result;
 }
 
