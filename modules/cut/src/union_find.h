@@ -24,6 +24,9 @@ public:
 
     /// Returns true when a and b were in different sets.
     bool unite(std::uint32_t a, std::uint32_t b) {
+        // Most unions over a mesh join elements already in one set, and after
+        // path halving they usually share a parent: skip the two finds.
+        if (parent_[a] == parent_[b]) return false;
         a = find(a);
         b = find(b);
         if (a == b) return false;
