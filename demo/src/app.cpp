@@ -53,11 +53,14 @@ bool startApp(App& app, const DemoArgs& args, bool visible) {
     options.vsync = visible;
     options.resizable = visible;
     engine::Window::OpenResult opened = engine::Window::open(options);
+    if (opened.status == engine::WindowStatus::NoDisplay) {
+        std::fprintf(stderr,
+                     "freecut_demo: no display (DISPLAY is not set); headless: xvfb-run -a tools/freecut demo --script "
+                     "FILE.json --screenshot OUT.png --report OUT.json\n");
+        return false;
+    }
     if (opened.status != engine::WindowStatus::Ok) {
         std::fprintf(stderr, "freecut_demo: %s\n", opened.message.c_str());
-        if (opened.status == engine::WindowStatus::NoDisplay) {
-            std::fprintf(stderr, "  headless: xvfb-run -a freecut_demo --script FILE.json --screenshot OUT.png\n");
-        }
         return false;
     }
     app.window = std::move(opened.window);

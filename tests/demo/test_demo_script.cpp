@@ -158,6 +158,7 @@ TEST(DemoCommandLine, WithoutADisplayItSaysSoInOneLineWithTheHeadlessCommand) {
     EXPECT_EQ(run.exitCode, 1);
     EXPECT_NE(run.err.find("no display"), std::string::npos) << run.err;
     EXPECT_NE(run.err.find("xvfb-run"), std::string::npos) << run.err;
+    EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << "one line: " << run.err;
 }
 
 }  // namespace
