@@ -1,9 +1,11 @@
 #include "game.h"
 
+#include <cmath>
 #include <glm/gtc/quaternion.hpp>
 #include <random>
 
 #include "arena.h"
+#include "freecut/engine/camera.h"
 #include "freecut/engine/lifetime.h"
 #include "freecut/engine/transform.h"
 
@@ -59,6 +61,10 @@ Stroke strokeInProgress(const Game& game) {
 }
 
 void updateLivePreview(Game& game) {
+    if (game.edit && game.views.preview) {
+        game.livePreview = previewCut(game.registry, game.edit->surface, game.views.candidates);
+        return;
+    }
     if (!game.recorder.recording || !game.views.preview || game.recorder.points.size() < 2) {
         game.livePreview.reset();
         return;
@@ -68,18 +74,81 @@ void updateLivePreview(Game& game) {
     }
 }
 
+void drawCurve(const RuledSurface& surface, engine::DebugDraw& debug, const glm::vec4& colour) {
+    std::vector<glm::vec3> curve;
+    for (int i = 0; i <= kSurfaceSegments; ++i) curve.emplace_back(surface.curvePoint(double(i) / kSurfaceSegments));
+    debug.polyline(curve, colour);
+}
+
+// A control point is grabbed when the click is this close to it, pixels.
+constexpr double kGrabRadiusPx = 12.0;
+
+RuledSurface rebuilt(const RuledSurface& surface, BSpline curve) {
+    return surface.kind == SurfaceKind::Cone ? makeCone(std::move(curve), surface.apex)
+                                             : makeCylinder(std::move(curve), surface.direction);
+}
+
+int nearestControlPoint(const CurveEdit& edit, const engine::CameraView& camera, const glm::dvec2& cursor) {
+    int nearest = -1;
+    double best = kGrabRadiusPx;
+    for (std::size_t i = 0; i < edit.surface.curve.control.size(); ++i) {
+        const glm::dvec3 pixel = engine::worldToPixel(camera, edit.surface.curve.control[i]);
+        const double distance = glm::length(glm::dvec2(pixel) - cursor);
+        if (pixel.z > 0.0 && distance <= best) {
+            best = distance;
+            nearest = static_cast<int>(i);
+        }
+    }
+    return nearest;
+}
+
+// Moves the dragged control point to where the cursor's ray meets the plane
+// it lies in (parallel to the drawing camera's image plane).
+void dragControlPoint(CurveEdit& edit, const engine::CameraView& camera, const glm::dvec2& cursor) {
+    BSpline curve = edit.surface.curve;
+    glm::dvec3& point = curve.control[static_cast<std::size_t>(edit.dragged)];
+    const glm::dvec3 forward = glm::normalize(edit.camera.target - edit.camera.eye);
+    const engine::Ray ray = engine::pixelRay(camera, cursor);
+    const double along = glm::dot(ray.direction, forward);
+    if (std::abs(along) < 1e-9) return;  // a ray parallel to the plane meets it nowhere
+    point = ray.origin + (glm::dot(point - ray.origin, forward) / along) * ray.direction;
+    edit.surface = rebuilt(edit.surface, std::move(curve));
+}
+
+void handleCurveEdit(Game& game, const engine::InputState& input, const InputFocus& focus) {
+    CurveEdit& edit = *game.edit;
+    const engine::CameraView camera = gameCamera(game);
+    if (!focus.uiMouse && engine::pressed(input, MouseButton::Left)) {
+        edit.dragged = nearestControlPoint(edit, camera, input.cursor);
+    }
+    if (edit.dragged >= 0 && engine::held(input, MouseButton::Left)) dragControlPoint(edit, camera, input.cursor);
+    if (!engine::held(input, MouseButton::Left)) edit.dragged = -1;
+    if (!focus.uiKeyboard &&
+        (engine::keyPressed(input, GLFW_KEY_ENTER) || engine::keyPressed(input, GLFW_KEY_KP_ENTER))) {
+        const RuledSurface surface = edit.surface;
+        game.edit.reset();
+        applySurface(game, surface);
+    } else if (!focus.uiKeyboard && engine::keyPressed(input, GLFW_KEY_ESCAPE)) {
+        game.edit.reset();
+    }
+}
+
+void drawCurveEdit(const CurveEdit& edit, engine::DebugDraw& debug) {
+    drawCurve(edit.surface, debug, kStrokeColour);
+    std::vector<glm::vec3> polygon(edit.surface.curve.control.begin(), edit.surface.curve.control.end());
+    debug.polyline(polygon, {1.0f, 1.0f, 1.0f, 0.5f});
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+        const bool dragged = static_cast<int>(i) == edit.dragged;
+        debug.point(polygon[i], dragged ? glm::vec4(1.0f) : kControlPointColour, dragged ? 14.0f : 10.0f);
+    }
+}
+
 void handleKeys(Game& game, const engine::InputState& input) {
     if (engine::keyPressed(input, GLFW_KEY_Z)) undoCut(game);
     if (engine::keyPressed(input, GLFW_KEY_R)) resetGame(game);
     if (engine::keyPressed(input, GLFW_KEY_SPACE)) game.settings.slowMotion = !game.settings.slowMotion;
     if (engine::keyPressed(input, GLFW_KEY_T)) tossObjects(game);
     if (engine::keyPressed(input, GLFW_KEY_ESCAPE)) engine::cancelStroke(game.recorder);
-}
-
-void drawCurve(const RuledSurface& surface, engine::DebugDraw& debug, const glm::vec4& colour) {
-    std::vector<glm::vec3> curve;
-    for (int i = 0; i <= kSurfaceSegments; ++i) curve.emplace_back(surface.curvePoint(double(i) / kSurfaceSegments));
-    debug.polyline(curve, colour);
 }
 
 void drawLoops(const CutPreview& preview, engine::DebugDraw& debug, const glm::vec4& colour, bool candidates) {
@@ -151,6 +220,7 @@ void resetGame(Game& game) {
     engine::cancelStroke(game.recorder);
     game.lastCut.reset();
     game.livePreview.reset();
+    game.edit.reset();
     ArenaOptions arena;
     arena.assetsDir = game.assetsDir;
     arena.density = game.settings.density;
@@ -177,9 +247,16 @@ void handleInput(Game& game, const engine::InputState& input, const InputFocus& 
         }
     }
     game.lastCursor = input.cursor;
-    if (!focus.uiMouse || game.recorder.recording) {
+    if (game.edit) {
+        handleCurveEdit(game, input, focus);
+    } else if (!focus.uiMouse || game.recorder.recording) {
         if (const std::optional<Stroke> stroke = engine::recordStroke(game.recorder, input, gameCamera(game))) {
-            applyStroke(game, *stroke);
+            const std::optional<RuledSurface> surface = game.settings.editBeforeCut ? surfaceOf(*stroke) : std::nullopt;
+            if (surface) {
+                game.edit = CurveEdit{*surface, stroke->screen.camera, -1};
+            } else {
+                applyStroke(game, *stroke);
+            }
         }
     }
     if (!focus.uiKeyboard) handleKeys(game, input);
@@ -187,15 +264,22 @@ void handleInput(Game& game, const engine::InputState& input, const InputFocus& 
 }
 
 engine::SliceReport applyStroke(Game& game, const Stroke& stroke) {
+    if (const std::optional<RuledSurface> surface = surfaceOf(stroke)) return applySurface(game, *surface);
+    LastCut last;  // a stroke without a surface: the slice system says why
+    last.frame = game.frame;
+    last.report = engine::sliceSystem(game.registry, stroke);
+    game.lastCut = std::move(last);
+    return game.lastCut->report;
+}
+
+engine::SliceReport applySurface(Game& game, const RuledSurface& surface) {
     LastCut last;
     last.frame = game.frame;
-    if (std::optional<RuledSurface> surface = surfaceOf(stroke)) {
-        last.surface = std::move(*surface);
-        last.preview = previewCut(game.registry, last.surface, true);
-    }
+    last.surface = surface;
+    last.preview = previewCut(game.registry, surface, true);
     engine::SliceOptions options;
     options.separationSpeed = game.settings.separationSpeed;
-    last.report = engine::sliceSystem(game.registry, stroke, options, &game.history, game.physics.get());
+    last.report = engine::sliceSurface(game.registry, surface, options, &game.history, game.physics.get());
     const std::size_t cut = last.report.cutCount();
     if (cut > 0) {
         game.entitiesCut += cut;
@@ -248,6 +332,10 @@ void buildDebugDraw(Game& game, engine::DebugDraw& debug) {
                 for (const glm::dvec3& p : surface->curve.control) debug.point(glm::vec3(p), kControlPointColour, 6.0f);
             }
         }
+    }
+    if (game.edit) {
+        drawCurveEdit(*game.edit, debug);
+        if (game.livePreview) drawLoops(*game.livePreview, debug, kPreviewLoopColour, game.views.candidates);
     }
     drawLastCut(game, debug);
     drawBodies(game, debug);

@@ -26,7 +26,8 @@ struct CutSettings {
     double density = 700.0;         ///< kg/m^3 of the objects after the next reset (and of their pieces)
     double slowMotionFactor = 0.2;  ///< time scale while slow motion is on
     bool slowMotion = false;
-    bool physics = true;  ///< false freezes the simulation (cuts still work)
+    bool physics = true;         ///< false freezes the simulation (cuts still work)
+    bool editBeforeCut = false;  ///< a finished stroke waits with draggable control points until Enter
 };
 
 struct DebugViews {
@@ -48,6 +49,14 @@ struct LastCut {
     double frameMs = 0.0;  ///< the whole frame it happened in (filled at the frame's end)
 };
 
+/// A stroke held back for editing (the paper's Figure 16): its surface's
+/// control points are dragged on the image plane they were drawn on.
+struct CurveEdit {
+    RuledSurface surface;       ///< the stroke's surface; its curve is what is edited
+    engine::CameraView camera;  ///< the camera the stroke was drawn with (image plane, cone apex)
+    int dragged = -1;           ///< control point being dragged, -1 for none
+};
+
 struct Game {
     engine::Registry registry;
     std::unique_ptr<engine::PhysicsWorld> physics;
@@ -64,7 +73,8 @@ struct Game {
     std::vector<double> cutMs;           ///< slice-system time of every stroke that cut something
     std::vector<int> cutFrames;          ///< the frame of each of those strokes
     std::optional<LastCut> lastCut;
-    std::optional<CutPreview> livePreview;  ///< of the stroke being drawn
+    std::optional<CutPreview> livePreview;  ///< of the stroke being drawn (or edited)
+    std::optional<CurveEdit> edit;          ///< a stroke waiting for Enter (editBeforeCut)
     std::vector<std::string> warnings;      ///< arena loading problems
     glm::vec4 overlayRect{0.0f};            ///< the overlay panel last frame: x, y, width, height (pixels)
 };
@@ -84,6 +94,8 @@ struct InputFocus {
 void handleInput(Game& game, const engine::InputState& input, const InputFocus& focus = {});
 /// Cuts everything `stroke` crosses; records the cut for undo and the overlay.
 engine::SliceReport applyStroke(Game& game, const Stroke& stroke);
+/// The same for a ready world surface (an edited stroke).
+engine::SliceReport applySurface(Game& game, const RuledSurface& surface);
 /// Physics (fixed steps, slow motion), fade-out, transforms, deferred destruction.
 void stepGame(Game& game, double frameSeconds);
 /// Throws every dynamic body up with a little spin.

@@ -23,6 +23,7 @@ void cutParameters(Game& game) {
     if (ImGui::SliderFloat("density (kg/m3, on reset)", &density, 50.0f, 3000.0f)) s.density = density;
     float slow = static_cast<float>(s.slowMotionFactor);
     if (ImGui::SliderFloat("slow-motion factor", &slow, 0.02f, 1.0f)) s.slowMotionFactor = slow;
+    ImGui::Checkbox("edit before cut (drag control points, Enter cuts, Esc drops)", &s.editBeforeCut);
     ImGui::Checkbox("slow motion (Space)", &s.slowMotion);
     ImGui::SameLine();
     ImGui::Checkbox("physics", &s.physics);
