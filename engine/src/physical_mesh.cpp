@@ -30,9 +30,10 @@ bool validScale(const glm::vec3& scale) {
            scale.y != 0.0f && scale.z != 0.0f;
 }
 
-void bounds(const Mesh& mesh, glm::dvec3& low, glm::dvec3& high) {
-    low = high = mesh.positions.front();
-    for (const glm::dvec3& p : mesh.positions) {
+/// Axis-aligned bounds. Precondition: points not empty.
+void bounds(const std::vector<glm::dvec3>& points, glm::dvec3& low, glm::dvec3& high) {
+    low = high = points.front();
+    for (const glm::dvec3& p : points) {
         low = glm::min(low, p);
         high = glm::max(high, p);
     }
@@ -43,11 +44,8 @@ Collider makeCollider(const std::vector<glm::dvec3>& bodyPoints, const std::vect
                       double volume) {
     Collider collider;
     const std::vector<std::vector<glm::dvec3>> hulls = colliderHulls(bodyPoints, indices, volume);
-    glm::dvec3 low = bodyPoints.front(), high = bodyPoints.front();
-    for (const glm::dvec3& p : bodyPoints) {
-        low = glm::min(low, p);
-        high = glm::max(high, p);
-    }
+    glm::dvec3 low, high;
+    bounds(bodyPoints, low, high);
     const glm::dvec3 extent = high - low;
     const double margin =
         std::min(kMaxCollisionMargin, kMarginPerHalfExtent * 0.5 * std::min({extent.x, extent.y, extent.z}));
@@ -113,7 +111,7 @@ PhysicalMesh makePhysicalMesh(Mesh mesh, const glm::vec3& scale, double density)
     result.collider = makeCollider(bodyPoints, mesh.indices, mass.volume);
 
     glm::dvec3 low, high;
-    bounds(mesh, low, high);
+    bounds(mesh.positions, low, high);
     const double size = glm::length((high - low) * glm::abs(s));
     const double minMoment = kMinMomentFraction * mass.mass * size * size;
     result.body.mass = mass.mass;
