@@ -8,6 +8,7 @@ set datafile separator ','
 set terminal pngcairo size 900,600 noenhanced
 set output png
 set logscale xy
+set xrange [500:2e6]
 set grid
 set key top left
 set xlabel 'triangles (UV sphere, sphere-hi freeform stroke)'

@@ -141,6 +141,13 @@ void SurfaceImage::forEachOverlappingLeaf(const ImageBox& query, Visit&& visit) 
     }
 }
 
+std::uint8_t SurfaceImage::outcode(const glm::dvec2& p) const {
+    if (unbounded_ || nodes_.empty()) return 0;
+    const ImageBox& all = nodes_[0].box;
+    return static_cast<std::uint8_t>((p.x < all.min.x ? 1 : 0) | (p.x > all.max.x ? 2 : 0) |
+                                     (p.y < all.min.y ? 4 : 0) | (p.y > all.max.y ? 8 : 0));
+}
+
 bool SurfaceImage::overlapsAny(const ImageBox& query) const {
     if (unbounded_) return true;
     bool found = false;
@@ -174,13 +181,19 @@ CandidateResult findCandidates(const Mesh& mesh, const SurfaceImage& image) {
     }
     std::vector<glm::dvec2> projected(mesh.positions.size());
     std::vector<std::uint8_t> inFront(mesh.positions.size());
-    for (std::size_t v = 0; v < mesh.positions.size(); ++v) inFront[v] = image.project(mesh.positions[v], projected[v]);
+    std::vector<std::uint8_t> outcodes(mesh.positions.size(), 0);
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+        inFront[v] = image.project(mesh.positions[v], projected[v]);
+        if (inFront[v]) outcodes[v] = image.outcode(projected[v]);
+    }
 
     for (std::size_t t = 0; t < triangleCount; ++t) {
         const std::uint32_t* corner = &mesh.indices[3 * t];
         const int front = inFront[corner[0]] + inFront[corner[1]] + inFront[corner[2]];
         if (front == 0) continue;
         bool candidate = front < 3;
+        // Most triangles lie wholly to one side of the curve's image: one AND rejects them.
+        if (!candidate && (outcodes[corner[0]] & outcodes[corner[1]] & outcodes[corner[2]]) != 0) continue;
         if (!candidate) {
             ImageBox box;
             for (int k = 0; k < 3; ++k) box.expand(projected[corner[k]]);

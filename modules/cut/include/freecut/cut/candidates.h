@@ -46,6 +46,10 @@ public:
     /// then every triangle and every span must be considered.
     [[nodiscard]] bool unbounded() const { return unbounded_; }
     [[nodiscard]] bool overlapsAny(const ImageBox& box) const;
+    /// Which sides of the whole image's box an image point lies beyond
+    /// (bits: left, right, below, above; 0 inside or when unbounded). Boxes
+    /// of points that share a bit overlap nothing (overlapsAny is false).
+    [[nodiscard]] std::uint8_t outcode(const glm::dvec2& p) const;
     /// Indices of the spans whose image may overlap `box`, increasing, appended to `spans`.
     void spansOverlapping(const ImageBox& box, std::vector<std::uint32_t>& spans) const;
     [[nodiscard]] std::size_t spanCount() const { return spanCount_; }
