@@ -165,39 +165,70 @@ struct ConstraintKey {
     std::uint32_t loop, node;
 };
 
-// The inside cap triangles on each undirected edge (one or two), found by
-// binary search and kept current through diagonal flips.
+// The inside cap triangles on each undirected edge (one or two), with the
+// loop segment on it if any; edges are grouped by their lower vertex (a
+// counting sort, no comparison sort), so a lookup scans a few entries. Kept
+// current through diagonal flips.
 class EdgeFaces {
 public:
     struct Edge {
         std::uint64_t key = 0;
         std::array<std::uint32_t, 2> faces{~0u, ~0u};  ///< increasing when count == 2
         std::uint32_t count = 0;                        ///< 0: removed by a flip
+        std::uint32_t constraint = ~0u;                 ///< index into the constraint list, ~0u if none
     };
 
-    explicit EdgeFaces(const std::vector<std::array<std::uint32_t, 3>>& triangles) {
-        std::vector<std::pair<std::uint64_t, std::uint32_t>> uses;
-        uses.reserve(3 * triangles.size());
+    EdgeFaces(const std::vector<std::array<std::uint32_t, 3>>& triangles, std::size_t vertexCount) {
+        std::vector<std::uint32_t> usesFrom(vertexCount + 1, 0);
+        for (const auto& tri : triangles) {
+            for (int k = 0; k < 3; ++k) ++usesFrom[std::min(tri[k], tri[(k + 1) % 3]) + 1];
+        }
+        for (std::size_t v = 0; v < vertexCount; ++v) usesFrom[v + 1] += usesFrom[v];
+        // Per lower vertex, in triangle order: (higher vertex, triangle).
+        std::vector<std::array<std::uint32_t, 2>> uses(usesFrom.back());
+        std::vector<std::uint32_t> fill(usesFrom.begin(), usesFrom.end() - 1);
         for (std::uint32_t t = 0; t < triangles.size(); ++t) {
-            for (int k = 0; k < 3; ++k) uses.emplace_back(edgeKey(triangles[t][k], triangles[t][(k + 1) % 3]), t);
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
+                uses[fill[std::min(a, b)]++] = {std::max(a, b), t};
+            }
         }
-        std::sort(uses.begin(), uses.end());
-        for (const auto& [key, t] : uses) {
-            if (edges_.empty() || edges_.back().key != key) edges_.push_back({key, {t, ~0u}, 0});
-            Edge& edge = edges_.back();
-            if (edge.count == 1) edge.faces[1] = t;
-            ++edge.count;
+        bucketBegin_.assign(vertexCount + 1, 0);
+        edges_.reserve(uses.size() / 2 + 1);
+        for (std::uint32_t low = 0; low < vertexCount; ++low) {
+            bucketBegin_[low] = static_cast<std::uint32_t>(edges_.size());
+            for (std::uint32_t u = usesFrom[low]; u < usesFrom[low + 1]; ++u) {
+                const auto [high, t] = uses[u];
+                const std::uint64_t key = edgeKey(low, high);
+                Edge* edge = nullptr;
+                for (std::size_t e = bucketBegin_[low]; e < edges_.size(); ++e) {
+                    if (edges_[e].key == key) edge = &edges_[e];
+                }
+                if (edge == nullptr) edge = &edges_.emplace_back(Edge{key, {t, ~0u}, 0});
+                if (edge->count == 1) edge->faces[1] = t;
+                ++edge->count;
+            }
         }
+        bucketBegin_[vertexCount] = static_cast<std::uint32_t>(edges_.size());
     }
 
     [[nodiscard]] const Edge* find(std::uint64_t key) const {
-        const auto it = std::lower_bound(edges_.begin(), edges_.end(), key,
-                                         [](const Edge& e, std::uint64_t k) { return e.key < k; });
-        if (it != edges_.end() && it->key == key && it->count > 0) return &*it;
+        const auto low = static_cast<std::uint32_t>(key >> 32);
+        if (low + 1 < bucketBegin_.size()) {
+            for (std::uint32_t e = bucketBegin_[low]; e < bucketBegin_[low + 1]; ++e) {
+                if (edges_[e].key == key && edges_[e].count > 0) return &edges_[e];
+            }
+        }
         for (const Edge& e : created_) {
             if (e.key == key && e.count > 0) return &e;
         }
         return nullptr;
+    }
+
+    /// Records that constraint `index` lies on edge `key` (if a cap triangle has that edge).
+    void markConstraint(std::uint64_t key, std::uint32_t index) {
+        Edge* edge = mutableFind(key);
+        if (edge != nullptr && edge->constraint == ~0u) edge->constraint = index;
     }
 
     /// t1 = (p, q, x) and t2 = (q, p, y) became (x, p, y) and (y, q, x) (see flipEdge).
@@ -210,12 +241,12 @@ public:
         created_.push_back({edgeKey(x, y), {std::min(t1, t2), std::max(t1, t2)}, 2});
     }
 
-    /// Calls f(key, face0, face1) for every edge between two triangles.
+    /// Calls f(edge) for every edge between two triangles.
     template <typename F>
     void forEachShared(F&& f) const {
         for (const std::vector<Edge>* list : {&edges_, &created_}) {
             for (const Edge& e : *list) {
-                if (e.count == 2) f(e.key, e.faces[0], e.faces[1]);
+                if (e.count == 2) f(e);
             }
         }
     }
@@ -235,8 +266,9 @@ private:
         if (edge->count == 2 && edge->faces[0] > edge->faces[1]) std::swap(edge->faces[0], edge->faces[1]);
     }
 
-    std::vector<Edge> edges_;    // sorted by key
-    std::vector<Edge> created_;  // edges made by flips (few)
+    std::vector<Edge> edges_;                 // grouped by lower vertex
+    std::vector<std::uint32_t> bucketBegin_;  // per vertex: its first edge in edges_
+    std::vector<Edge> created_;               // edges made by flips (few)
 };
 
 class CapBuilder {
@@ -265,7 +297,8 @@ public:
         for (std::size_t t = 0; t < cdt.triangles.size(); ++t) {
             if (cdt.depth[t] % 2 == 1) cap_.triangles.push_back(cdt.triangles[t]);
         }
-        EdgeFaces edgeFaces(cap_.triangles);
+        EdgeFaces edgeFaces(cap_.triangles, cap_.positions.size());
+        for (std::uint32_t c = 0; c < constraintKeys_.size(); ++c) edgeFaces.markConstraint(constraintKeys_[c].key, c);
         flipAwayFrom(pieceEdges, input.points, edgeFaces);
         findRegions(edgeFaces);
         if (!insideAgreesWithMesh(segmentNormals)) {
@@ -300,11 +333,6 @@ private:
                               constraintKeys_.end());
     }
 
-    [[nodiscard]] const ConstraintKey* constraintOf(std::uint64_t key) const {
-        const auto it = std::lower_bound(constraintKeys_.begin(), constraintKeys_.end(), key,
-                                         [](const ConstraintKey& c, std::uint64_t k) { return c.key < k; });
-        return it != constraintKeys_.end() && it->key == key ? &*it : nullptr;
-    }
 
     void addGridVertices() {
         std::vector<Segment> segments;
@@ -400,8 +428,8 @@ private:
     void findRegions(const EdgeFaces& edgeFaces) {
         const std::size_t count = cap_.triangles.size();
         detail::UnionFind regions(count);
-        edgeFaces.forEachShared([&](std::uint64_t key, std::uint32_t t1, std::uint32_t t2) {
-            if (constraintOf(key) == nullptr) regions.unite(t1, t2);
+        edgeFaces.forEachShared([&](const EdgeFaces::Edge& edge) {
+            if (edge.constraint == ~0u) regions.unite(edge.faces[0], edge.faces[1]);
         });
         // Regions numbered in order of their first triangle.
         std::vector<std::uint32_t> regionOfRoot(count, ~0u);
@@ -417,8 +445,9 @@ private:
         for (std::uint32_t t = 0; t < count; ++t) {
             for (int k = 0; k < 3; ++k) {
                 const std::uint32_t a = cap_.triangles[t][k], b = cap_.triangles[t][(k + 1) % 3];
-                const ConstraintKey* constraint = constraintOf(edgeKey(a, b));
-                if (constraint == nullptr) continue;
+                const EdgeFaces::Edge* edge = edgeFaces.find(edgeKey(a, b));
+                if (edge == nullptr || edge->constraint == ~0u) continue;
+                const ConstraintKey* constraint = &constraintKeys_[edge->constraint];
                 const std::uint32_t loop = constraint->loop, node = constraint->node;
                 boundaryFace_[cap_.loopOffset[loop] + node] = t;
                 Cap::Region& region = cap_.regions[cap_.triangleRegion[t]];
