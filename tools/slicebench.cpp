@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -61,7 +62,16 @@ Spread spreadOf(std::vector<double> values) {
 
 struct StageSpreads {
     Spread ruledSurface, candidates, intersection, split, caps, merge, total;
+    /// The same cuts' CPU time (this thread's): on a shared machine it leaves
+    /// out the time other processes held the core.
+    Spread cpu;
 };
+
+double threadCpuMilliseconds() {
+    timespec now{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+    return 1e3 * double(now.tv_sec) + 1e-6 * double(now.tv_nsec);
+}
 
 struct Row {
     std::string scene, stroke, status;
@@ -104,15 +114,17 @@ freecut::RuledSurface discretised(const freecut::RuledSurface& surface, int segm
 
 StageSpreads timeCuts(const freecut::Mesh& mesh, const freecut::PreparedMesh& prepared, const freecut::Stroke& stroke,
                       const CutOptions& options, int runs) {
-    std::vector<double> stages[7];
+    std::vector<double> stages[7], cpu;
     (void)freecut::cutMesh(mesh, prepared, stroke, options);  // warm-up
     for (int r = 0; r < runs; ++r) {
+        const double cpuStart = threadCpuMilliseconds();
         const StageTimings ms = freecut::cutMesh(mesh, prepared, stroke, options).stats.ms;
+        cpu.push_back(threadCpuMilliseconds() - cpuStart);
         const double values[7] = {ms.ruledSurface, ms.candidates, ms.intersection, ms.split, ms.caps, ms.merge, ms.total};
         for (int k = 0; k < 7; ++k) stages[k].push_back(values[k]);
     }
     return {spreadOf(stages[0]), spreadOf(stages[1]), spreadOf(stages[2]), spreadOf(stages[3]),
-            spreadOf(stages[4]), spreadOf(stages[5]), spreadOf(stages[6])};
+            spreadOf(stages[4]), spreadOf(stages[5]), spreadOf(stages[6]), spreadOf(cpu)};
 }
 
 double medianIntersectionMs(const freecut::Mesh& mesh, const freecut::PreparedMesh& prepared,
@@ -167,19 +179,19 @@ std::string fixed(double value, int digits = 2) {
 
 void printTables(const std::vector<Row>& rows, int runs) {
     std::printf("## Table 2: milliseconds per stage (median of %d, [min-max] for the total)\n\n", runs);
-    std::printf("| scene | stroke | triangles | candidate faces | ruled surface | candidates | intersection | split | caps | merge | total | tris/ms | pieces | peak MiB | peak / mesh |\n");
-    std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    std::printf("| scene | stroke | triangles | candidate faces | ruled surface | candidates | intersection | split | caps | merge | total | CPU total | tris/ms | pieces | peak MiB | peak / mesh |\n");
+    std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     for (const Row& r : rows) {
         if (r.status != "cut") {
-            std::printf("| %s | %s | %zu | %zu | %s | | | | | | | | | | |\n", r.scene.c_str(), r.stroke.c_str(), r.triangles, r.candidates, r.status.c_str());
+            std::printf("| %s | %s | %zu | %zu | %s | | | | | | | | | | | |\n", r.scene.c_str(), r.stroke.c_str(), r.triangles, r.candidates, r.status.c_str());
             continue;
         }
         const StageSpreads& m = r.ms;
-        std::printf("| %s | %s | %zu | %zu | %s | %s | %s | %s | %s | %s | %s [%s-%s] | %s | %zu | %s | %s |\n", r.scene.c_str(),
+        std::printf("| %s | %s | %zu | %zu | %s | %s | %s | %s | %s | %s | %s [%s-%s] | %s | %s | %zu | %s | %s |\n", r.scene.c_str(),
                     r.stroke.c_str(), r.triangles, r.candidates, fixed(m.ruledSurface.median).c_str(),
                     fixed(m.candidates.median).c_str(), fixed(m.intersection.median).c_str(), fixed(m.split.median).c_str(),
                     fixed(m.caps.median).c_str(), fixed(m.merge.median).c_str(), fixed(m.total.median).c_str(),
-                    fixed(m.total.min).c_str(), fixed(m.total.max).c_str(),
+                    fixed(m.total.min).c_str(), fixed(m.total.max).c_str(), fixed(m.cpu.median).c_str(),
                     fixed(double(r.triangles) / m.total.median, 0).c_str(), r.pieces,
                     fixed(double(r.peakBytes) / double(1 << 20)).c_str(),
                     fixed(double(r.peakBytes) / double(std::max<std::size_t>(r.meshBytes, 1))).c_str());
@@ -200,7 +212,7 @@ bool writeCsv(const std::string& path, const std::vector<Row>& rows) {
     std::ofstream out(path);
     out << "scene,stroke,status,triangles,candidates,points,degenerate,pieces,ruled_surface_ms,candidates_ms,"
            "intersection_ms,split_ms,caps_ms,merge_ms,total_ms,total_min_ms,total_max_ms,points_30,points_100,"
-           "degenerate_30,degenerate_100,newton_intersection_ms,mesh_bytes,peak_bytes\n";
+           "degenerate_30,degenerate_100,newton_intersection_ms,mesh_bytes,peak_bytes,cpu_total_ms\n";
     for (const Row& r : rows) {
         const StageSpreads& m = r.ms;
         out << r.scene << ',' << r.stroke << ',' << r.status << ',' << r.triangles << ',' << r.candidates << ',' << r.points << ','
@@ -208,7 +220,7 @@ bool writeCsv(const std::string& path, const std::vector<Row>& rows) {
             << m.intersection.median << ',' << m.split.median << ',' << m.caps.median << ',' << m.merge.median << ','
             << m.total.median << ',' << m.total.min << ',' << m.total.max << ',' << r.points30 << ',' << r.points100 << ','
             << r.degenerate30 << ',' << r.degenerate100 << ',' << r.newtonIntersectionMs << ',' << r.meshBytes << ','
-            << r.peakBytes << '\n';
+            << r.peakBytes << ',' << m.cpu.median << '\n';
     }
     return static_cast<bool>(out);
 }
@@ -252,7 +264,8 @@ int runSweep(const std::filesystem::path& root, const Arguments& args) {
         return 1;
     }
     std::ofstream out(args.sweep);
-    out << "triangles,candidates,split_ms,caps_ms,merge_ms,total_ms,total_min_ms,total_max_ms,mesh_bytes,peak_bytes\n";
+    out << "triangles,candidates,split_ms,caps_ms,merge_ms,total_ms,total_min_ms,total_max_ms,mesh_bytes,peak_bytes,"
+           "cpu_total_ms\n";
     for (const int bands : kSweepBands) {
         const freecut::Mesh mesh = freecut::assetgen::makeUvSphere(kSweepRadius, bands, 2 * bands);
         std::fprintf(stderr, "\rslicebench: sweep %zu triangles          ", mesh.triangleCount());
@@ -267,7 +280,7 @@ int runSweep(const std::filesystem::path& root, const Arguments& args) {
         out << mesh.triangleCount() << ',' << first.stats.candidateFaces << ',' << ms.split.median << ','
             << ms.caps.median << ',' << ms.merge.median << ',' << ms.total.median << ',' << ms.total.min << ','
             << ms.total.max << ',' << meshBytes(mesh) << ',' << peakCutBytes(mesh, prepared, stroke, CutOptions{})
-            << '\n';
+            << ',' << ms.cpu.median << '\n';
     }
     std::fprintf(stderr, "\n");
     if (!out) {
