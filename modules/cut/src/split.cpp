@@ -461,10 +461,16 @@ SplitStatus subdivideTriangle(SplitContext& ctx, const Welding& welding, const C
 // Opens the refined mesh along the marked edges and takes it apart.
 class PieceSeparator {
 public:
-    PieceSeparator(RefinedMesh& refined, std::vector<std::uint32_t>& indices, std::vector<MaterialSlot>& materials,
-                   const std::vector<std::uint64_t>& marked, std::size_t firstCutTriangle)
-        : refined_(refined), indices_(indices), materials_(materials), marked_(marked),
-          firstCutTriangle_(firstCutTriangle) {}
+    /// Triangles are numbered as the input's (those in `replaced` are gone)
+    /// followed by the subdivisions' (`newIndices`, `newMaterials`): the
+    /// input's are read in place, never copied.
+    PieceSeparator(RefinedMesh& refined, const std::vector<std::uint8_t>& replaced,
+                   const std::vector<std::uint32_t>& newIndices, const std::vector<MaterialSlot>& newMaterials,
+                   const std::vector<std::uint64_t>& marked)
+        : refined_(refined), input_(refined.input()), replaced_(replaced), newIndices_(newIndices),
+          newMaterials_(newMaterials), marked_(marked),
+          inputTriangles_(static_cast<std::uint32_t>(refined.input().triangleCount())),
+          triangleCount_(inputTriangles_ + static_cast<std::uint32_t>(newIndices.size() / 3)) {}
 
     void run(const CutPaths& paths, SplitResult& result) {
         findLoopTriangles();
@@ -485,8 +491,20 @@ private:
     };
 
     [[nodiscard]] bool isMarked(std::uint64_t key) const { return std::binary_search(marked_.begin(), marked_.end(), key); }
-    [[nodiscard]] std::uint32_t weldedAt(std::uint32_t triangle, int k) const {
-        return refined_.welded(indices_[3 * triangle + k]);
+    [[nodiscard]] bool alive(std::uint32_t t) const { return t >= inputTriangles_ || !replaced_[t]; }
+    /// Corner k of triangle t as made (before the separator clones any vertex).
+    [[nodiscard]] std::uint32_t madeCorner(std::uint32_t t, int k) const {
+        return t < inputTriangles_ ? input_.indices[3 * t + k] : newIndices_[3 * (t - inputTriangles_) + k];
+    }
+    /// Corner k of triangle t, whose index in loopTriangles_ is `local` (-1: not on a loop).
+    [[nodiscard]] std::uint32_t corner(std::uint32_t t, int k, std::int64_t local) const {
+        return local >= 0 ? loopCorners_[3 * local + k] : madeCorner(t, k);
+    }
+    [[nodiscard]] std::uint32_t weldedAtLoop(std::uint32_t local, int k) const {
+        return refined_.welded(loopCorners_[3 * local + k]);
+    }
+    [[nodiscard]] MaterialSlot materialOf(std::uint32_t t) const {
+        return t < inputTriangles_ ? input_.material(t) : newMaterials_[t - inputTriangles_];
     }
 
     void findLoopTriangles() {
@@ -495,17 +513,19 @@ private:
             onLoop_[static_cast<std::uint32_t>(key >> 32)] = 1;
             onLoop_[static_cast<std::uint32_t>(key)] = 1;
         }
-        const std::size_t triangles = indices_.size() / 3;
-        for (std::uint32_t t = 0; t < triangles; ++t) {
-            if (onLoop_[weldedAt(t, 0)] || onLoop_[weldedAt(t, 1)] || onLoop_[weldedAt(t, 2)]) loopTriangles_.push_back(t);
+        for (std::uint32_t t = 0; t < triangleCount_; ++t) {
+            if (!alive(t)) continue;
+            const std::uint32_t a = madeCorner(t, 0), b = madeCorner(t, 1), c = madeCorner(t, 2);
+            if (!onLoop_[refined_.welded(a)] && !onLoop_[refined_.welded(b)] && !onLoop_[refined_.welded(c)]) continue;
+            loopTriangles_.push_back(t);
+            loopCorners_.insert(loopCorners_.end(), {a, b, c});
         }
     }
 
     void collectFanEdges() {
         for (std::uint32_t local = 0; local < loopTriangles_.size(); ++local) {
-            const std::uint32_t t = loopTriangles_[local];
             for (int k = 0; k < 3; ++k) {
-                const std::uint32_t a = weldedAt(t, k), b = weldedAt(t, (k + 1) % 3);
+                const std::uint32_t a = weldedAtLoop(local, k), b = weldedAtLoop(local, (k + 1) % 3);
                 if (onLoop_[a] || onLoop_[b]) fanEdges_.push_back({pairKey(a, b), local, static_cast<std::uint8_t>(k), a});
             }
         }
@@ -523,11 +543,10 @@ private:
                 (i > 0 && fanEdges_[i - 1].key == e1.key) || isMarked(e1.key)) {
                 continue;
             }
-            const std::uint32_t t1 = loopTriangles_[e1.localTriangle], t2 = loopTriangles_[e2.localTriangle];
             for (int end = 0; end < 2; ++end) {
-                const std::uint32_t vertex = weldedAt(t1, (e1.corner + end) % 3);
+                const std::uint32_t vertex = weldedAtLoop(e1.localTriangle, (e1.corner + end) % 3);
                 if (!onLoop_[vertex]) continue;
-                const int k2 = weldedAt(t2, e2.corner) == vertex ? e2.corner : (e2.corner + 1) % 3;
+                const int k2 = weldedAtLoop(e2.localTriangle, e2.corner) == vertex ? e2.corner : (e2.corner + 1) % 3;
                 corners.unite(3 * e1.localTriangle + (e1.corner + end) % 3, 3 * e2.localTriangle + k2);
             }
         }
@@ -538,9 +557,8 @@ private:
         cornerTopology_.assign(3 * loopTriangles_.size(), ~0u);
         std::uint32_t nextId = refined_.weldedCount;
         for (std::uint32_t local = 0; local < loopTriangles_.size(); ++local) {
-            const std::uint32_t t = loopTriangles_[local];
             for (int k = 0; k < 3; ++k) {
-                const std::uint32_t vertex = indices_[3 * t + k];
+                const std::uint32_t vertex = loopCorners_[3 * local + k];
                 if (!onLoop_[refined_.welded(vertex)]) continue;
                 const std::uint32_t root = corners.find(3 * local + k);
                 const auto [group, fresh] = groupId.try_emplace(root, nextId);
@@ -551,7 +569,7 @@ private:
                 const std::uint64_t cloneKey = (static_cast<std::uint64_t>(vertex) << 32) | group->second;
                 auto [clone, made] = cloneOf.try_emplace(cloneKey, 0u);
                 if (made) clone->second = refined_.cloneVertex(vertex, group->second);
-                indices_[3 * t + k] = clone->second;
+                loopCorners_[3 * local + k] = clone->second;
             }
         }
         topologyCount_ = nextId;
@@ -559,23 +577,29 @@ private:
 
     [[nodiscard]] std::uint32_t topologyOf(std::uint32_t triangle, int k, std::int64_t local) const {
         if (local >= 0 && cornerTopology_[3 * local + k] != ~0u) return cornerTopology_[3 * local + k];
-        return refined_.welded(indices_[3 * triangle + k]);
+        return refined_.welded(corner(triangle, k, local));
+    }
+
+    // loopTriangles_ index of triangle t, advancing `next` (triangles visited in increasing order).
+    [[nodiscard]] std::int64_t loopIndexOf(std::uint32_t t, std::size_t& next) const {
+        return next < loopTriangles_.size() && loopTriangles_[next] == t ? static_cast<std::int64_t>(next++) : -1;
     }
 
     void findComponents() {
         detail::UnionFind ids(topologyCount_);
-        const std::size_t triangles = indices_.size() / 3;
         std::size_t next = 0;
-        for (std::uint32_t t = 0; t < triangles; ++t) {
-            const std::int64_t local = next < loopTriangles_.size() && loopTriangles_[next] == t ? next++ : -1;
+        for (std::uint32_t t = 0; t < triangleCount_; ++t) {
+            if (!alive(t)) continue;
+            const std::int64_t local = loopIndexOf(t, next);
             ids.unite(topologyOf(t, 0, local), topologyOf(t, 1, local));
             ids.unite(topologyOf(t, 0, local), topologyOf(t, 2, local));
         }
-        pieceOfTriangle_.resize(triangles);
+        pieceOfTriangle_.assign(triangleCount_, ~0u);
         std::vector<std::uint32_t> pieceOfRoot(topologyCount_, ~0u);
         next = 0;
-        for (std::uint32_t t = 0; t < triangles; ++t) {
-            const std::int64_t local = next < loopTriangles_.size() && loopTriangles_[next] == t ? next++ : -1;
+        for (std::uint32_t t = 0; t < triangleCount_; ++t) {
+            if (!alive(t)) continue;
+            const std::int64_t local = loopIndexOf(t, next);
             std::uint32_t& piece = pieceOfRoot[ids.find(topologyOf(t, 0, local))];
             if (piece == ~0u) {
                 piece = static_cast<std::uint32_t>(pieceCount_++);
@@ -592,8 +616,11 @@ private:
     // sized once and filled in place.
     void buildPieces(SplitResult& result) {
         result.pieces.resize(pieceCount_);
-        const bool anyInterior = std::any_of(materials_.begin(), materials_.end(),
-                                             [](MaterialSlot m) { return m != MaterialSlot::Surface; });
+        bool anyInterior = std::any_of(newMaterials_.begin(), newMaterials_.end(),
+                                       [](MaterialSlot m) { return m != MaterialSlot::Surface; });
+        for (std::uint32_t t = 0; t < input_.materials.size() && !anyInterior; ++t) {
+            anyInterior = !replaced_[t] && input_.materials[t] != MaterialSlot::Surface;
+        }
         for (std::size_t p = 0; p < pieceCount_; ++p) {
             result.pieces[p].mesh.indices.resize(3 * std::size_t{trianglesOfPiece_[p]});
             if (anyInterior) result.pieces[p].mesh.materials.resize(trianglesOfPiece_[p]);
@@ -602,20 +629,23 @@ private:
         localVertex_.assign(vertexCount, ~0u);
         pieceOfVertex_.assign(vertexCount, ~0u);
         std::vector<std::uint32_t> vertices(pieceCount_, 0), triangles(pieceCount_, 0);
-        for (std::uint32_t t = 0; t < pieceOfTriangle_.size(); ++t) {
+        std::size_t next = 0;
+        for (std::uint32_t t = 0; t < triangleCount_; ++t) {
+            if (!alive(t)) continue;
+            const std::int64_t onLoop = loopIndexOf(t, next);
             const std::uint32_t p = pieceOfTriangle_[t];
             SplitPiece& split = result.pieces[p];
             const std::uint32_t local = triangles[p]++;
-            if (t >= firstCutTriangle_) split.cutTriangles.push_back(local);
+            if (t >= inputTriangles_) split.cutTriangles.push_back(local);
             for (int k = 0; k < 3; ++k) {
-                const std::uint32_t v = indices_[3 * t + k];
+                const std::uint32_t v = corner(t, k, onLoop);
                 if (localVertex_[v] == ~0u) {
                     localVertex_[v] = vertices[p]++;
                     pieceOfVertex_[v] = p;
                 }
                 split.mesh.indices[3 * std::size_t{local} + k] = localVertex_[v];
             }
-            if (anyInterior) split.mesh.materials[local] = materials_[t];
+            if (anyInterior) split.mesh.materials[local] = materialOf(t);
         }
         const Mesh& input = refined_.input();
         for (std::size_t p = 0; p < pieceCount_; ++p) {
@@ -668,10 +698,10 @@ private:
                     const int side = forward ? 0 : 1;
                     const int cornerA = forward ? it->corner : (it->corner + 1) % 3;
                     const std::int64_t p = pieceOfTriangle_[t];
-                    if (side == 0) result.loopSegmentNormals[l][i] = triangleNormal(t);
+                    if (side == 0) result.loopSegmentNormals[l][i] = loopTriangleNormal(it->localTriangle);
                     if (piece[side] < 0) piece[side] = p;
                     if (piece[side] != p) consistent = false;
-                    sides[side].vertices.push_back(indices_[3 * t + cornerA]);
+                    sides[side].vertices.push_back(loopCorners_[3 * it->localTriangle + cornerA]);
                 }
             }
             if (!consistent) continue;
@@ -685,18 +715,23 @@ private:
         }
     }
 
-    [[nodiscard]] glm::dvec3 triangleNormal(std::uint32_t t) const {
-        const glm::dvec3& a = refined_.position(indices_[3 * t]);
-        return glm::cross(refined_.position(indices_[3 * t + 1]) - a, refined_.position(indices_[3 * t + 2]) - a);
+    [[nodiscard]] glm::dvec3 loopTriangleNormal(std::uint32_t local) const {
+        const std::uint32_t* c = &loopCorners_[3 * local];
+        const glm::dvec3& a = refined_.position(c[0]);
+        return glm::cross(refined_.position(c[1]) - a, refined_.position(c[2]) - a);
     }
 
     RefinedMesh& refined_;
-    std::vector<std::uint32_t>& indices_;
-    std::vector<MaterialSlot>& materials_;
+    const Mesh& input_;
+    const std::vector<std::uint8_t>& replaced_;
+    const std::vector<std::uint32_t>& newIndices_;
+    const std::vector<MaterialSlot>& newMaterials_;
     const std::vector<std::uint64_t>& marked_;
-    std::size_t firstCutTriangle_;
+    std::uint32_t inputTriangles_ = 0;
+    std::uint32_t triangleCount_ = 0;  // input's and subdivisions' (replaced ones included, never visited)
     std::vector<std::uint8_t> onLoop_;
     std::vector<std::uint32_t> loopTriangles_;
+    std::vector<std::uint32_t> loopCorners_;  // per loop triangle: its 3 corners (clones applied)
     std::vector<FanEdge> fanEdges_;
     std::vector<std::uint32_t> cornerTopology_;
     std::uint32_t topologyCount_ = 0;
@@ -730,19 +765,7 @@ SplitResult splitMesh(const Mesh& mesh, const Welding& welding, const CutPaths& 
     ctx.markedEdges.erase(std::unique(ctx.markedEdges.begin(), ctx.markedEdges.end()), ctx.markedEdges.end());
 
     // Untouched triangles first, in input order, then the subdivisions.
-    std::vector<std::uint32_t> indices;
-    std::vector<MaterialSlot> materials;
-    indices.reserve(mesh.indices.size() + ctx.newIndices.size());
-    materials.reserve(mesh.triangleCount() + ctx.newMaterials.size());
-    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
-        if (ctx.replaced[t]) continue;
-        indices.insert(indices.end(), mesh.indices.begin() + 3 * t, mesh.indices.begin() + 3 * t + 3);
-        materials.push_back(mesh.material(t));
-    }
-    const std::size_t firstCutTriangle = indices.size() / 3;
-    indices.insert(indices.end(), ctx.newIndices.begin(), ctx.newIndices.end());
-    materials.insert(materials.end(), ctx.newMaterials.begin(), ctx.newMaterials.end());
-    PieceSeparator separator(ctx.refined, indices, materials, ctx.markedEdges, firstCutTriangle);
+    PieceSeparator separator(ctx.refined, ctx.replaced, ctx.newIndices, ctx.newMaterials, ctx.markedEdges);
     separator.run(paths, result);
     return result;
 }
