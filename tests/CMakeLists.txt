@@ -10,6 +10,7 @@ function(freecut_add_test_suite name dir)
   endif()
   add_executable(${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/support/primitives.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/cut_checks.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/cut_invariants.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/support/random_strokes.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/support/run_command.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)

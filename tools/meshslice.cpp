@@ -13,8 +13,11 @@
 // collapses in the file (the report's collapsed_triangles says if any did).
 // --recenter writes each piece around its volume centroid, with the node's
 // translation putting it back in place (as the engine spawns pieces).
-// Exit codes: 0 cut and written; 1 bad input (nothing written); 2 usage;
-// 3 valid input but nothing was cut (the report says why; no mesh written).
+// Exit codes: 0 cut and written; 1 bad input (nothing written): an unreadable
+// mesh or stroke file, an invalid stroke, or a mesh the cutter refuses (not
+// closed, inside out); 2 usage; 3 valid input but nothing was cut (the stroke
+// misses the mesh or ends inside its silhouette; the report says why; no mesh
+// written).
 
 #include <algorithm>
 #include <charconv>
@@ -250,11 +253,19 @@ std::size_t capTriangleCount(const freecut::Mesh& mesh) {
     return count;
 }
 
+// Statuses that say the input mesh itself cannot be cut (bad input, exit 1),
+// as opposed to a stroke that happens to cut nothing (exit 3).
+bool isInputProblem(std::optional<CutStatus> status) {
+    return status == CutStatus::InvalidMesh || status == CutStatus::EmptyMesh || status == CutStatus::NotClosed ||
+           status == CutStatus::InsideOut;
+}
+
 // Applies one stroke to every piece; pieces it does not cut stay as they are.
+// `firstStatus` keeps the status of the first cut tried (the input mesh's).
 // With `quantizeBits` > 0 (a Draco export follows) each cut snaps at the export's
 // grid resolution, so that no cut triangle collapses in the file.
 Json applyStroke(std::vector<Piece>& pieces, const freecut::Stroke& stroke, const freecut::CutOptions& options,
-                 int quantizeBits, int repeat, bool& anyCut) {
+                 int quantizeBits, int repeat, bool& anyCut, std::optional<CutStatus>& firstStatus) {
     std::vector<Piece> next;
     freecut::CutStats total;
     std::optional<CutResult> firstFailure;
@@ -266,6 +277,7 @@ Json applyStroke(std::vector<Piece>& pieces, const freecut::Stroke& stroke, cons
                 freecut::gltf::quantizationSnapTolerance(freecut::boundingBox(piece.mesh), quantizeBits);
         }
         CutResult result = timedCut(piece.mesh, stroke, pieceOptions, repeat);
+        if (!firstStatus) firstStatus = result.status;
         total.candidateFaces += result.stats.candidateFaces;
         total.intersectionPoints += result.stats.intersectionPoints;
         total.degenerateFaces += result.stats.degenerateFaces;
@@ -457,7 +469,15 @@ int main(int argc, char** argv) {
     std::vector<Piece> pieces{{std::move(loaded.mesh)}};
     bool anyCut = false;
     Json cuts = Json::array();
-    for (const freecut::Stroke& stroke : strokes.strokes) cuts.push_back(applyStroke(pieces, stroke, options, quantizeBits, args.repeat, anyCut));
+    std::optional<CutStatus> firstStatus;
+    for (const freecut::Stroke& stroke : strokes.strokes) {
+        cuts.push_back(applyStroke(pieces, stroke, options, quantizeBits, args.repeat, anyCut, firstStatus));
+    }
+    if (!anyCut && isInputProblem(firstStatus)) {
+        std::fprintf(stderr, "meshslice: %s: cannot be cut: %s\n", args.input.c_str(),
+                     cuts.front().value("reason", "").c_str());
+        return kExitBadInput;
+    }
     report["status"] = anyCut ? "cut" : cuts.front()["status"];
     report["cuts"] = std::move(cuts);
     report["pieces"] = piecesJson(pieces);

@@ -8,18 +8,6 @@
 
 namespace freecut::test {
 
-double maxLoopDistanceToSurface(const RuledSurface& surface, const CutResult& result, bool snapped) {
-    double worst = 0.0;
-    for (std::size_t l = 0; l < result.loopPoints.size(); ++l) {
-        for (std::size_t i = 0; i < result.loopPoints[l].size(); ++i) {
-            if ((result.loops[l].nodes[i].kind == PathNode::Kind::Vertex) != snapped) continue;
-            const glm::dvec2 uv = result.loopParameters[l][i];
-            worst = std::max(worst, glm::length(surface.point(uv.x, uv.y) - result.loopPoints[l][i]));
-        }
-    }
-    return worst;
-}
-
 CutOptions openCut() {
     CutOptions options;
     options.caps = false;

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cut_invariants.h"
 #include "freecut/cut/cut.h"
 
 namespace freecut::test {
@@ -26,9 +27,5 @@ CutOptions openCut();
 /// vertex lies on R(u, v) and every Interior vertex of a piece is a cap vertex.
 void expectValidSolidCut(const Mesh& input, const RuledSurface& surface, const CutResult& result,
                          const std::string& label);
-
-/// Largest distance between a loop point and R(u, v) at its parameters, over
-/// the crossings (snapped = false) or over the vertices they snapped to.
-double maxLoopDistanceToSurface(const RuledSurface& surface, const CutResult& result, bool snapped);
 
 }  // namespace freecut::test

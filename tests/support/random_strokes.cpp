@@ -10,6 +10,8 @@ namespace freecut::test {
 namespace {
 
 constexpr int kStrokePoints = 32;
+/// Crossings strokes swing 5x the wavy amplitude (0.25-1.5 extents): past the silhouette and back.
+constexpr double kCrossingsAmplitudeScale = 5.0;
 
 glm::dvec3 randomUnit(std::mt19937_64& rng) {
     std::normal_distribution<double> n(0.0, 1.0);
@@ -23,6 +25,8 @@ double shapeOffset(StrokeShape shape, double s, double amplitude, double waves, 
     switch (shape) {
         case StrokeShape::Straight: return 0.0;
         case StrokeShape::Wavy: return amplitude * std::sin(2.0 * std::numbers::pi * waves * s + phase);
+        case StrokeShape::Crossings:
+            return kCrossingsAmplitudeScale * amplitude * std::sin(2.0 * std::numbers::pi * waves * s + phase);
         case StrokeShape::Zigzag: {
             const double x = waves * s + phase;
             return amplitude * (4.0 * std::abs(x - std::floor(x + 0.5)) - 1.0);
@@ -91,6 +95,15 @@ Stroke randomStroke(const BoundingBox& box, std::mt19937_64& rng, const RandomSt
         stroke.screen.points.push_back(glm::dvec2(400.0, 300.0) + p);
     }
     return stroke;
+}
+
+RandomStrokeSpec cycledSpec(std::uint64_t index) {
+    return {static_cast<StrokeShape>(index % kStrokeShapes), static_cast<StrokeView>((index / kStrokeShapes) % kStrokeViews)};
+}
+
+Stroke seededStroke(const BoundingBox& box, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    return randomStroke(box, rng, cycledSpec(seed));
 }
 
 }  // namespace freecut::test

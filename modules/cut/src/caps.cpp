@@ -452,7 +452,7 @@ private:
                 boundaryFace_[cap_.loopOffset[loop] + node] = t;
                 Cap::Region& region = cap_.regions[cap_.triangleRegion[t]];
                 const bool known = std::any_of(region.boundaries.begin(), region.boundaries.end(),
-                                               [&](const Cap::Boundary& b2) { return b2.loop == loop; });
+                                               [wanted = loop](const Cap::Boundary& b2) { return b2.loop == wanted; });
                 // The triangle walks a -> b counter-clockwise: the region is left of a -> b.
                 const bool left = a == cap_.loopOffset[loop] + node;
                 if (!known) region.boundaries.push_back({loop, left});

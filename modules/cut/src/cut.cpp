@@ -22,6 +22,7 @@ const char* toString(CutStatus status) {
         case CutStatus::InvalidMesh: return "invalid_mesh";
         case CutStatus::EmptyMesh: return "empty_mesh";
         case CutStatus::NotClosed: return "not_closed";
+        case CutStatus::InsideOut: return "inside_out";
         case CutStatus::MissesMesh: return "misses_mesh";
         case CutStatus::EndsInsideMesh: return "ends_inside_mesh";
         case CutStatus::SelfIntersectingStroke: return "self_intersecting_stroke";
@@ -98,6 +99,7 @@ PreparedMesh prepareMesh(const Mesh& mesh) {
     prepared.welding = weldByPosition(mesh.positions);
     prepared.bbox = boundingBox(mesh);
     prepared.closed = hasClosedOrientedEdges(mesh, prepared.welding);
+    prepared.volume = signedVolume(mesh);
     return prepared;
 }
 
@@ -122,6 +124,10 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
         }
         return failure(std::move(result), CutStatus::NotClosed,
                        "the mesh is not closed and consistently oriented (an edge is not used once in each direction)");
+    }
+    if (prepared.closed && prepared.volume < 0.0) {
+        return failure(std::move(result), CutStatus::InsideOut,
+                       "the mesh is inside out (negative volume): its triangles are wound clockwise seen from outside");
     }
     const BoundingBox& box = prepared.bbox;
     const double diagonal = box.diagonal();

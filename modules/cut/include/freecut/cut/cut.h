@@ -25,6 +25,7 @@ enum class CutStatus {
     InvalidMesh,             ///< structurally broken mesh data (indices, NaN, attribute sizes)
     EmptyMesh,               ///< no triangles
     NotClosed,               ///< the input has boundary or non-manifold edges (options.requireClosed)
+    InsideOut,               ///< closed but inside out (negative volume): reverse its triangles' winding first
     MissesMesh,              ///< the surface crosses no triangle
     EndsInsideMesh,          ///< the stroke ends inside the silhouette: an open path, nothing cut
     SelfIntersectingStroke,  ///< the surface crosses itself inside a triangle
@@ -117,11 +118,20 @@ struct PreparedMesh {
     Welding welding;        ///< topology by position
     BoundingBox bbox;
     bool closed = false;    ///< every edge used once in each direction (hasClosedOrientedEdges)
+    double volume = 0.0;    ///< signed volume (meaningful when closed; negative: inside out)
 };
 [[nodiscard]] PreparedMesh prepareMesh(const Mesh& mesh);
 
 /// Cuts `mesh` along `surface`. The mesh is never modified; on any status
 /// other than Cut the result holds no pieces. Empty mesh: EmptyMesh.
+/// Input policies (README, "Bad input and policies"): bad data (NaN,
+/// indices out of range, attribute sizes) is InvalidMesh; open or
+/// non-manifold input is NotClosed unless removing doubled faces closes it
+/// (options.repairDoubledFaces); a closed mesh with negative volume is
+/// InsideOut; duplicate vertices are welded by position; zero-area input
+/// triangles are kept; every component is cut, uncrossed ones come back as
+/// pieces of their own; a stroke whose surface crosses itself inside the
+/// mesh is SelfIntersectingStroke (a self-crossing outside it is harmless).
 /// Precondition: `prepared` = prepareMesh(mesh).
 [[nodiscard]] CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSurface& surface,
                                 const CutOptions& options = {});

@@ -1,0 +1,317 @@
+// Bad and unusual input to cutMesh: every case gives a documented status or
+// valid pieces, never a crash, and the input mesh is never modified. The
+// policies are in the README ("Bad input and policies") and cut.h.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <numbers>
+
+#include "cut_checks.h"
+#include "freecut/cut/cut.h"
+#include "primitives.h"
+
+namespace freecut {
+namespace {
+
+Stroke worldLine(glm::dvec3 from, glm::dvec3 to, glm::dvec3 direction = {0.0, 0.0, -1.0}) {
+    Stroke stroke;
+    stroke.kind = Stroke::Kind::World;
+    stroke.world.curve = {from, to};
+    stroke.world.direction = direction;
+    stroke.world.mode = StrokeMode::Line;
+    return stroke;
+}
+
+/// The plane x = 0.3 seen from above, across anything within |y| < 5.
+Stroke planeAtX(double x) {
+    return worldLine({x, -5.0, 5.0}, {x, 5.0, 5.0});
+}
+
+RuledSurface surfaceOf(const Stroke& stroke) {
+    const StrokeSurfaceResult built = buildRuledSurface(stroke);
+    EXPECT_EQ(built.status, StrokeStatus::Ok);
+    return built.surface;
+}
+
+Mesh unitBox() {
+    return test::makeBox(glm::dvec3(-1.0), glm::dvec3(1.0), 1);
+}
+
+/// Compared byte for byte: NaN coordinates must compare equal to themselves.
+void expectBitIdentical(const Mesh& mesh, const Mesh& before) {
+    ASSERT_EQ(mesh.positions.size(), before.positions.size());
+    EXPECT_EQ(std::memcmp(mesh.positions.data(), before.positions.data(), mesh.positions.size() * sizeof(glm::dvec3)),
+              0);
+    EXPECT_EQ(mesh.indices, before.indices);
+}
+
+/// Cuts `mesh` and checks that the status is `expected`, that there are no
+/// pieces, and that the mesh is bit for bit what it was.
+void expectRefused(const Mesh& mesh, const Stroke& stroke, CutStatus expected, const CutOptions& options = {}) {
+    const Mesh before = mesh;
+    const CutResult result = cutMesh(mesh, stroke, options);
+    EXPECT_EQ(result.status, expected) << toString(result.status) << ": " << result.message;
+    EXPECT_TRUE(result.pieces.empty());
+    EXPECT_FALSE(result.message.empty()) << "every refusal says why";
+    expectBitIdentical(mesh, before);
+}
+
+void expectValidCut(const Mesh& mesh, const Stroke& stroke, const std::string& label) {
+    test::expectValidSolidCut(mesh, surfaceOf(stroke), cutMesh(mesh, stroke), label);
+}
+
+TEST(BadInput, EmptyMeshIsEmptyMesh) {
+    expectRefused(Mesh{}, planeAtX(0.3), CutStatus::EmptyMesh);
+}
+
+TEST(BadInput, IndexOutOfRangeIsInvalidMesh) {
+    Mesh mesh = unitBox();
+    mesh.indices[7] = static_cast<std::uint32_t>(mesh.positions.size());
+    expectRefused(mesh, planeAtX(0.3), CutStatus::InvalidMesh);
+}
+
+TEST(BadInput, IndexCountNotMultipleOfThreeIsInvalidMesh) {
+    Mesh mesh = unitBox();
+    mesh.indices.pop_back();
+    expectRefused(mesh, planeAtX(0.3), CutStatus::InvalidMesh);
+}
+
+TEST(BadInput, NonFiniteCoordinatesAreInvalidMesh) {
+    for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+        Mesh mesh = unitBox();
+        mesh.positions[3].y = bad;
+        expectRefused(mesh, planeAtX(0.3), CutStatus::InvalidMesh);
+    }
+}
+
+TEST(BadInput, AttributeSizeMismatchIsInvalidMesh) {
+    Mesh mesh = unitBox();
+    mesh.normals.assign(mesh.positions.size() - 1, glm::vec3(0.0f, 0.0f, 1.0f));
+    expectRefused(mesh, planeAtX(0.3), CutStatus::InvalidMesh);
+}
+
+// Open input: pieces of an open mesh cannot be closed by caps, so the default
+// refuses it with NotClosed rather than return pieces that look solid.
+/// The unit box without one triangle of its x = +1 face (a hole away from x = 0.3).
+Mesh boxWithAHole() {
+    Mesh mesh = unitBox();
+    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+        const auto* corner = &mesh.indices[3 * t];
+        if (mesh.positions[corner[0]].x == 1.0 && mesh.positions[corner[1]].x == 1.0 &&
+            mesh.positions[corner[2]].x == 1.0) {
+            mesh.indices.erase(mesh.indices.begin() + 3 * static_cast<std::ptrdiff_t>(t),
+                               mesh.indices.begin() + 3 * static_cast<std::ptrdiff_t>(t) + 3);
+            break;
+        }
+    }
+    return mesh;
+}
+
+TEST(BadInput, OpenMeshIsRefusedWithNotClosed) {
+    expectRefused(boxWithAHole(), planeAtX(0.3), CutStatus::NotClosed);
+}
+
+// With requireClosed = false (and no caps: an open mesh has no inside) the
+// caller asks for a cut anyway: it is made where the cut loops close, and the
+// pieces say they are open; a cut through the hole is an open path.
+TEST(BadInput, OpenMeshCutsOpenWhenClosedIsNotRequired) {
+    const Mesh open = boxWithAHole();
+    CutOptions options = test::openCut();
+    options.requireClosed = false;
+    const CutResult result = cutMesh(open, planeAtX(0.3), options);
+    ASSERT_EQ(result.status, CutStatus::Cut) << result.message;
+    EXPECT_EQ(result.pieces.size(), 2u);
+    std::size_t openPieces = 0;
+    for (const Piece& piece : result.pieces) openPieces += !analyzeMesh(piece.mesh).closed;
+    EXPECT_GE(openPieces, 1u);
+    const Stroke throughTheHole = worldLine({-5.0, 5.0, 0.3}, {5.0, 5.0, 0.3}, {0.0, -1.0, 0.0});
+    expectRefused(open, throughTheHole, CutStatus::EndsInsideMesh, options);
+    EXPECT_EQ(cutMesh(open, planeAtX(0.9), options).status, CutStatus::Cut);
+}
+
+// A doubled face (the same triangle twice, opposite windings: a zero-volume
+// flap) is safely repairable: the pair is removed and the rest cuts.
+TEST(BadInput, DoubledFaceIsRepairedThenCut) {
+    Mesh doubled = unitBox();
+    const std::uint32_t a = doubled.indices[0], b = doubled.indices[1];
+    const auto tip = static_cast<std::uint32_t>(doubled.positions.size());
+    doubled.positions.push_back(glm::dvec3(3.0, 3.0, 3.0));  // the flap hangs from edge a-b
+    doubled.indices.insert(doubled.indices.end(), {a, b, tip, b, a, tip});
+    const CutResult result = cutMesh(doubled, planeAtX(0.3));
+    EXPECT_EQ(result.stats.repairedTriangles, 2u);
+    Mesh repaired = doubled;
+    repaired.indices.resize(unitBox().indices.size());
+    test::expectValidSolidCut(repaired, surfaceOf(planeAtX(0.3)), result, "doubled face");
+}
+
+// Two boxes sharing one edge: that edge has four triangles. Nothing safe
+// repairs it (which pairs belong together is a guess), so it is refused.
+TEST(BadInput, NonManifoldEdgeIsRefusedWithNotClosed) {
+    Mesh twoBoxes = unitBox();
+    const Mesh second = test::makeBox(glm::dvec3(1.0, 1.0, -1.0), glm::dvec3(3.0, 3.0, 1.0), 1);
+    const auto offset = static_cast<std::uint32_t>(twoBoxes.positions.size());
+    twoBoxes.positions.insert(twoBoxes.positions.end(), second.positions.begin(), second.positions.end());
+    for (std::uint32_t index : second.indices) twoBoxes.indices.push_back(index + offset);
+    ASSERT_GT(analyzeMesh(twoBoxes).nonManifoldEdges, 0u);
+    expectRefused(twoBoxes, planeAtX(0.3), CutStatus::NotClosed);
+}
+
+// Inside-out input (every triangle wound clockwise) is closed and
+// consistently oriented, but its caps would face the wrong way: refused with
+// InsideOut, which names the fix (reverse the winding).
+TEST(BadInput, InsideOutMeshIsRefused) {
+    Mesh inverted = unitBox();
+    for (std::size_t t = 0; t < inverted.triangleCount(); ++t)
+        std::swap(inverted.indices[3 * t + 1], inverted.indices[3 * t + 2]);
+    expectRefused(inverted, planeAtX(0.3), CutStatus::InsideOut);
+}
+
+// Every triangle with its own three vertices (as STL-like or flat-shaded
+// files store them): topology is by welded position, so this is a closed box.
+TEST(BadInput, DuplicateVerticesWeldAndCut) {
+    const Mesh shared = unitBox();
+    Mesh split;
+    for (std::uint32_t index : shared.indices) {
+        split.positions.push_back(shared.positions[index]);
+        split.indices.push_back(static_cast<std::uint32_t>(split.indices.size()));
+    }
+    expectValidCut(split, planeAtX(0.3), "unwelded box");
+}
+
+// A closed box whose front face holds a zero-area sliver (a, m, c) with m on
+// the diagonal a-c: the sliver carries topology, not area.
+Mesh boxWithZeroAreaTriangle() {
+    Mesh mesh = unitBox();
+    const std::uint32_t a = mesh.indices[0], b = mesh.indices[1], c = mesh.indices[2], d = mesh.indices[5];
+    const auto m = static_cast<std::uint32_t>(mesh.positions.size());
+    mesh.positions.push_back(0.5 * (mesh.positions[a] + mesh.positions[c]));
+    mesh.indices.erase(mesh.indices.begin(), mesh.indices.begin() + 6);
+    mesh.indices.insert(mesh.indices.end(), {a, b, m, m, b, c, a, c, d, a, m, c});
+    return mesh;
+}
+
+TEST(BadInput, ZeroAreaTrianglesCutAndNoneAreCreated) {
+    const Mesh mesh = boxWithZeroAreaTriangle();
+    const MeshReport report = analyzeMesh(mesh);
+    ASSERT_TRUE(report.closed && report.oriented);
+    ASSERT_EQ(report.degenerateTriangles, 1u);
+    const CutResult result = cutMesh(mesh, planeAtX(0.3));
+    ASSERT_EQ(result.status, CutStatus::Cut) << result.message;
+    EXPECT_EQ(result.stats.degenerateFaces, 0u);
+    std::size_t degenerate = 0;
+    double volume = 0.0;
+    for (const Piece& piece : result.pieces) {
+        const MeshReport pieceReport = analyzeMesh(piece.mesh);
+        EXPECT_TRUE(pieceReport.closed && pieceReport.manifold && pieceReport.oriented);
+        EXPECT_GT(pieceReport.volume, 0.0);
+        degenerate += pieceReport.degenerateTriangles;
+        volume += pieceReport.volume;
+    }
+    EXPECT_LE(degenerate, 1u) << "the input's sliver may survive uncut; the cut adds none";
+    EXPECT_NEAR(volume, 8.0, 1e-12);
+}
+
+// Several components: each crossed one splits, the others come back whole as
+// pieces of their own.
+TEST(BadInput, SeveralComponentsAreCutTogether) {
+    Mesh three = unitBox();
+    for (const double y : {4.0, 8.0}) {
+        const Mesh other = test::makeBox(glm::dvec3(-1.0, y - 1.0, -1.0), glm::dvec3(1.0, y + 1.0, 1.0), 1);
+        const auto offset = static_cast<std::uint32_t>(three.positions.size());
+        three.positions.insert(three.positions.end(), other.positions.begin(), other.positions.end());
+        for (std::uint32_t index : other.indices) three.indices.push_back(index + offset);
+    }
+    const Stroke acrossTwo = worldLine({0.3, -5.0, 5.0}, {0.3, 6.0, 5.0});
+    const CutResult result = cutMesh(three, acrossTwo);
+    ASSERT_EQ(result.status, CutStatus::Cut) << result.message;
+    ASSERT_EQ(result.pieces.size(), 5u);
+    std::size_t uncut = 0;
+    double volume = 0.0;
+    for (const Piece& piece : result.pieces) {
+        const MeshReport report = analyzeMesh(piece.mesh);
+        EXPECT_TRUE(isValidSolid(report));
+        EXPECT_EQ(report.components, 1u);
+        uncut += piece.capTriangles == 0;
+        volume += report.volume;
+    }
+    EXPECT_EQ(uncut, 1u) << "the box at y = 8 comes back whole";
+    EXPECT_NEAR(volume, 24.0, 1e-12);
+}
+
+Mesh transformed(Mesh mesh, double scale, glm::dvec3 offset) {
+    for (glm::dvec3& p : mesh.positions) p = scale * p + offset;
+    return mesh;
+}
+
+Stroke transformed(Stroke stroke, double scale, glm::dvec3 offset) {
+    for (glm::dvec3& p : stroke.world.curve) p = scale * p + offset;
+    return stroke;
+}
+
+// Tolerances are relative to the mesh's size, so a mesh far from the origin
+// or a tiny one cuts like the unit one.
+TEST(BadInput, FarFromTheOriginAndTinyMeshesCut) {
+    const Mesh sphere = test::makeIcosphere(1.0, 3);
+    std::vector<glm::dvec3> arc;
+    for (int i = 0; i <= 16; ++i) {
+        const double a = -1.2 + 2.4 * i / 16.0;
+        arc.emplace_back(std::sin(a) * 2.2, std::cos(a) * 2.2 - 2.0, 3.0);
+    }
+    Stroke curved = worldLine({}, {});
+    curved.world.curve = arc;
+    curved.world.mode = StrokeMode::Freeform;
+    struct Placement {
+        const char* name;
+        double scale;
+        glm::dvec3 offset;
+    };
+    for (const Placement& at :
+         {Placement{"offset 1e6", 1.0, glm::dvec3(1e6, -1e6, 1e6)}, Placement{"scale 1e-6", 1e-6, glm::dvec3(0.0)},
+          Placement{"scale 1e-6 at 1", 1e-6, glm::dvec3(1.0, 2.0, 3.0)},
+          Placement{"scale 1e6", 1e6, glm::dvec3(0.0)}}) {
+        const Mesh mesh = transformed(sphere, at.scale, at.offset);
+        for (const Stroke& stroke :
+             {transformed(planeAtX(0.3), at.scale, at.offset), transformed(curved, at.scale, at.offset)}) {
+            expectValidCut(mesh, stroke, at.name);
+        }
+    }
+}
+
+// A self-intersecting stroke: one loop of a prolate cycloid (crossing itself
+// transversally at (centre.x, centre.y + 0.59)) between two straight runs at
+// y = centre.y + 0.8. A loop over the mesh makes a surface that crosses
+// itself inside the solid, which no set of pieces can follow: refused with
+// SelfIntersectingStroke. A loop outside the silhouette does not matter:
+// the straight run cuts.
+Stroke loopedStroke(glm::dvec2 centre) {
+    constexpr double kSlope = 0.3, kRadius = 0.8;  // x = kSlope t - kRadius sin t, y = -kRadius cos t
+    Stroke stroke = worldLine({}, {});
+    stroke.world.mode = StrokeMode::Freeform;
+    stroke.world.curve.clear();
+    auto add = [&](double x, double y) { stroke.world.curve.emplace_back(centre.x + x, centre.y + y, 5.0); };
+    const double start = -kSlope * std::numbers::pi;
+    for (int i = 0; i < 8; ++i) add(-4.0 + (start + 4.0) * i / 8.0, kRadius);
+    for (int i = 0; i <= 64; ++i) {
+        const double t = std::numbers::pi * (-1.0 + 2.0 * i / 64.0);
+        add(kSlope * t - kRadius * std::sin(t), -kRadius * std::cos(t));
+    }
+    for (int i = 1; i <= 8; ++i) add(-start + (4.0 + start) * i / 8.0, kRadius);
+    return stroke;
+}
+
+TEST(BadInput, SelfIntersectingStrokeOverTheMeshIsRefused) {
+    const Mesh box = test::makeBox(glm::dvec3(-1.0), glm::dvec3(1.0), 3);
+    expectRefused(box, loopedStroke({0.0, -0.2}), CutStatus::SelfIntersectingStroke);
+}
+
+TEST(BadInput, SelfIntersectingStrokeOutsideTheMeshCuts) {
+    const Mesh box = test::makeBox(glm::dvec3(-1.0), glm::dvec3(1.0), 3);
+    expectValidCut(box, loopedStroke({-2.6, -0.4}), "loop left of the box");
+}
+
+}  // namespace
+}  // namespace freecut
