@@ -79,6 +79,13 @@ if(TARGET enginebench)
   set_tests_properties(EngineBench.SmokeSingleRun PROPERTIES TIMEOUT 300)
 endif()
 
+# A tiny soak run (tools/soak, issue 9): the long runs are made by hand
+# (tools/freecut soak); this one only keeps the executable working.
+if(TARGET soak)
+  add_test(NAME Soak.SmokeRun COMMAND soak --cuts 330 --failures ${CMAKE_CURRENT_BINARY_DIR}/soak-smoke-failures)
+  set_tests_properties(Soak.SmokeRun PROPERTIES TIMEOUT 300)
+endif()
+
 # Exported files checked by third-party tools (issue 5): the Khronos glTF
 # validator and glTF-Transform with the draco3d decoder, at the versions of the
 # committed package-lock.json. npm ci runs once per lock change at build time,

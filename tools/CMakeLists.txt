@@ -30,3 +30,13 @@ if(TARGET freecut_engine)
   target_link_libraries(enginebench PRIVATE freecut_engine freecut_warnings)
   target_compile_definitions(enginebench PRIVATE FREECUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# soak: the long property run (>= 1,000,000 seeded random cuts, invariants and
+# memory growth checked); shares the test support's stroke generator and checks.
+set(FREECUT_TEST_SUPPORT ${PROJECT_SOURCE_DIR}/tests/support)
+add_executable(soak soak.cpp ${FREECUT_TEST_SUPPORT}/random_strokes.cpp ${FREECUT_TEST_SUPPORT}/cut_invariants.cpp
+  ${FREECUT_TEST_SUPPORT}/primitives.cpp)
+target_include_directories(soak PRIVATE ${FREECUT_TEST_SUPPORT})
+target_link_libraries(soak PRIVATE freecut_io freecut_cut freecut_warnings)
+target_compile_definitions(soak PRIVATE FREECUT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+  FREECUT_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/meshes")

@@ -72,7 +72,8 @@ namespace {
 TEST(Regression, RecuttingACapSeenEdgeOnMakesTheEightPuzzlePieces) {
     const io::LoadResult crate = io::readMeshFile(test::assetPath("crate.glb").string());
     ASSERT_TRUE(crate.ok) << crate.error;
-    const io::StrokeFileResult strokes = io::readStrokeFile(test::testDataPath("strokes/puzzle_three_strokes.json").string());
+    const io::StrokeFileResult strokes =
+        io::readStrokeFile(test::testDataPath("strokes/puzzle_three_strokes.json").string());
     ASSERT_TRUE(strokes.ok) << strokes.error;
     std::vector<Mesh> pieces{crate.mesh};
     for (const Stroke& stroke : strokes.strokes) {
@@ -88,6 +89,63 @@ TEST(Regression, RecuttingACapSeenEdgeOnMakesTheEightPuzzlePieces) {
     }
     ASSERT_EQ(pieces.size(), 8u);
     for (const Mesh& piece : pieces) EXPECT_NEAR(signedVolume(piece), 0.125, 1e-12);
+}
+
+}  // namespace
+}  // namespace freecut
+
+namespace freecut {
+namespace {
+
+// Found by the property test at scale (test_cut_at_scale.cpp, issue 9) and
+// not fixed yet: the split and caps stages they point at are being
+// restructured at the same time. Each stays DISABLED_ (never reported as
+// passing) until its fix lands; CutAtScale skips the same seeds by name
+// (kKnownFailures there). The stroke files replay them bit for bit.
+void expectSolidCutOfFile(const Mesh& mesh, const std::string& strokeFile, const std::string& label) {
+    const StrokeSurfaceResult surface = buildRuledSurface(strokeFrom(strokeFile));
+    ASSERT_EQ(surface.status, StrokeStatus::Ok);
+    test::expectValidSolidCut(mesh, surface.surface, cutMesh(mesh, surface.surface), label);
+}
+
+Mesh loadedMesh(const std::filesystem::path& path) {
+    const io::LoadResult loaded = io::readMeshFile(path.string());
+    EXPECT_TRUE(loaded.ok) << loaded.error;
+    return loaded.mesh;
+}
+
+// An orthographic zigzag over crate.glb: one piece has an edge with four triangles.
+TEST(Regression, DISABLED_CrateOrthographicCutLeavesANonManifoldEdge) {
+    expectSolidCutOfFile(loadedMesh(test::assetPath("crate.glb")),
+                         "crate_seed_17583200972833127_non_manifold_edge.json", "crate seed 17583200972833127");
+}
+
+// A cut of plank.glb returns a piece with no triangles.
+TEST(Regression, DISABLED_PlankCutReturnsAnEmptyPiece) {
+    expectSolidCutOfFile(loadedMesh(test::assetPath("plank.glb")), "plank_seed_45272326849168019_empty_piece.json",
+                         "plank seed 45272326849168019");
+}
+
+// A stroke whose ends are far outside rock.glb's silhouette is reported as
+// ending inside it (an odd-degree path where the cut loops are closed).
+TEST(Regression, DISABLED_RockCutIsFalselyEndsInsideMesh) {
+    expectSolidCutOfFile(loadedMesh(test::assetPath("rock.glb")), "rock_seed_55319810132672519_false_ends_inside.json",
+                         "rock seed 55319810132672519");
+}
+
+// A cut of the 20 mm calibration cube's lettering: two consecutive loop
+// segments overlap in (u, v) and the cap cannot be triangulated.
+TEST(Regression, DISABLED_CalibrationCubeCapSegmentsOverlap) {
+    FREECUT_REQUIRE_SHARED_MESHES();
+    expectSolidCutOfFile(loadedMesh(test::sharedMesh("xyz-calibration-cube-20mm.stl")),
+                         "xyz_cube_seed_40762091497324929_cap_crossing.json", "xyz cube seed 40762091497324929");
+}
+
+// A cut of the calibration cube returns a closed piece of zero volume.
+TEST(Regression, DISABLED_CalibrationCubeCutMakesAZeroVolumePiece) {
+    FREECUT_REQUIRE_SHARED_MESHES();
+    expectSolidCutOfFile(loadedMesh(test::sharedMesh("xyz-calibration-cube-20mm.stl")),
+                         "xyz_cube_seed_40762091497325079_zero_volume_piece.json", "xyz cube seed 40762091497325079");
 }
 
 }  // namespace
