@@ -14,7 +14,8 @@ function(freecut_add_test_suite name dir)
     ${CMAKE_CURRENT_SOURCE_DIR}/support/random_strokes.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/support/run_command.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main freecut_warnings ${ARGN})
+  # The support files (cut_invariants: stroke files) use freecut_io in every suite.
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main freecut_warnings ${ARGN} freecut_io)
   target_compile_definitions(${name} PRIVATE
     FREECUT_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/meshes"
     FREECUT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
