@@ -120,6 +120,14 @@ TEST(Regression, DISABLED_CrateOrthographicCutLeavesANonManifoldEdge) {
                          "crate_seed_17583200972833127_non_manifold_edge.json", "crate seed 17583200972833127");
 }
 
+// Found by tools/soak (mesh box-1, seed 9835): a perspective wavy stroke
+// over the 12-triangle unit box leaves a piece with an edge of four
+// triangles, the smallest input that shows this failure.
+TEST(Regression, DISABLED_TwelveTriangleBoxPerspectiveCutLeavesANonManifoldEdge) {
+    const Mesh box = test::makeBox(glm::dvec3(-1.0), glm::dvec3(1.0), 1);
+    expectSolidCutOfFile(box, "box1_seed_9835_non_manifold_edge.json", "box-1 seed 9835");
+}
+
 // A cut of plank.glb returns a piece with no triangles.
 TEST(Regression, DISABLED_PlankCutReturnsAnEmptyPiece) {
     expectSolidCutOfFile(loadedMesh(test::assetPath("plank.glb")), "plank_seed_45272326849168019_empty_piece.json",
