@@ -64,6 +64,19 @@ void expectValidCut(const Mesh& mesh, const Stroke& stroke, const std::string& l
     test::expectValidSolidCut(mesh, surfaceOf(stroke), cutMesh(mesh, stroke), label);
 }
 
+// Found by fuzz_cut (its input is tests/fuzz/corpus/cut/crash-huge-sweep-direction):
+// a world stroke whose direction has a huge component overflowed the
+// direction's length to infinity, normalised to zero and hit an assert in
+// makeCylinder. Any finite non-zero direction is a direction.
+TEST(BadInput, HugeAndTinySweepDirectionsCut) {
+    const Mesh box = unitBox();
+    for (const glm::dvec3 direction : {glm::dvec3(0.0, 0.0, -1e300), glm::dvec3(1e-300, 0.0, -1e308),
+                                       glm::dvec3(0.0, 0.0, -4.9e-324), glm::dvec3(1e-320, 0.0, -1e-310)}) {
+        expectValidCut(box, worldLine({0.3, -5.0, 5.0}, {0.3, 5.0, 5.0}, direction),
+                       "direction z " + std::to_string(direction.z));
+    }
+}
+
 TEST(BadInput, EmptyMeshIsEmptyMesh) {
     expectRefused(Mesh{}, planeAtX(0.3), CutStatus::EmptyMesh);
 }

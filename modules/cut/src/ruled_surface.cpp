@@ -38,6 +38,13 @@ bool isFinite(double x) { return std::isfinite(x); }
 bool isFinite(const glm::dvec2& p) { return isFinite(p.x) && isFinite(p.y); }
 bool isFinite(const glm::dvec3& p) { return isFinite(p.x) && isFinite(p.y) && isFinite(p.z); }
 
+double largestMagnitude(const glm::dvec3& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
+
+/// `v` (finite, non-zero) at unit length. Divided by its largest component
+/// first, so that a huge direction (1e300) does not overflow the length to
+/// infinity and a tiny one (denormal) does not underflow it to zero.
+glm::dvec3 unitVector(const glm::dvec3& v) { return glm::normalize(v / largestMagnitude(v)); }
+
 template <typename Point>
 bool allFinite(const std::vector<Point>& points) {
     return std::all_of(points.begin(), points.end(), [](const Point& p) { return isFinite(p); });
@@ -218,8 +225,7 @@ StrokeStatus checkWorldStroke(const WorldStroke& stroke) {
     if (!isFinite(stroke.tolerance)) {
         return StrokeStatus::InvalidTolerance;  // <= 0 is allowed: it means the default
     }
-    const double length = glm::length(stroke.direction);
-    if (!isFinite(stroke.direction) || !(length > 0.0) || !isFinite(stroke.direction / length)) {
+    if (!isFinite(stroke.direction) || !(largestMagnitude(stroke.direction) > 0.0)) {
         return StrokeStatus::ZeroDirection;
     }
     if (!hasSpread(strokePoints(stroke.curve, stroke.mode))) {
@@ -237,7 +243,7 @@ StrokeSurfaceResult buildFromWorld(const WorldStroke& stroke, const FitOptions& 
         stroke.tolerance > 0.0 ? stroke.tolerance : kDefaultWorldToleranceRelative * polylineLength(points);
     CurveFitResult fit = fitCubicBSpline(points, tolerance, stroke.interpolate, options);
 
-    const glm::dvec3 direction = glm::normalize(stroke.direction);
+    const glm::dvec3 direction = unitVector(stroke.direction);
     return surfaceFromFit(std::move(fit), [&](BSpline curve) { return makeCylinder(std::move(curve), direction); });
 }
 
