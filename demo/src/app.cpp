@@ -19,6 +19,8 @@ using Clock = std::chrono::steady_clock;
 
 // The scripted run's simulation step: one frame of a 60 Hz display.
 constexpr double kScriptFrameSeconds = 1.0 / 60.0;
+// Metres around the table's centre that the shadow map covers (the table and what flies off it).
+constexpr float kShadowRadius = 3.2f;
 // Interactive frames longer than this (a stall, a debugger) advance the game by this much only.
 constexpr double kMaxFrameSeconds = 0.1;
 
@@ -87,6 +89,8 @@ void renderFrame(App& app) {
     buildDebugDraw(app.game, app.debug);
     engine::FrameSetup frame = engine::frameSetupFor(gameCamera(app.game));
     frame.viewport = app.window->framebufferSize();
+    frame.shadow.center = glm::vec3(0.0f, 0.8f, 0.0f);  // the table top: what casts and receives shadows
+    frame.shadow.radius = kShadowRadius;
     engine::renderSystem(app.game.registry, *app.renderer, app.renderState, frame, &app.debug);
     beginImGuiFrame();
     const OverlayStats stats{app.renderState.uploads, app.renderer->stats().drawCalls};

@@ -60,7 +60,8 @@ TEST_F(GlTest, SmokeFrameOfTwoMaterialMeshAndDebugDrawIsNotOneColour) {
     ASSERT_EQ(frame.height, kHeight);
     EXPECT_TRUE(engine::writePng((scratchDir() / "render_smoke.png").string(), frame).ok);  // to look at
     EXPECT_GT(distinctColours(frame), 10u) << "lit faces, two materials, background and overlays";
-    EXPECT_EQ(renderer().stats().drawCalls, 2u + 4u) << "two material slots; lines, points, triangles, screen lines";
+    EXPECT_EQ(renderer().stats().drawCalls, 1u + 2u + 4u)
+        << "the shadow map; two material slots; lines, points, triangles, screen lines";
     EXPECT_EQ(renderer().stats().triangles, box.triangleCount());
     std::size_t green = 0;
     std::size_t red = 0;
@@ -118,6 +119,34 @@ TEST_F(GlTest, DebugPointLandsOnTheCameraPixelOfItsWorldPosition) {
     const TextureImage frame = window().readFramebuffer();
     const Rgb hit = pixelAt(frame, static_cast<int>(pixel.x), static_cast<int>(pixel.y));
     EXPECT_GT(hit.r + hit.g + hit.b, 600) << "at pixel " << pixel.x << ", " << pixel.y;
+}
+
+// A box floating over a ground quad: the ground where the light's ray
+// through the box's centre lands is dark with shadows and lit without.
+TEST_F(GlTest, OpaqueMeshesCastShadowsOnTheGround) {
+    Mesh ground;
+    ground.positions = {{-3, 0, -3}, {3, 0, -3}, {3, 0, 3}, {-3, 0, 3}};
+    ground.indices = {0, 2, 1, 0, 3, 2};
+    const std::uint32_t groundGpu = renderer().uploadMesh(ground);
+    const std::uint32_t boxGpu = renderer().uploadMesh(makeBox({-0.5, 1.0, -0.5}, {0.5, 2.0, 0.5}));
+    FrameSetup frame = frameOnBlack(cameraFrom({-3.0, 6.0, -4.0}));
+    const glm::vec3 toGround = glm::normalize(frame.light.direction);
+    const glm::vec3 shadowPoint = glm::vec3(0.0f, 1.5f, 0.0f) + (1.5f / -toGround.y) * toGround;
+    Camera camera = cameraFrom({-3.0, 6.0, -4.0});
+    camera.target = glm::dvec3(shadowPoint);
+    const auto groundAtShadow = [&](bool shadows) {
+        FrameSetup setup = frameOnBlack(camera);
+        setup.shadow.enabled = shadows;
+        renderer().beginFrame(setup);
+        renderer().drawMesh(groundGpu, glm::mat4(1.0f), looks(glm::vec4(1.0f), glm::vec4(1.0f)));
+        renderer().drawMesh(boxGpu, glm::mat4(1.0f), looks(kGreen, kGreen));
+        renderer().endFrame();
+        return pixelAt(window().readFramebuffer(), kWidth / 2, kHeight / 2);
+    };
+    const Rgb lit = groundAtShadow(false);
+    const Rgb shadowed = groundAtShadow(true);
+    EXPECT_LT(shadowed.g, lit.g - 40) << "lit " << lit.g << ", shadowed " << shadowed.g;
+    EXPECT_GT(shadowed.g, 20) << "ambient light remains";
 }
 
 TEST_F(GlTest, FadedMeshBlendsWithTheBackground) {

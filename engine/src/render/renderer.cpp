@@ -12,6 +12,7 @@
 #include "gl_api.h"
 #include "shader_program.h"
 #include "shaders.h"
+#include "shadow_pass.h"
 #include "texture_cache.h"
 
 namespace freecut::engine {
@@ -34,7 +35,10 @@ struct GpuMesh {
     IndexRange interior;
 };
 
-struct TranslucentDraw {
+// Texture units: material textures on 0, the shadow map on 1.
+constexpr GLint kShadowTextureUnit = 1;
+
+struct QueuedDraw {
     std::uint32_t handle = 0;
     glm::mat4 world{1.0f};
     MeshRenderer looks;
@@ -110,6 +114,7 @@ const char* toString(RendererStatus status) {
 struct Renderer::Impl {
     GLuint meshProgram = 0;
     gl::DebugPass debugPass;
+    gl::ShadowPass shadowPass;
     gl::TextureCache textures;
     std::unordered_map<std::uint32_t, GpuMesh> meshes;
     std::uint32_t nextHandle = 1;
@@ -117,7 +122,8 @@ struct Renderer::Impl {
 
     FrameSetup frame;
     glm::mat4 viewProjection{1.0f};
-    std::vector<TranslucentDraw> translucent;
+    std::vector<QueuedDraw> opaque;
+    std::vector<QueuedDraw> translucent;
     std::vector<DebugDraw> debugDraws;
     std::uint32_t frameDrawCalls = 0;
     std::uint64_t frameTriangles = 0;
@@ -156,6 +162,37 @@ struct Renderer::Impl {
         frameTriangles += range.count / 3;
     }
 
+    // Depth of every queued opaque mesh from the light; returns whether a shadow map was made.
+    bool renderShadowMap(const glm::mat4& lightViewProjection) {
+        if (!frame.shadow.enabled || frame.shadow.mapSize <= 0 || opaque.empty()) return false;
+        shadowPass.begin(frame.shadow, lightViewProjection);
+        for (const QueuedDraw& draw : opaque) {
+            const GpuMesh& gpu = meshes.at(draw.handle);
+            shadowPass.setModel(draw.world);
+            glBindVertexArray(gpu.vao);
+            glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(gpu.surface.count + gpu.interior.count), GL_UNSIGNED_INT,
+                           nullptr);
+            ++frameDrawCalls;
+        }
+        glBindVertexArray(0);
+        shadowPass.end();
+        glViewport(0, 0, frame.viewport.x, frame.viewport.y);
+        glPolygonOffset(kSurfacePolygonOffset, kSurfacePolygonOffset);
+        return true;
+    }
+
+    void setShadowUniforms(bool shadows, const glm::mat4& lightViewProjection) {
+        const GLuint p = meshProgram;
+        glUseProgram(p);
+        glUniform1i(gl::uniform(p, "uShadows"), shadows);
+        glUniformMatrix4fv(gl::uniform(p, "uLightViewProjection"), 1, GL_FALSE, glm::value_ptr(lightViewProjection));
+        glUniform1f(gl::uniform(p, "uShadowTexel"), 1.0f / static_cast<float>(std::max(frame.shadow.mapSize, 1)));
+        glUniform1i(gl::uniform(p, "uShadowMap"), kShadowTextureUnit);
+        glActiveTexture(GL_TEXTURE0 + kShadowTextureUnit);
+        glBindTexture(GL_TEXTURE_2D, shadows ? shadowPass.depthTexture() : 0);
+        glActiveTexture(GL_TEXTURE0);
+    }
+
     void drawNow(const GpuMesh& gpu, const glm::mat4& world, const MeshRenderer& looks) {
         const GLuint p = meshProgram;
         glUseProgram(p);
@@ -182,10 +219,10 @@ Renderer::CreateResult Renderer::create() {
     }
     auto impl = std::make_unique<Impl>();
     gl::ProgramResult mesh = gl::buildProgram(gl::kMeshVertexShader, gl::kMeshFragmentShader);
-    std::string debugError;
-    if (!mesh.program || !impl->debugPass.init(debugError)) {
+    std::string passError;
+    if (!mesh.program || !impl->debugPass.init(passError) || !impl->shadowPass.init(passError)) {
         result.status = RendererStatus::ShaderFailed;
-        result.message = mesh.program ? debugError : "mesh program: " + mesh.log;
+        result.message = mesh.program ? passError : "mesh program: " + mesh.log;
         glDeleteProgram(mesh.program);
         return result;
     }
@@ -232,6 +269,7 @@ void Renderer::beginFrame(const FrameSetup& frame) {
     Impl& r = *impl_;
     r.frame = frame;
     r.viewProjection = frame.projection * frame.view;
+    r.opaque.clear();
     r.translucent.clear();
     r.debugDraws.clear();
     r.frameDrawCalls = 0;
@@ -253,12 +291,8 @@ void Renderer::drawMesh(std::uint32_t handle, const glm::mat4& world, const Mesh
     Impl& r = *impl_;
     auto found = r.meshes.find(handle);
     if (found == r.meshes.end() || !looks.visible || looks.opacity <= kInvisibleOpacity) return;
-    if (looks.opacity < 1.0f) {
-        const glm::vec4 eyePosition = r.frame.view * world[3];
-        r.translucent.push_back({handle, world, looks, -eyePosition.z});
-        return;
-    }
-    r.drawNow(found->second, world, looks);
+    const glm::vec4 eyePosition = r.frame.view * world[3];
+    (looks.opacity < 1.0f ? r.translucent : r.opaque).push_back({handle, world, looks, -eyePosition.z});
 }
 
 void Renderer::drawDebug(const DebugDraw& debug) {
@@ -267,20 +301,24 @@ void Renderer::drawDebug(const DebugDraw& debug) {
 
 void Renderer::endFrame() {
     Impl& r = *impl_;
+    const auto released = [&](const QueuedDraw& draw) { return r.meshes.count(draw.handle) == 0; };
+    std::erase_if(r.opaque, released);  // released since drawMesh
+    std::erase_if(r.translucent, released);
+    const glm::mat4 lightViewProjection = gl::ShadowPass::lightViewProjection(r.frame.light, r.frame.shadow);
+    r.setShadowUniforms(r.renderShadowMap(lightViewProjection), lightViewProjection);
+    for (const QueuedDraw& draw : r.opaque) r.drawNow(r.meshes.at(draw.handle), draw.world, draw.looks);
     std::sort(r.translucent.begin(), r.translucent.end(),
-              [](const TranslucentDraw& a, const TranslucentDraw& b) { return a.eyeDepth > b.eyeDepth; });
+              [](const QueuedDraw& a, const QueuedDraw& b) { return a.eyeDepth > b.eyeDepth; });
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    for (const TranslucentDraw& draw : r.translucent) {
-        auto found = r.meshes.find(draw.handle);  // released since drawMesh: skipped
-        if (found != r.meshes.end()) r.drawNow(found->second, draw.world, draw.looks);
-    }
+    for (const QueuedDraw& draw : r.translucent) r.drawNow(r.meshes.at(draw.handle), draw.world, draw.looks);
     glDisable(GL_POLYGON_OFFSET_FILL);
     for (const DebugDraw& debug : r.debugDraws) {
         r.frameDrawCalls += r.debugPass.draw(debug, r.viewProjection, r.frame.viewport);
     }
     glDisable(GL_BLEND);
     glUseProgram(0);
+    r.opaque.clear();
     r.translucent.clear();
     r.debugDraws.clear();
     r.textures.dropExpired();

@@ -5,10 +5,11 @@
 //   Renderer::CreateResult created = Renderer::create();   // a GL context must be current
 //   std::uint32_t gpu = created.renderer->uploadMesh(mesh);
 //   renderer.beginFrame(frame);                            // clears, sets camera and light
-//   renderer.drawMesh(gpu, world, meshRenderer);           // opaque now, translucent queued
+//   renderer.drawMesh(gpu, world, meshRenderer);           // queued
 //   renderer.drawDebug(debug);
-//   renderer.endFrame();                                   // translucent back to front, then debug
+//   renderer.endFrame();                                   // shadows, opaque, translucent, debug
 //
+// Shadows: one shadow map for the directional light (FrameSetup::shadow).
 // Colours: MaterialLook::baseColor and textures are linear (textures are
 // stored sRGB-encoded, as glTF's are); the shader writes sRGB. Debug and
 // clear colours are taken as displayed.
@@ -35,12 +36,21 @@ struct DirectionalLight {
     float specular = 0.35f;                      ///< weight of the Blinn-Phong highlight, 0..1
 };
 
+/// The directional light's shadow map covers a sphere of the scene.
+struct ShadowSettings {
+    bool enabled = true;     ///< false: no shadow pass, everything lit
+    glm::vec3 center{0.0f};  ///< world centre of the shadowed region, metres
+    float radius = 4.0f;     ///< metres; objects outside cast and receive no shadow
+    int mapSize = 1024;      ///< shadow map side, texels (> 0)
+};
+
 struct FrameSetup {
     glm::mat4 view{1.0f};                             ///< world -> eye
     glm::mat4 projection{1.0f};                       ///< eye -> clip
     glm::ivec2 viewport{1280, 720};                   ///< framebuffer pixels; also the unit of screen lines
     glm::vec4 clearColor{0.16f, 0.18f, 0.22f, 1.0f};  ///< background, as displayed
     DirectionalLight light;
+    ShadowSettings shadow;
 };
 
 struct RendererStats {
@@ -82,14 +92,15 @@ public:
 
     /// Starts a frame: viewport, clear, camera, light.
     void beginFrame(const FrameSetup& frame);
-    /// Draws `handle` with `looks` (surface and interior materials, opacity,
-    /// visibility) at `world`. Opaque meshes draw now; opacity < 1 is queued
-    /// and drawn blended in endFrame. Unknown handles and invisible or fully
-    /// transparent looks draw nothing. Between beginFrame and endFrame only.
+    /// Queues `handle` with `looks` (surface and interior materials, opacity,
+    /// visibility) at `world` for endFrame. Unknown handles and invisible or
+    /// fully transparent looks draw nothing. Between beginFrame and endFrame only.
     void drawMesh(std::uint32_t handle, const glm::mat4& world, const MeshRenderer& looks);
     /// Queues a copy of `debug` for endFrame (it may be cleared right after).
     void drawDebug(const DebugDraw& debug);
-    /// Draws the queued translucent meshes (far to near), then the debug draw.
+    /// Draws the frame: the shadow map from the opaque meshes (when
+    /// enabled), the opaque meshes, the translucent ones (far to near, they
+    /// cast no shadow), then the debug draw.
     void endFrame();
 
     [[nodiscard]] const RendererStats& stats() const;
