@@ -6,7 +6,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 
 namespace freecut::test {
 namespace {
@@ -30,12 +34,23 @@ void stopXvfb() {
     xvfbPid() = 0;
 }
 
-[[noreturn]] void execXvfb(int displayFd) {
+std::string logPath() {
+    return "/tmp/freecut-xvfb-" + std::to_string(getpid()) + ".log";
+}
+
+// The server's own words, for the failure message.
+std::string readLog(const std::string& path) {
+    std::ifstream in(path);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::remove(path.c_str());
+    return text.size() > 400 ? text.substr(text.size() - 400) : text;
+}
+
+[[noreturn]] void execXvfb(int displayFd, const std::string& log) {
     const int devNull = open("/dev/null", O_WRONLY);
-    if (devNull >= 0) {
-        dup2(devNull, STDOUT_FILENO);
-        dup2(devNull, STDERR_FILENO);
-    }
+    const int logFd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    if (devNull >= 0) dup2(devNull, STDOUT_FILENO);
+    if (logFd >= 0) dup2(logFd, STDERR_FILENO);
     const std::string fd = std::to_string(displayFd);
     execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1920x1080x24", "-nolisten", "tcp", "-noreset",
            static_cast<char*>(nullptr));
@@ -46,7 +61,9 @@ void stopXvfb() {
 std::string readDisplayNumber(int fd) {
     std::string number;
     pollfd waiting{fd, POLLIN, 0};
-    while (poll(&waiting, 1, kXvfbStartTimeoutMs) > 0) {
+    int ready = 0;
+    while ((ready = poll(&waiting, 1, kXvfbStartTimeoutMs)) > 0 || (ready < 0 && errno == EINTR)) {
+        if (ready < 0) continue;
         char c = 0;
         if (read(fd, &c, 1) != 1 || c == '\n') break;
         number += c;
@@ -56,6 +73,7 @@ std::string readDisplayNumber(int fd) {
 
 DisplayStatus startXvfb() {
     DisplayStatus status;
+    const std::string log = logPath();
     int fds[2];
     if (pipe(fds) != 0) {
         status.message = "pipe() failed";
@@ -64,7 +82,7 @@ DisplayStatus startXvfb() {
     const pid_t pid = fork();
     if (pid == 0) {
         close(fds[0]);
-        execXvfb(fds[1]);
+        execXvfb(fds[1], log);
     }
     close(fds[1]);
     const std::string number = pid > 0 ? readDisplayNumber(fds[0]) : std::string();
@@ -72,9 +90,10 @@ DisplayStatus startXvfb() {
     if (pid > 0) xvfbPid() = pid;
     if (number.empty()) {
         stopXvfb();
-        status.message = "DISPLAY is unset and Xvfb could not be started (install the xvfb package)";
+        status.message = "DISPLAY is unset and Xvfb could not be started (install the xvfb package): " + readLog(log);
         return status;
     }
+    std::remove(log.c_str());
     std::atexit(stopXvfb);
     status.ok = true;
     status.display = ":" + number;
