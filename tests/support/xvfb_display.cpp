@@ -20,7 +20,10 @@ namespace {
 constexpr int kXvfbStartTimeoutMs = 20000;
 // Two servers starting at once (ctest -j) can both probe the same display
 // number; the loser exits instead of moving on, so a failed start is retried.
-constexpr int kXvfbStartAttempts = 4;
+// Retries wait a little longer each time (and differently per process) so
+// that two racing test processes stop colliding.
+constexpr int kXvfbStartAttempts = 8;
+constexpr int kRetryDelayMs = 150;
 
 pid_t& xvfbPid() {
     static pid_t pid = 0;
@@ -105,7 +108,11 @@ DisplayStatus findDisplay() {
     const char* display = std::getenv("DISPLAY");
     if (display && *display) return {true, display, {}};
     DisplayStatus status;
-    for (int attempt = 0; attempt < kXvfbStartAttempts && !status.ok; ++attempt) status = startXvfb();
+    for (int attempt = 0; attempt < kXvfbStartAttempts && !status.ok; ++attempt) {
+        if (attempt > 0) usleep(static_cast<useconds_t>(1000 * (attempt * kRetryDelayMs + getpid() % kRetryDelayMs)));
+        status = startXvfb();
+    }
+    if (!status.ok) std::fprintf(stderr, "freecut test display: %s\n", status.message.c_str());
     return status;
 }
 
