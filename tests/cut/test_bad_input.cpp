@@ -17,25 +17,9 @@
 namespace freecut {
 namespace {
 
-Stroke worldLine(glm::dvec3 from, glm::dvec3 to, glm::dvec3 direction = {0.0, 0.0, -1.0}) {
-    Stroke stroke;
-    stroke.kind = Stroke::Kind::World;
-    stroke.world.curve = {from, to};
-    stroke.world.direction = direction;
-    stroke.world.mode = StrokeMode::Line;
-    return stroke;
-}
-
-/// The plane x = 0.3 seen from above, across anything within |y| < 5.
-Stroke planeAtX(double x) {
-    return worldLine({x, -5.0, 5.0}, {x, 5.0, 5.0});
-}
-
-RuledSurface surfaceOf(const Stroke& stroke) {
-    const StrokeSurfaceResult built = buildRuledSurface(stroke);
-    EXPECT_EQ(built.status, StrokeStatus::Ok);
-    return built.surface;
-}
+using test::planeAtX;
+using test::surfaceOf;
+using test::worldLine;
 
 Mesh unitBox() {
     return test::makeBox(glm::dvec3(-1.0), glm::dvec3(1.0), 1);

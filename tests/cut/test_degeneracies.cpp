@@ -17,28 +17,13 @@
 namespace freecut {
 namespace {
 
-Stroke worldLine(glm::dvec3 from, glm::dvec3 to, glm::dvec3 direction) {
-    Stroke stroke;
-    stroke.kind = Stroke::Kind::World;
-    stroke.world.curve = {from, to};
-    stroke.world.direction = direction;
-    stroke.world.mode = StrokeMode::Line;
-    return stroke;
-}
+using test::planeAtX;
+using test::surfaceOf;
+using test::worldLine;
 
 /// The plane z = `z`, seen from the side (the line runs along x, swept along -y).
 Stroke horizontalPlane(double z) {
     return worldLine({-5.0, 5.0, z}, {5.0, 5.0, z}, {0.0, -1.0, 0.0});
-}
-/// The plane x = `x`, seen from above.
-Stroke planeAtX(double x) {
-    return worldLine({x, -5.0, 5.0}, {x, 5.0, 5.0}, {0.0, 0.0, -1.0});
-}
-
-RuledSurface surfaceOf(const Stroke& stroke) {
-    const StrokeSurfaceResult built = buildRuledSurface(stroke);
-    EXPECT_EQ(built.status, StrokeStatus::Ok);
-    return built.surface;
 }
 
 std::size_t verticesWhere(const Mesh& mesh, auto&& predicate) {

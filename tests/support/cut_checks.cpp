@@ -2,11 +2,29 @@
 
 #include <algorithm>
 #include <array>
+#include <glm/geometric.hpp>
 #include <set>
 
-#include <glm/geometric.hpp>
-
 namespace freecut::test {
+
+Stroke worldLine(glm::dvec3 from, glm::dvec3 to, glm::dvec3 direction) {
+    Stroke stroke;
+    stroke.kind = Stroke::Kind::World;
+    stroke.world.curve = {from, to};
+    stroke.world.direction = direction;
+    stroke.world.mode = StrokeMode::Line;
+    return stroke;
+}
+
+Stroke planeAtX(double x) {
+    return worldLine({x, -5.0, 5.0}, {x, 5.0, 5.0});
+}
+
+RuledSurface surfaceOf(const Stroke& stroke) {
+    const StrokeSurfaceResult built = buildRuledSurface(stroke);
+    EXPECT_EQ(built.status, StrokeStatus::Ok) << toString(built.status);
+    return built.surface;
+}
 
 CutOptions openCut() {
     CutOptions options;
@@ -18,7 +36,9 @@ namespace {
 
 // The caps this cut made are a piece's last capTriangles triangles (merge.h);
 // earlier caps of a re-cut piece are part of its surface here.
-std::size_t firstNewCapTriangle(const Piece& piece) { return piece.mesh.triangleCount() - piece.capTriangles; }
+std::size_t firstNewCapTriangle(const Piece& piece) {
+    return piece.mesh.triangleCount() - piece.capTriangles;
+}
 
 double nonCapArea(const Piece& piece) {
     double area = 0.0;

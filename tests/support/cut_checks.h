@@ -1,9 +1,9 @@
 #pragma once
 // Invariants every cut must keep, asserted with GoogleTest after each stage.
 
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
 
 #include "cut_invariants.h"
 #include "freecut/cut/cut.h"
@@ -16,6 +16,13 @@ namespace freecut::test {
 /// every cut point lies on the ruled surface.
 void expectValidOpenCut(const Mesh& input, const RuledSurface& surface, const CutResult& result,
                         const std::string& label);
+
+/// A world line stroke from `from` to `to`, swept along `direction` (a plane).
+Stroke worldLine(glm::dvec3 from, glm::dvec3 to, glm::dvec3 direction = {0.0, 0.0, -1.0});
+/// The plane x = `x` seen from above (a world line along y at z = 5, swept along -z).
+Stroke planeAtX(double x);
+/// The stroke's ruled surface; a failing status is a test failure.
+RuledSurface surfaceOf(const Stroke& stroke);
 
 /// Options for a cut that stops after the split (open pieces, for stage tests).
 CutOptions openCut();
