@@ -103,6 +103,68 @@ PreparedMesh prepareMesh(const Mesh& mesh) {
     return prepared;
 }
 
+namespace {
+
+/// Tries of the caps stage, each with a cap grid twice as fine as the last.
+constexpr int kCapAttempts = 3;
+/// A closed piece whose volume is below this fraction of the diagonal cubed
+/// is a zero-thickness double layer (rounding leaves ~1e-16 relative), not a chip.
+constexpr double kMinPieceVolumeRelative = 1e-14;
+
+enum class SeamOutcome { Closed, Open, Failed };
+
+/// Caps and merge for one try; fills result.pieces (with volumes) and the cap
+/// statistics. Open: a piece has an over-used seam edge or no volume (try a
+/// finer grid). Failed: result holds the failure status already.
+SeamOutcome capAndMerge(const RuledSurface& surface, const LoopGeometry& loops, SplitResult& split,
+                        std::size_t loopCount, const BoundingBox& box, const CutOptions& options, int attempt,
+                        CutResult& result) {
+    Clock::time_point stage = Clock::now();
+    CapOptions capOptions;
+    const double finer = std::ldexp(1.0, -attempt);
+    capOptions.resolution = options.capResolution > 0 ? (options.capResolution << attempt) : 0;
+    capOptions.uvScale = options.capUvScale;
+    capOptions.automaticSpacing = typicalEdgeLength(split) * finer;
+    const CapResult caps =
+        buildCaps(surface, loops, split.loopSegmentNormals, edgesBetweenLoopPoints(split, loops), capOptions);
+    result.stats.ms.caps += millisecondsSince(stage);
+    if (caps.status != CapStatus::Ok) {
+        result = failure(std::move(result), CutStatus::CapFailure, caps.message);
+        return SeamOutcome::Failed;
+    }
+    result.stats.capVertices = caps.cap.gridVertices;
+    result.capPositions = caps.cap.positions;
+    result.capParameters = caps.cap.parameters;
+    result.stats.degenerateFaces = split.degenerateTriangles + countDegenerateCapTriangles(caps.cap, degenerateAreaThreshold(box));
+    stage = Clock::now();
+    MergeResult merged = mergeCaps(std::move(split.pieces), caps.cap, loopCount);
+    result.stats.ms.merge += millisecondsSince(stage);
+    if (merged.status != MergeStatus::Ok) {
+        result = failure(std::move(result), CutStatus::CapFailure, "a cap region has no piece on one side");
+        return SeamOutcome::Failed;
+    }
+    const double diagonal = box.diagonal();
+    const double minVolume = kMinPieceVolumeRelative * diagonal * diagonal * diagonal;
+    bool closed = true;
+    for (MergedPiece& mergedPiece : merged.pieces) {
+        const std::vector<std::uint32_t> seam = std::move(mergedPiece.seamTriangles);
+        Piece piece;
+        piece.mesh = std::move(mergedPiece.mesh);
+        piece.capTriangles = mergedPiece.capTriangles;
+        piece.cancelledArea = mergedPiece.cancelledArea;
+        // A closed piece's volume does not depend on the reference point, and
+        // the input box's centre (every piece lies in that box) saves a pass.
+        const VolumeProperties properties = volumeProperties(piece.mesh, 0.5 * (box.min + box.max));
+        piece.volume = properties.volume;
+        piece.centroid = properties.centroid;
+        closed = closed && piece.volume > minVolume && countOverusedEdges(piece.mesh, seam) == 0;
+        result.pieces.push_back(std::move(piece));
+    }
+    return closed ? SeamOutcome::Closed : SeamOutcome::Open;
+}
+
+}  // namespace
+
 CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSurface& surface,
                   const CutOptions& options) {
     const Clock::time_point start = Clock::now();
@@ -173,31 +235,20 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
     result.stats.degenerateFaces = split.degenerateTriangles;
     result.stats.splitTriangles = split.splitTriangles;
     if (options.caps) {
-        stage = Clock::now();
-        CapOptions capOptions;
-        capOptions.resolution = options.capResolution;
-        capOptions.uvScale = options.capUvScale;
-        capOptions.automaticSpacing = typicalEdgeLength(split);
-        const CapResult caps = buildCaps(surface, loops, split.loopSegmentNormals, edgesBetweenLoopPoints(split, loops),
-                                         capOptions);
-        result.stats.ms.caps = millisecondsSince(stage);
-        if (caps.status != CapStatus::Ok) return failure(std::move(result), CutStatus::CapFailure, caps.message);
-        result.stats.capVertices = caps.cap.gridVertices;
-        result.capPositions = caps.cap.positions;
-        result.capParameters = caps.cap.parameters;
-        result.stats.degenerateFaces += countDegenerateCapTriangles(caps.cap, degenerateAreaThreshold(box));
-        stage = Clock::now();
-        MergeResult merged = mergeCaps(std::move(split.pieces), caps.cap, paths.loops.size());
-        result.stats.ms.merge = millisecondsSince(stage);
-        if (merged.status != MergeStatus::Ok) {
-            return failure(std::move(result), CutStatus::CapFailure, "a cap region has no piece on one side");
-        }
-        for (MergedPiece& mergedPiece : merged.pieces) {
-            Piece piece;
-            piece.mesh = std::move(mergedPiece.mesh);
-            piece.capTriangles = mergedPiece.capTriangles;
-            piece.cancelledArea = mergedPiece.cancelledArea;
-            result.pieces.push_back(std::move(piece));
+        // A cap grid can fold onto a face where the loop runs along it; a
+        // finer grid separates them. The split is redone for each try (the
+        // merge consumes its pieces); only a failed try costs anything.
+        for (int attempt = 0;; ++attempt) {
+            if (attempt > 0) split = splitMesh(mesh, welding, paths, degenerateAreaThreshold(box));
+            const SeamOutcome outcome = capAndMerge(surface, loops, split, paths.loops.size(), box, options, attempt, result);
+            if (outcome == SeamOutcome::Closed) break;
+            if (outcome == SeamOutcome::Failed) return result;
+            if (attempt + 1 == kCapAttempts) {
+                return failure(std::move(result), CutStatus::GeometryFailure,
+                               "the caps would leave a piece that is not a closed 2-manifold (a cap folds onto the "
+                               "mesh where the cut runs along a face); nothing was cut");
+            }
+            result.pieces.clear();
         }
     } else {
         for (SplitPiece& splitPiece : split.pieces) {
@@ -206,15 +257,11 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
             piece.loops = std::move(splitPiece.loops);
             result.pieces.push_back(std::move(piece));
         }
-    }
-    for (Piece& piece : result.pieces) {
-        // A closed piece's volume does not depend on the reference point, and
-        // the input box's centre (every piece lies in that box) saves a pass.
-        // An open piece keeps the reference of its own box.
-        const VolumeProperties properties =
-            options.caps ? volumeProperties(piece.mesh, 0.5 * (box.min + box.max)) : volumeProperties(piece.mesh);
-        piece.volume = properties.volume;
-        piece.centroid = properties.centroid;
+        for (Piece& piece : result.pieces) {
+            const VolumeProperties properties = volumeProperties(piece.mesh);  // an open piece: its own box's reference
+            piece.volume = properties.volume;
+            piece.centroid = properties.centroid;
+        }
     }
     result.loopPoints = std::move(loops.points);
     result.loopParameters = std::move(loops.parameters);

@@ -63,10 +63,10 @@ std::vector<std::size_t> regionVertexCounts(const Cap& cap, const std::vector<st
 
 // Appends the region's triangles (`triangles`, indices into cap.triangles)
 // and the cap vertices they use to `mesh`; the mesh triangles made of three
-// loop points go to `loopOnly` too. `local` (one entry per cap vertex, all
+// loop points go to `loopOnly` too, those with two or more to `seam`. `local` (one entry per cap vertex, all
 // ~0u) is scratch and is left all ~0u again.
 void appendCap(Mesh& mesh, const Cap& cap, const std::vector<std::uint32_t>& triangles, const CapUse& use,
-               std::vector<std::uint32_t>& local, std::vector<std::uint32_t>& loopOnly) {
+               std::vector<std::uint32_t>& local, std::vector<std::uint32_t>& loopOnly, std::vector<std::uint32_t>& seam) {
     // Loop points come first in the cap's vertex pool, grid points after them.
     const std::size_t loopPoints = cap.positions.size() - cap.gridVertices;
     if (mesh.materials.empty()) mesh.materials.assign(mesh.triangleCount(), MaterialSlot::Surface);
@@ -84,9 +84,9 @@ void appendCap(Mesh& mesh, const Cap& cap, const std::vector<std::uint32_t>& tri
     for (std::uint32_t t : triangles) {
         const auto& tri = cap.triangles[t];
         const std::uint32_t a = vertexOf(tri[0]), b = vertexOf(tri[1]), c = vertexOf(tri[2]);
-        if (tri[0] < loopPoints && tri[1] < loopPoints && tri[2] < loopPoints) {
-            loopOnly.push_back(static_cast<std::uint32_t>(mesh.triangleCount()));
-        }
+        const int loopCorners = (tri[0] < loopPoints) + (tri[1] < loopPoints) + (tri[2] < loopPoints);
+        if (loopCorners == 3) loopOnly.push_back(static_cast<std::uint32_t>(mesh.triangleCount()));
+        if (loopCorners >= 2) seam.push_back(static_cast<std::uint32_t>(mesh.triangleCount()));
         if (use.flipped) {
             mesh.indices.insert(mesh.indices.end(), {a, c, b});
         } else {
@@ -131,8 +131,9 @@ glm::dvec3 faceNormal(const Mesh& mesh, std::size_t t) {
 // re-triangulated triangles, together with that triangle. Only cap triangles
 // of three loop points (`loopOnlyCaps`, increasing) can: a piece triangle
 // has no grid point.
+// `seam` (indices before the removal) becomes piece.seamTriangles (after it).
 void cancelCoincidentTriangles(MergedPiece& piece, const std::vector<std::uint32_t>& cutTriangles,
-                               const std::vector<std::uint32_t>& loopOnlyCaps) {
+                               const std::vector<std::uint32_t>& loopOnlyCaps, std::vector<std::uint32_t>&& seam) {
     Mesh& mesh = piece.mesh;
     std::unordered_map<TriangleKey, std::size_t, TriangleKeyHash> caps;
     caps.reserve(loopOnlyCaps.size());
@@ -146,9 +147,14 @@ void cancelCoincidentTriangles(MergedPiece& piece, const std::vector<std::uint32
         ++piece.cancelledPairs;
         piece.cancelledArea += triangleArea(mesh, t);
     }
-    if (piece.cancelledPairs == 0) return;
+    if (piece.cancelledPairs == 0) {
+        piece.seamTriangles = std::move(seam);
+        return;
+    }
+    std::vector<std::uint32_t> keptIndex(mesh.triangleCount());
     std::size_t kept = 0;
     for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+        keptIndex[t] = static_cast<std::uint32_t>(kept);
         if (removed[t]) continue;
         for (int k = 0; k < 3; ++k) mesh.indices[3 * kept + k] = mesh.indices[3 * t + k];
         if (!mesh.materials.empty()) mesh.materials[kept] = mesh.materials[t];
@@ -157,6 +163,9 @@ void cancelCoincidentTriangles(MergedPiece& piece, const std::vector<std::uint32
     mesh.indices.resize(3 * kept);
     if (!mesh.materials.empty()) mesh.materials.resize(kept);
     piece.capTriangles -= piece.cancelledPairs;
+    for (std::uint32_t t : seam) {
+        if (!removed[t]) piece.seamTriangles.push_back(keptIndex[t]);
+    }
 }
 
 }  // namespace
@@ -219,17 +228,18 @@ MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::siz
     }
     std::vector<std::uint32_t> local(cap.positions.size(), ~0u);
     std::vector<std::vector<std::uint32_t>> loopOnlyCaps(result.pieces.size());
+    std::vector<std::vector<std::uint32_t>> seams = cutTriangles;
     for (std::uint32_t p = 0; p < pieces.size(); ++p) {
         const std::uint32_t m = mergedOf.at(together.find(p));
         MergedPiece& merged = result.pieces[m];
         for (const CapUse& use : uses[p]) {
             const std::size_t before = merged.mesh.triangleCount();
-            appendCap(merged.mesh, cap, regionTriangles[use.region], use, local, loopOnlyCaps[m]);
+            appendCap(merged.mesh, cap, regionTriangles[use.region], use, local, loopOnlyCaps[m], seams[m]);
             merged.capTriangles += merged.mesh.triangleCount() - before;
         }
     }
     for (std::size_t m = 0; m < result.pieces.size(); ++m) {
-        cancelCoincidentTriangles(result.pieces[m], cutTriangles[m], loopOnlyCaps[m]);
+        cancelCoincidentTriangles(result.pieces[m], cutTriangles[m], loopOnlyCaps[m], std::move(seams[m]));
     }
     return result;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include <glm/geometric.hpp>
 
@@ -253,6 +254,86 @@ bool hasClosedOrientedEdges(const Mesh& mesh, const Welding& welding) {
         if (!std::binary_search(directed.begin(), directed.end(), reverse)) return false;
     }
     return true;
+}
+
+namespace {
+
+/// Open-addressing counter for a few keys (the seam of one cut runs on every
+/// cut, so no node-based map): a power-of-two table at most half full.
+class SmallCounter {
+public:
+    explicit SmallCounter(std::size_t keys) {
+        std::size_t size = 16;
+        while (size < 2 * keys) size *= 2;
+        keys_.assign(size, kEmpty);
+        counts_.assign(size, 0);
+    }
+    /// Adds one to `key`'s count; returns the new count.
+    std::uint32_t add(std::uint64_t key) {
+        std::size_t slot = mix(key) & (keys_.size() - 1);
+        while (keys_[slot] != kEmpty && keys_[slot] != key) slot = (slot + 1) & (keys_.size() - 1);
+        keys_[slot] = key;
+        return ++counts_[slot];
+    }
+
+private:
+    static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+    static std::uint64_t mix(std::uint64_t x) {  // splitmix64's finaliser
+        x ^= x >> 30;
+        x *= 0xbf58476d1ce4e5b9ULL;
+        x ^= x >> 27;
+        x *= 0x94d049bb133111ebULL;
+        return x ^ (x >> 31);
+    }
+    std::vector<std::uint64_t> keys_;
+    std::vector<std::uint32_t> counts_;
+};
+
+/// Welded ids for a few corners by exact position (-0 and +0 are one point).
+std::vector<std::uint32_t> weldCorners(const std::vector<glm::dvec3>& corners) {
+    std::size_t size = 16;
+    while (size < 2 * corners.size()) size *= 2;
+    constexpr std::uint32_t kFree = ~0u;
+    std::vector<std::uint32_t> first(size, kFree);  // slot -> first corner with that position
+    std::vector<std::uint32_t> ids(corners.size());
+    std::vector<std::uint32_t> idOfFirst(corners.size());
+    std::uint32_t next = 0;
+    for (std::uint32_t c = 0; c < corners.size(); ++c) {
+        const glm::dvec3 p = corners[c] + glm::dvec3(0.0);  // -0 + 0 = +0: one bit pattern for zero
+        std::uint64_t h = 0;
+        for (int k = 0; k < 3; ++k) {
+            std::uint64_t bits = 0;
+            std::memcpy(&bits, &p[k], sizeof bits);
+            h = (h ^ bits) * 0x100000001b3ULL + static_cast<std::uint64_t>(k);
+        }
+        std::size_t slot = (h ^ (h >> 29)) & (size - 1);
+        while (first[slot] != kFree && corners[first[slot]] != corners[c]) slot = (slot + 1) & (size - 1);
+        if (first[slot] == kFree) {
+            first[slot] = c;
+            idOfFirst[c] = next++;
+        }
+        ids[c] = idOfFirst[first[slot]];
+    }
+    return ids;
+}
+
+}  // namespace
+
+std::size_t countOverusedEdges(const Mesh& mesh, const std::vector<std::uint32_t>& triangles) {
+    std::vector<glm::dvec3> corners(3 * triangles.size());
+    for (std::size_t i = 0; i < triangles.size(); ++i) {
+        for (std::size_t k = 0; k < 3; ++k) corners[3 * i + k] = mesh.positions[mesh.indices[3 * triangles[i] + k]];
+    }
+    const std::vector<std::uint32_t> ids = weldCorners(corners);
+    SmallCounter directed(corners.size());
+    std::size_t overused = 0;
+    for (std::size_t c = 0; c < corners.size(); ++c) {
+        const std::uint64_t a = ids[c];
+        const std::uint64_t b = ids[c - c % 3 + (c + 1) % 3];
+        if (a == b) ++overused;  // a collapsed edge is no 2-manifold edge either
+        if (directed.add((a << 32) | b) == 2) ++overused;
+    }
+    return overused;
 }
 
 bool isClosed(const Mesh& mesh) { return analyzeMesh(mesh).closed; }

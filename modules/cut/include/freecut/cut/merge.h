@@ -24,6 +24,12 @@ struct MergedPiece {
     /// thickness and is removed from both. Counted here, with its area.
     std::size_t cancelledPairs = 0;
     double cancelledArea = 0.0;
+    /// The seam this cut made: the piece's re-triangulated (split) triangles
+    /// and its cap triangles with two or more loop-point corners. Every
+    /// triangle on an edge with a new (loop) endpoint is one of them, so
+    /// countOverusedEdges (validate.h) over them finds every edge the cut
+    /// made non-manifold; cut.cpp checks it.
+    std::vector<std::uint32_t> seamTriangles;
 };
 
 enum class MergeStatus {

@@ -78,6 +78,14 @@ struct VolumeProperties {
 [[nodiscard]] bool isOriented(const Mesh& mesh);
 [[nodiscard]] std::size_t componentCount(const Mesh& mesh);
 
+/// The seam check for a cut: over `triangles` (indices into mesh, e.g. the
+/// triangles one cut made on a piece), the edges, welded by position among
+/// those triangles, that they use more than once in one direction. A closed,
+/// oriented, edge-manifold piece has none; as every triangle on an edge with
+/// a new vertex is new, this finds every such defect a cut makes in time
+/// proportional to the seam, not the piece. Empty list: 0.
+[[nodiscard]] std::size_t countOverusedEdges(const Mesh& mesh, const std::vector<std::uint32_t>& triangles);
+
 /// Fast edge check for cutting: every welded edge is used exactly twice, once
 /// in each direction (closed, edge-manifold, oriented). Does not look at
 /// vertex fans; analyzeMesh does. Precondition: welding = weldByPosition(mesh.positions).
