@@ -29,7 +29,12 @@ enum class CutStatus {
     MissesMesh,              ///< the surface crosses no triangle
     EndsInsideMesh,          ///< the stroke ends inside the silhouette: an open path, nothing cut
     SelfIntersectingStroke,  ///< the surface crosses itself inside a triangle
-    GeometryFailure,         ///< a crossed triangle could not be subdivided consistently
+    /// A crossed triangle could not be subdivided consistently, or the caps
+    /// would leave a piece that is not a closed 2-manifold (a cap folding onto
+    /// the mesh where the cut runs along a face, even on finer cap grids).
+    /// Every successful cut is checked for this on the seam it made
+    /// (countOverusedEdges), so a Cut result never holds a broken piece.
+    GeometryFailure,
     CapFailure,              ///< the cut loops could not be capped (they touch in the surface's domain)
 };
 [[nodiscard]] const char* toString(CutStatus status);
