@@ -3,6 +3,7 @@
 // exported pieces read back.
 #include <gtest/gtest.h>
 #include <stb_image.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -50,9 +51,11 @@ class DemoScript : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
         if (!ensureDisplay().ok) return;
-        dir_ = scratchDir() / "demo_script";
-        std::filesystem::remove_all(dir_);
-        std::filesystem::create_directories(dir_);
+        // One folder per process: ctest runs each test of this suite in its own process, in parallel.
+        dir_ = scratchDir() / ("demo_script_" + std::to_string(getpid()));
+        std::error_code ignored;
+        std::filesystem::remove_all(dir_, ignored);
+        std::filesystem::create_directories(dir_, ignored);
         std::ofstream(dir_ / "two.json") << kTwoStrokes;
         run_ = runCommand(FREECUT_DEMO_EXE, "--script " + shellQuoted((dir_ / "two.json").string()) + " --screenshot " +
                                                 shellQuoted((dir_ / "shot.png").string()) + " --export " +
@@ -60,6 +63,11 @@ protected:
                                                 shellQuoted((dir_ / "report.json").string()) + " --size 1280x720");
         std::ifstream in(dir_ / "report.json");
         report_ = nlohmann::json::parse(in, nullptr, false);
+    }
+
+    static void TearDownTestSuite() {
+        std::error_code ignored;
+        std::filesystem::remove_all(dir_, ignored);
     }
 
     void SetUp() override {
