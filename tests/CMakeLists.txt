@@ -109,12 +109,19 @@ if(TARGET freecut_gltf_tests)
       COMMENT "npm ci: gltf-validator, @gltf-transform, draco3d into ${FREECUT_VALIDATOR_DIR}"
       VERBATIM)
     add_custom_target(freecut_gltf_validator ALL DEPENDS ${FREECUT_VALIDATOR_STAMP})
-    add_dependencies(freecut_gltf_tests freecut_gltf_validator)
   else()
     message(STATUS "node or npm not found: the glTF validation tests will skip (and fail under CI=true)")
     set(FREECUT_NODE_EXE "")
   endif()
-  target_compile_definitions(freecut_gltf_tests PRIVATE
-    FREECUT_NODE_EXE="${FREECUT_NODE_EXE}"
-    FREECUT_VALIDATOR_DIR="${FREECUT_VALIDATOR_DIR}")
+  # The demo's exported pieces go through the same tools (gltf_validation.h).
+  foreach(suite freecut_gltf_tests freecut_demo_tests)
+    if(TARGET ${suite})
+      target_compile_definitions(${suite} PRIVATE
+        FREECUT_NODE_EXE="${FREECUT_NODE_EXE}"
+        FREECUT_VALIDATOR_DIR="${FREECUT_VALIDATOR_DIR}")
+      if(TARGET freecut_gltf_validator)
+        add_dependencies(${suite} freecut_gltf_validator)
+      endif()
+    endif()
+  endforeach()
 endif()

@@ -13,6 +13,7 @@
 
 #include "freecut/cut/validate.h"
 #include "freecut/gltf/gltf.h"
+#include "gltf_validation.h"
 #include "run_command.h"
 #include "test_support.h"
 #include "xvfb_display.h"
@@ -125,6 +126,11 @@ TEST_F(DemoScript, ScreenshotHasManyColoursAndTheOverlay) {
     }
     EXPECT_GT(panel, total / 3) << "the panel's background";
     EXPECT_GT(text, 200u) << "the panel's text";
+}
+
+TEST_F(DemoScript, ExportedPiecesPassTheKhronosValidatorAndASecondReader) {
+    FREECUT_REQUIRE_VALIDATOR();
+    expectFileAcceptedByThirdPartyTools(dir_ / "pieces.glb");
 }
 
 TEST_F(DemoScript, ExportedPiecesAreClosedSolids) {
