@@ -22,4 +22,9 @@ struct ExportOutcome {
 [[nodiscard]] ExportOutcome exportPieces(engine::Registry& registry, const std::string& path,
                                          const gltf::WriteOptions& options = {});
 
+/// Writes one entity (a piece or an uncut object with Transform + MeshData),
+/// e.g. the one a click selected. A dead or meshless entity: ok = false, nothing written.
+[[nodiscard]] ExportOutcome exportEntity(engine::Registry& registry, engine::Entity entity, const std::string& path,
+                                         const gltf::WriteOptions& options = {});
+
 }  // namespace freecut::demo

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "arena.h"
+#include "picking.h"
 #include "freecut/engine/camera.h"
 #include "freecut/engine/lifetime.h"
 #include "freecut/engine/transform.h"
@@ -250,6 +251,7 @@ void handleInput(Game& game, const engine::InputState& input, const InputFocus& 
     if (game.edit) {
         handleCurveEdit(game, input, focus);
     } else if (!focus.uiMouse || game.recorder.recording) {
+        const bool wasDrawing = game.recorder.recording;
         if (const std::optional<Stroke> stroke = engine::recordStroke(game.recorder, input, gameCamera(game))) {
             const std::optional<RuledSurface> surface = game.settings.editBeforeCut ? surfaceOf(*stroke) : std::nullopt;
             if (surface) {
@@ -257,6 +259,9 @@ void handleInput(Game& game, const engine::InputState& input, const InputFocus& 
             } else {
                 applyStroke(game, *stroke);
             }
+        } else if (wasDrawing && !game.recorder.recording && !focus.uiMouse) {
+            // Released before it was a stroke: a click, which selects what is under the cursor.
+            game.selected = pickEntity(game.registry, gameCamera(game), input.cursor);
         }
     }
     if (!focus.uiKeyboard) handleKeys(game, input);

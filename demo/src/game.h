@@ -77,6 +77,7 @@ struct Game {
     std::optional<CurveEdit> edit;          ///< a stroke waiting for Enter (editBeforeCut)
     std::vector<std::string> warnings;      ///< arena loading problems
     glm::vec4 overlayRect{0.0f};            ///< the overlay panel last frame: x, y, width, height (pixels)
+    engine::Entity selected = engine::kNullEntity;  ///< picked by a click (no drag), for "export selected"
 };
 
 /// A new game: the arena spawned, a fresh physics world, empty history.

@@ -135,11 +135,14 @@ void exportSection(Game& game, ExportPanel& panel) {
     char name[256];
     std::snprintf(name, sizeof name, "%s", panel.fileName.c_str());
     if (ImGui::InputText("file", name, sizeof name)) panel.fileName = name;
-    if (ImGui::Button("export all pieces")) {
-        gltf::WriteOptions options;
-        options.draco = panel.draco;
-        options.positionBits = panel.positionBits;
-        panel.last = exportPieces(game.registry, panel.fileName, options);
+    gltf::WriteOptions options;
+    options.draco = panel.draco;
+    options.positionBits = panel.positionBits;
+    if (ImGui::Button("export all pieces")) panel.last = exportPieces(game.registry, panel.fileName, options);
+    ImGui::SameLine();
+    const bool selected = game.registry.alive(game.selected);
+    if (ImGui::Button(selected ? "export selected" : "export selected (click a piece)") && selected) {
+        panel.last = exportEntity(game.registry, game.selected, panel.fileName, options);
     }
     if (!panel.last) return;
     if (panel.last->ok) {

@@ -6,6 +6,9 @@
 #include <GLFW/glfw3.h>  // key codes
 
 #include "freecut/engine/camera.h"
+#include "export_pieces.h"
+#include "freecut/cut/validate.h"
+#include "freecut/gltf/gltf.h"
 #include "game.h"
 #include "test_support.h"
 
@@ -64,6 +67,39 @@ TEST_F(GameTest, AStrokeAcrossTheMiddleOfTheDefaultViewCuts) {
     EXPECT_EQ(pieceCount(game), 0u);
     EXPECT_EQ(sliceables(), 6u);
     EXPECT_FALSE(undoCut(game)) << "nothing left to undo";
+}
+
+TEST_F(GameTest, AClickSelectsThePieceUnderTheCursorAndExportsIt) {
+    drag(kAcrossTheMiddle);
+    ASSERT_GE(pieceCount(game), 2u);
+    // A piece's own centroid, seen from the camera, lies on that piece or on
+    // one in front of it: the click picks a piece, and an empty sky picks nothing.
+    engine::Entity target = engine::kNullEntity;
+    game.registry.each<engine::Piece, engine::Transform>(
+        [&](engine::Entity e, const engine::Piece&, const engine::Transform&) { target = e; });
+    ASSERT_TRUE(game.registry.alive(target));
+    const glm::dvec3 centre(game.registry.get<engine::Transform>(target).world[3]);
+    const glm::dvec2 pixel(engine::worldToPixel(gameCamera(game), centre));
+    frame(pixel, true);
+    frame(pixel, false);
+    ASSERT_TRUE(game.registry.alive(game.selected)) << "a click is no stroke: it selects";
+    EXPECT_NE(game.registry.tryGet<engine::MeshData>(game.selected), nullptr);
+    frame({640.0, 5.0}, true);
+    frame({640.0, 5.0}, false);
+    EXPECT_FALSE(game.registry.alive(game.selected)) << "the sky above the arena";
+
+    frame(pixel, true);
+    frame(pixel, false);
+    ASSERT_TRUE(game.registry.alive(game.selected));
+    const auto path = test::scratchDir() / "selected.glb";
+    const ExportOutcome one = exportEntity(game.registry, game.selected, path.string());
+    ASSERT_TRUE(one.ok) << one.error;
+    EXPECT_EQ(one.pieces, 1u);
+    const gltf::ReadNodesResult read = gltf::readGltfNodes(path.string());
+    ASSERT_TRUE(read.ok) << read.error;
+    ASSERT_EQ(read.nodes.size(), 1u);
+    EXPECT_TRUE(isClosed(read.nodes[0].mesh));
+    EXPECT_FALSE(exportEntity(game.registry, engine::kNullEntity, path.string()).ok) << "nothing selected";
 }
 
 TEST_F(GameTest, EditBeforeCutWaitsForEnterAndUsesTheDraggedCurve) {
