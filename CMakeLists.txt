@@ -22,6 +22,7 @@ option(FREECUT_BUILD_ENGINE "Build the engine runtime (engine/)" ${FREECUT_TOP_L
 option(FREECUT_BUILD_RENDER "Build the engine's renderer (GLFW + OpenGL; needs FREECUT_BUILD_ENGINE)" ${FREECUT_TOP_LEVEL})
 option(FREECUT_ASSERTS "Keep freecut's internal asserts (programmer errors) on in Release" ON)
 option(FREECUT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FREECUT_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; implies ASan + UBSan)" OFF)
 
 # Warnings for our own targets only (third-party headers are included as SYSTEM).
 add_library(freecut_warnings INTERFACE)
@@ -38,6 +39,17 @@ endif()
 
 if(FREECUT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Fuzzing instruments every library (coverage for libFuzzer, ASan, UBSan);
+# the harnesses alone link libFuzzer's main (tests/fuzz/CMakeLists.txt).
+if(FREECUT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FREECUT_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -61,4 +73,7 @@ endif()
 if(FREECUT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(FREECUT_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
