@@ -81,3 +81,30 @@ TEST(GltfRobustness, ByteMutationsOfADracoGlbNeverCrash) {
 
 }  // namespace
 }  // namespace freecut::test
+
+namespace freecut::test {
+namespace {
+
+// Found by fuzz_gltf (tests/fuzz/corpus/gltf/crash-glb-declared-length-below-headers):
+// a GLB header declaring a total length shorter than its own two headers
+// wrapped an unsigned subtraction, and the Draco preflight then searched a
+// JSON chunk view running past the end of the file (heap-buffer-overflow).
+TEST(GltfRobustness, GlbDeclaringLessThanItsHeadersFailsCleanly) {
+    const std::string json = R"({"extensionsUsed":["KHR_draco_mesh_compression"],"asset":{"version":"2.0"}})";
+    std::vector<unsigned char> bytes;
+    auto u32 = [&](std::uint32_t v) {
+        for (int i = 0; i < 4; ++i) bytes.push_back(static_cast<unsigned char>(v >> (8 * i)));
+    };
+    u32(0x46546C67u);  // "glTF"
+    u32(2u);
+    u32(11u);          // total length: less than the 20 bytes of the two headers
+    u32(4096u);        // JSON chunk length, far beyond the file
+    u32(0x4E4F534Au);  // "JSON"
+    bytes.insert(bytes.end(), json.begin(), json.end());
+    const gltf::ReadResult read = gltf::readGltfMemory(bytes, "short.glb");
+    EXPECT_FALSE(read.ok);
+    EXPECT_FALSE(read.error.empty());
+}
+
+}  // namespace
+}  // namespace freecut::test

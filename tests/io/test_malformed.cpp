@@ -222,5 +222,18 @@ TEST(MalformedObj, NonFiniteAttributesAreRejectedToo) {
         << texOut.error;
 }
 
+// Found by fuzz_ply: an element with no properties and a declared count of
+// 10^15 made the reader loop over 10^15 empty records. Such records take no
+// bytes, so the element is skipped at once and the rest of the file reads.
+TEST(MalformedCounts, PropertylessElementWithAHugeCountIsSkipped) {
+    const std::string ply =
+        "ply\nformat ascii 1.0\nelement nothing 1000000000000000\nelement vertex 4\nproperty float x\n"
+        "property float y\nproperty float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n"
+        "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+    const LoadResult result = readPly(bytesOf(ply), "empty-records.ply");
+    ASSERT_TRUE(result.ok) << result.error;
+    EXPECT_EQ(result.mesh.triangleCount(), 4u);
+}
+
 }  // namespace
 }  // namespace freecut::io

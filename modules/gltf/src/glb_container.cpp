@@ -28,7 +28,8 @@ std::optional<GlbChunks> splitGlb(const std::vector<unsigned char>& bytes) {
     const std::size_t jsonLength = readU32(bytes, kHeaderSize);
     if (readU32(bytes, kHeaderSize + 4) != kGlbJsonChunk) return std::nullopt;
     const std::size_t jsonStart = kHeaderSize + kChunkHeaderSize;
-    if (jsonLength > declaredLength - jsonStart) return std::nullopt;
+    // A declared length shorter than the two headers would wrap the subtraction (found by fuzz_gltf).
+    if (declaredLength < jsonStart || jsonLength > declaredLength - jsonStart) return std::nullopt;
 
     GlbChunks chunks;
     chunks.json = std::string_view(reinterpret_cast<const char*>(bytes.data() + jsonStart), jsonLength);

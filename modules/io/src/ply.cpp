@@ -359,6 +359,9 @@ void skipList(Source& source, const PlyProperty& property) {
 template <class Source>
 void skipElement(Source& source, const PlyElement& element) {
     source.progress = {element.name, 0, element.count};
+    // Records without properties take no bytes or tokens: nothing to skip, and
+    // looping over a declared count of 10^15 of them would hang (found by fuzz_ply).
+    if (element.properties.empty()) return;
     if (source.canSkipBytes() && !element.hasLists()) {
         const std::size_t recordSize = element.minBinaryRecordSize();
         if (recordSize != 0 && element.count > source.bytesLeft() / recordSize) {
