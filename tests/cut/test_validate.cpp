@@ -148,3 +148,44 @@ TEST(Validate, WeldingTreatsNegativeZeroAsZero) {
 
 }  // namespace
 }  // namespace freecut
+
+namespace freecut {
+namespace {
+
+std::vector<std::uint32_t> allTriangles(const Mesh& mesh) {
+    std::vector<std::uint32_t> all(mesh.triangleCount());
+    for (std::uint32_t t = 0; t < all.size(); ++t) all[t] = t;
+    return all;
+}
+
+TEST(Validate, SeamCheckFindsNoOverusedEdgeOnAClosedSolid) {
+    const Mesh box = test::makeBox(glm::dvec3(-1.0), glm::dvec3(1.0), 2);
+    EXPECT_EQ(countOverusedEdges(box, allTriangles(box)), 0u);
+    EXPECT_EQ(countOverusedEdges(box, {}), 0u) << "an empty seam";
+}
+
+TEST(Validate, SeamCheckFindsAFoldedPairOnAnEdge) {
+    // A second copy of two adjacent triangles, welded by position to the
+    // first: their shared edge and their outer edges are used twice in one direction.
+    Mesh box = test::makeBox(glm::dvec3(-1.0), glm::dvec3(1.0), 1);
+    const std::size_t triangles = box.triangleCount();
+    for (std::size_t t = 0; t < 2; ++t) {
+        for (int k = 0; k < 3; ++k) {
+            box.positions.push_back(box.positions[box.indices[3 * t + k]]);
+            box.indices.push_back(static_cast<std::uint32_t>(box.positions.size() - 1));
+        }
+    }
+    EXPECT_GT(countOverusedEdges(box, allTriangles(box)), 0u);
+    std::vector<std::uint32_t> copies{static_cast<std::uint32_t>(triangles), static_cast<std::uint32_t>(triangles + 1)};
+    EXPECT_EQ(countOverusedEdges(box, copies), 0u) << "alone, the copies are a plain open patch";
+}
+
+TEST(Validate, SeamCheckCountsACollapsedEdge) {
+    Mesh mesh;
+    mesh.positions = {{0, 0, 0}, {1, 0, 0}, {1, 0, 0}};
+    mesh.indices = {0, 1, 2};
+    EXPECT_EQ(countOverusedEdges(mesh, {0}), 1u);
+}
+
+}  // namespace
+}  // namespace freecut

@@ -1,0 +1,75 @@
+// Cuts the cutter cannot do yet, found by the property test and the soak
+// (their DISABLED_ regressions in test_regressions.cpp wait for the fixes):
+// each must still be safe, either valid pieces or a documented refusal with
+// no pieces. Before the seam check in cut.cpp, four of them returned broken
+// pieces (a non-manifold edge, an empty piece, a zero-volume piece).
+
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "cut_checks.h"
+#include "freecut/cut/cut.h"
+#include "freecut/io/mesh_io.h"
+#include "freecut/io/stroke_io.h"
+#include "primitives.h"
+#include "test_support.h"
+
+namespace freecut {
+namespace {
+
+struct HardCut {
+    const char* name;
+    const char* mesh;    ///< "box-1" (the 12-triangle unit box), an asset (.glb) or a shared mesh
+    const char* stroke;  ///< under tests/data/regressions/
+};
+
+const HardCut kHardCuts[] = {
+    {"box1_perspective_wavy", "box-1", "box1_seed_9835_non_manifold_edge.json"},
+    {"crate_orthographic", "crate.glb", "crate_seed_17583200972833127_non_manifold_edge.json"},
+    {"plank", "plank.glb", "plank_seed_45272326849168019_empty_piece.json"},
+    {"rock", "rock.glb", "rock_seed_55319810132672519_false_ends_inside.json"},
+    {"xyz_cube_cap_crossing", "xyz-calibration-cube-20mm.stl", "xyz_cube_seed_40762091497324929_cap_crossing.json"},
+    {"xyz_cube_zero_volume", "xyz-calibration-cube-20mm.stl", "xyz_cube_seed_40762091497325079_zero_volume_piece.json"},
+};
+
+class HardCutIsSafe : public ::testing::TestWithParam<HardCut> {};
+
+TEST_P(HardCutIsSafe, GivesValidPiecesOrADocumentedRefusal) {
+    const HardCut& c = GetParam();
+    const std::string mesh = c.mesh;
+    Mesh input;
+    if (mesh == "box-1") {
+        input = test::makeBox(glm::dvec3(-1.0), glm::dvec3(1.0), 1);
+    } else {
+        const bool asset = mesh.ends_with(".glb");
+        if (!asset && !test::sharedMeshesAvailable()) GTEST_SKIP() << "../shared/meshes is absent";
+        const io::LoadResult loaded =
+            io::readMeshFile((asset ? test::assetPath(mesh) : test::sharedMesh(mesh)).string());
+        ASSERT_TRUE(loaded.ok) << loaded.error;
+        input = loaded.mesh;
+    }
+    const io::StrokeFileResult strokes = io::readStrokeFile(test::testDataPath("regressions/" + std::string(c.stroke)).string());
+    ASSERT_TRUE(strokes.ok && !strokes.strokes.empty()) << strokes.error;
+    const StrokeSurfaceResult surface = buildRuledSurface(strokes.strokes.front());
+    ASSERT_EQ(surface.status, StrokeStatus::Ok);
+    const Mesh before = input;
+    const CutResult result = cutMesh(input, surface.surface);
+    EXPECT_EQ(input.positions, before.positions) << "the input is never modified";
+    EXPECT_EQ(input.indices, before.indices);
+    if (result.status == CutStatus::Cut) {
+        test::expectValidSolidCut(input, surface.surface, result, c.name);
+        return;
+    }
+    const std::set<CutStatus> documented{CutStatus::GeometryFailure, CutStatus::CapFailure, CutStatus::EndsInsideMesh};
+    EXPECT_EQ(documented.count(result.status), 1u) << toString(result.status);
+    EXPECT_TRUE(result.pieces.empty()) << "a refusal returns no pieces";
+    EXPECT_FALSE(result.message.empty()) << "a refusal says why";
+}
+
+INSTANTIATE_TEST_SUITE_P(Regressions, HardCutIsSafe, ::testing::ValuesIn(kHardCuts),
+                         [](const ::testing::TestParamInfo<HardCut>& hardCut) { return std::string(hardCut.param.name); });
+
+}  // namespace
+}  // namespace freecut
