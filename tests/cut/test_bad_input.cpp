@@ -28,8 +28,11 @@ Mesh unitBox() {
 /// Compared byte for byte: NaN coordinates must compare equal to themselves.
 void expectBitIdentical(const Mesh& mesh, const Mesh& before) {
     ASSERT_EQ(mesh.positions.size(), before.positions.size());
-    EXPECT_EQ(std::memcmp(mesh.positions.data(), before.positions.data(), mesh.positions.size() * sizeof(glm::dvec3)),
-              0);
+    if (!mesh.positions.empty()) {  // memcmp must not see an empty vector's null data
+        EXPECT_EQ(std::memcmp(mesh.positions.data(), before.positions.data(),
+                              mesh.positions.size() * sizeof(glm::dvec3)),
+                  0);
+    }
     EXPECT_EQ(mesh.indices, before.indices);
 }
 

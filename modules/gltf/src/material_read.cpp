@@ -23,6 +23,19 @@ const char* imageMimeType(const std::vector<unsigned char>& bytes) {
     return nullptr;
 }
 
+/// An image's encoded bytes: from its bufferView, checked against the buffer
+/// (a corrupt file may point past it: then none), or as loaded from its URI.
+std::vector<unsigned char> imageBytes(const tinygltf::Model& model, const tinygltf::Image& image) {
+    if (image.bufferView < 0) return image.image;
+    if (static_cast<std::size_t>(image.bufferView) >= model.bufferViews.size()) return {};
+    const tinygltf::BufferView& view = model.bufferViews[static_cast<std::size_t>(image.bufferView)];
+    if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model.buffers.size()) return {};
+    const std::vector<unsigned char>& data = model.buffers[static_cast<std::size_t>(view.buffer)].data;
+    if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset) return {};
+    const auto first = data.begin() + static_cast<std::ptrdiff_t>(view.byteOffset);
+    return {first, first + static_cast<std::ptrdiff_t>(view.byteLength)};
+}
+
 /// The encoded bytes of texture `index` when it is a PNG or JPEG; a warning otherwise.
 void attachTexture(const tinygltf::Model& model, int index, MaterialDesc& desc, std::vector<std::string>& warnings) {
     if (index < 0) return;
@@ -36,7 +49,7 @@ void attachTexture(const tinygltf::Model& model, int index, MaterialDesc& desc, 
         warnings.push_back("texture " + std::to_string(index) + " has no image");
         return;
     }
-    const std::vector<unsigned char>& bytes = model.images[static_cast<std::size_t>(source)].image;
+    const std::vector<unsigned char> bytes = imageBytes(model, model.images[static_cast<std::size_t>(source)]);
     const char* mimeType = imageMimeType(bytes);
     if (mimeType == nullptr) {
         warnings.push_back("material '" + desc.name + "': texture image " + std::to_string(source) +
@@ -72,7 +85,10 @@ bool isMaterial(const tinygltf::Model& model, int index) {
 
 bool keepEncodedImage(tinygltf::Image* image, int, std::string*, std::string*, int, int, const unsigned char* bytes,
                       int size, void*) {
-    if (image != nullptr && bytes != nullptr && size > 0) image->image.assign(bytes, bytes + size);
+    // A bufferView image arrives unchecked (tinygltf trusts its offset and
+    // length): its bytes are read later, bounds-checked (imageBytes).
+    if (image == nullptr || image->bufferView >= 0) return true;
+    if (bytes != nullptr && size > 0) image->image.assign(bytes, bytes + size);
     return true;
 }
 
