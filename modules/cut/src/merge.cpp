@@ -132,14 +132,16 @@ glm::dvec3 faceNormal(const Mesh& mesh, std::size_t t) {
 // of three loop points (`loopOnlyCaps`, increasing) can: a piece triangle
 // has no grid point.
 // `seam` (indices before the removal) becomes piece.seamTriangles (after it).
-void cancelCoincidentTriangles(MergedPiece& piece, const std::vector<std::uint32_t>& cutTriangles,
-                               const std::vector<std::uint32_t>& loopOnlyCaps, std::vector<std::uint32_t>&& seam) {
+// The first `cutCount` seam entries are the piece's re-triangulated triangles.
+void cancelCoincidentTriangles(MergedPiece& piece, std::size_t cutCount, const std::vector<std::uint32_t>& loopOnlyCaps,
+                               std::vector<std::uint32_t>&& seam) {
     Mesh& mesh = piece.mesh;
     std::unordered_map<TriangleKey, std::size_t, TriangleKeyHash> caps;
     caps.reserve(loopOnlyCaps.size());
     for (std::uint32_t t : loopOnlyCaps) caps.emplace(keyOf(mesh, t), t);
     std::vector<bool> removed(mesh.triangleCount(), false);
-    for (std::uint32_t t : cutTriangles) {
+    for (std::size_t i = 0; i < cutCount; ++i) {
+        const std::uint32_t t = seam[i];
         const auto it = caps.find(keyOf(mesh, t));
         if (it == caps.end() || removed[it->second]) continue;
         if (glm::dot(faceNormal(mesh, t), faceNormal(mesh, it->second)) >= 0.0) continue;  // not a zero-thickness pocket
@@ -228,7 +230,10 @@ MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::siz
     }
     std::vector<std::uint32_t> local(cap.positions.size(), ~0u);
     std::vector<std::vector<std::uint32_t>> loopOnlyCaps(result.pieces.size());
-    std::vector<std::vector<std::uint32_t>> seams = cutTriangles;
+    // Each seam starts with the piece's cut triangles; appendCap adds its rim caps.
+    std::vector<std::size_t> cutCounts(result.pieces.size());
+    for (std::size_t m = 0; m < result.pieces.size(); ++m) cutCounts[m] = cutTriangles[m].size();
+    std::vector<std::vector<std::uint32_t>> seams = std::move(cutTriangles);
     for (std::uint32_t p = 0; p < pieces.size(); ++p) {
         const std::uint32_t m = mergedOf.at(together.find(p));
         MergedPiece& merged = result.pieces[m];
@@ -239,7 +244,7 @@ MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::siz
         }
     }
     for (std::size_t m = 0; m < result.pieces.size(); ++m) {
-        cancelCoincidentTriangles(result.pieces[m], cutTriangles[m], loopOnlyCaps[m], std::move(seams[m]));
+        cancelCoincidentTriangles(result.pieces[m], cutCounts[m], loopOnlyCaps[m], std::move(seams[m]));
     }
     return result;
 }
