@@ -349,11 +349,7 @@ bool writesDraco(const Arguments& args) {
 
 freecut::gltf::ExportNode pieceNode(const std::vector<Piece>& pieces, std::size_t i, bool recenter) {
     freecut::gltf::ExportNode node{"piece_" + std::to_string(i), pieces[i].mesh, {}};
-    if (recenter) {
-        node.translation = freecut::volumeProperties(node.mesh).centroid;
-        for (glm::dvec3& p : node.mesh.positions) p -= node.translation;
-    }
-    return node;
+    return recenter ? freecut::gltf::recentered(std::move(node)) : node;
 }
 
 // One .glb at `path`; adds its size to `bytes`.

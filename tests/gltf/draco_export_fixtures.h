@@ -75,10 +75,8 @@ inline std::vector<gltf::ExportNode> cutCrateNodes(const Mesh& crate, bool recen
     const double above = box.max.z + 1.0;
     const std::vector<glm::dvec3> line{{box.min.x - 1.0, 0.013, above}, {box.max.x + 1.0, 0.021, above}};
     std::vector<gltf::ExportNode> nodes = cutIntoNodes(crate, downwardStroke(line, StrokeMode::Line));
-    for (gltf::ExportNode& node : nodes) {
-        if (!recenter) continue;
-        node.translation = volumeProperties(node.mesh).centroid;
-        for (glm::dvec3& p : node.mesh.positions) p -= node.translation;
+    if (recenter) {
+        for (gltf::ExportNode& node : nodes) node = gltf::recentered(std::move(node));
     }
     return nodes;
 }

@@ -446,6 +446,13 @@ bool guarded(const std::string& context, std::string& error, Body&& body) {
 
 }  // namespace
 
+ExportNode recentered(ExportNode node) {
+    const glm::dvec3 centroid = volumeProperties(node.mesh).centroid;
+    for (glm::dvec3& p : node.mesh.positions) p -= centroid;
+    node.translation += centroid;
+    return node;
+}
+
 EncodeResult encodeGlb(const std::vector<ExportNode>& nodes, const WriteOptions& options) {
     EncodeResult result;
     result.ok = guarded("", result.error, [&] {

@@ -85,6 +85,11 @@ struct ExportNode {
     glm::dvec3 translation{0.0};  ///< node translation (pieces recentred on their centroid)
 };
 
+/// `node` with its mesh moved around its volume centroid and the node's
+/// translation carrying it back there, as the engine spawns pieces (the scene
+/// is unchanged).
+[[nodiscard]] ExportNode recentered(ExportNode node);
+
 struct WriteOptions {
     MaterialDesc surface{"surface", {0.8f, 0.8f, 0.8f, 1.0f}, 0.0f, 0.8f, {}};  ///< slot Surface
     MaterialDesc interior{"interior", {0.85f, 0.3f, 0.25f, 1.0f}, 0.0f, 0.9f, {}};  ///< slot Interior
