@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdio>
 #include <functional>
 
@@ -52,14 +53,9 @@ struct KnownFailure {
     std::uint64_t seed;
     const char* regression;
 };
-constexpr KnownFailure kKnownFailures[] = {
-    {"crate.glb", 17583200972833127u, "Regression.DISABLED_CrateOrthographicCutLeavesANonManifoldEdge"},
-    {"plank.glb", 45272326849168019u, "Regression.DISABLED_PlankCutReturnsAnEmptyPiece"},
-    {"rock.glb", 55319810132672519u, "Regression.DISABLED_RockCutIsFalselyEndsInsideMesh"},
-    {"xyz-calibration-cube-20mm.stl", 40762091497324929u, "Regression.DISABLED_CalibrationCubeCapSegmentsOverlap"},
-    {"xyz-calibration-cube-20mm.stl", 40762091497325079u,
-     "Regression.DISABLED_CalibrationCubeCutMakesAZeroVolumePiece"},
-};
+// None at present (the last five were fixed with their regressions); an
+// entry reads {"crate.glb", 17583200972833127u, "Regression.DISABLED_..."}.
+constexpr std::array<KnownFailure, 0> kKnownFailures{};
 
 const KnownFailure* knownFailure(const std::string& mesh, std::uint64_t seed) {
     for (const KnownFailure& known : kKnownFailures) {

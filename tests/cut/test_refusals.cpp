@@ -1,8 +1,8 @@
-// Cuts the cutter cannot do yet, found by the property test and the soak
-// (their DISABLED_ regressions in test_regressions.cpp wait for the fixes):
-// each must still be safe, either valid pieces or a documented refusal with
-// no pieces. Before the seam check in cut.cpp, four of them returned broken
-// pieces (a non-manifold edge, an empty piece, a zero-volume piece).
+// Cuts the cutter could not do when the property test and the soak found
+// them (their regressions in test_regressions.cpp now cut them): each must
+// stay safe, either valid pieces or a documented refusal with no pieces.
+// Before the seam check in cut.cpp, four of them returned broken pieces (a
+// non-manifold edge, an empty piece, a zero-volume piece).
 
 #include <set>
 #include <string>

@@ -98,10 +98,8 @@ namespace freecut {
 namespace {
 
 // Found by the property test at scale (test_cut_at_scale.cpp, issue 9) and
-// not fixed yet: the split and caps stages they point at are being
-// restructured at the same time. Each stays DISABLED_ (never reported as
-// passing) until its fix lands; CutAtScale skips the same seeds by name
-// (kKnownFailures there). The stroke files replay them bit for bit.
+// by tools/soak; the stroke files replay them bit for bit. Each was refused
+// (GeometryFailure, CapFailure or a false EndsInsideMesh) until its fix.
 void expectSolidCutOfFile(const Mesh& mesh, const std::string& strokeFile, const std::string& label) {
     const StrokeSurfaceResult surface = buildRuledSurface(strokeFrom(strokeFile));
     ASSERT_EQ(surface.status, StrokeStatus::Ok);
@@ -114,46 +112,80 @@ Mesh loadedMesh(const std::filesystem::path& path) {
     return loaded.mesh;
 }
 
-// An orthographic zigzag over crate.glb: one piece has an edge with four triangles.
-TEST(Regression, DISABLED_CrateOrthographicCutLeavesANonManifoldEdge) {
+// An orthographic zigzag over crate.glb runs along a face: the cap and the
+// piece triangulated the same polygon of loop points in the face's plane
+// with other diagonals (an edge with four triangles). The cap's triangles in
+// the face's plane are now subtracted from the face (merge.h).
+TEST(Regression, CrateOrthographicZigzagAlongAFaceSubtractsTheCapFromTheFace) {
     expectSolidCutOfFile(loadedMesh(test::assetPath("crate.glb")),
                          "crate_seed_17583200972833127_non_manifold_edge.json", "crate seed 17583200972833127");
 }
 
 // Found by tools/soak (mesh box-1, seed 9835): a perspective wavy stroke
-// over the 12-triangle unit box leaves a piece with an edge of four
-// triangles, the smallest input that shows this failure.
-TEST(Regression, DISABLED_TwelveTriangleBoxPerspectiveCutLeavesANonManifoldEdge) {
+// along the 12-triangle unit box's top face; loop points 8-35 all lie on
+// z = 1 and the piece's fan and the cap's triangles of them overlapped there
+// (the smallest input of the crate failure above).
+TEST(Regression, TwelveTriangleBoxWavyCutAlongAFaceSubtractsTheCapFromTheFace) {
     const Mesh box = test::makeBox(glm::dvec3(-1.0), glm::dvec3(1.0), 1);
     expectSolidCutOfFile(box, "box1_seed_9835_non_manifold_edge.json", "box-1 seed 9835");
 }
 
-// A cut of plank.glb returns a piece with no triangles.
-TEST(Regression, DISABLED_PlankCutReturnsAnEmptyPiece) {
+// A cut of plank.glb shaves off a flat sliver: one piece triangle and one
+// cap triangle on the same three loop points, which cancel, leaving a piece
+// with no triangles. Such a piece is dropped (merge.cpp).
+TEST(Regression, PlankCutDropsTheFlatSliverItShaves) {
     expectSolidCutOfFile(loadedMesh(test::assetPath("plank.glb")), "plank_seed_45272326849168019_empty_piece.json",
                          "plank seed 45272326849168019");
 }
 
-// A stroke whose ends are far outside rock.glb's silhouette is reported as
-// ending inside it (an odd-degree path where the cut loops are closed).
-TEST(Regression, DISABLED_RockCutIsFalselyEndsInsideMesh) {
+// A stroke whose ends are far outside rock.glb's silhouette was reported as
+// ending inside it: the surface crosses one mesh edge twice, both triangles
+// of the edge had a straight chord between the two crossings, and one of
+// the two was dropped as a repeat (an odd-degree path). Both are dropped now
+// (cut_paths.cpp): the two-node loop they make encloses nothing.
+TEST(Regression, RockEdgeCrossedTwiceIsNoFalseEndsInsideMesh) {
     expectSolidCutOfFile(loadedMesh(test::assetPath("rock.glb")), "rock_seed_55319810132672519_false_ends_inside.json",
                          "rock seed 55319810132672519");
 }
 
-// A cut of the 20 mm calibration cube's lettering: two consecutive loop
-// segments overlap in (u, v) and the cap cannot be triangulated.
-TEST(Regression, DISABLED_CalibrationCubeCapSegmentsOverlap) {
+// A cut of the 20 mm calibration cube's lettering: the surface crosses a
+// lettering edge twice and the two straight chords there made a loop of two
+// points, whose two segments overlap in (u, v): the cap could not be
+// triangulated. Such a loop encloses nothing and is dropped (cut_paths.cpp).
+TEST(Regression, CalibrationCubeEdgeCrossedTwiceMakesNoTwoPointLoop) {
     FREECUT_REQUIRE_SHARED_MESHES();
     expectSolidCutOfFile(loadedMesh(test::sharedMesh("xyz-calibration-cube-20mm.stl")),
                          "xyz_cube_seed_40762091497324929_cap_crossing.json", "xyz cube seed 40762091497324929");
 }
 
-// A cut of the calibration cube returns a closed piece of zero volume.
-TEST(Regression, DISABLED_CalibrationCubeCutMakesAZeroVolumePiece) {
+// A cut of the calibration cube made a closed piece of zero volume (a flat
+// sliver whose faces and cap cancel): it is dropped now, the cut is valid.
+TEST(Regression, CalibrationCubeCutMakesNoZeroVolumePiece) {
     FREECUT_REQUIRE_SHARED_MESHES();
     expectSolidCutOfFile(loadedMesh(test::sharedMesh("xyz-calibration-cube-20mm.stl")),
                          "xyz_cube_seed_40762091497325079_zero_volume_piece.json", "xyz cube seed 40762091497325079");
+}
+
+}  // namespace
+}  // namespace freecut
+
+namespace freecut {
+namespace {
+
+// Found by tools/soak (mesh box-1, seed 73327): a piece came back with a
+// non-manifold vertex, a loop point where two closed fans of the piece
+// touch, which the seam's edge check could not see. The seam check now
+// counts such pinched loop points (merge.h) and the cut is redone.
+TEST(Regression, TwelveTriangleBoxCutIsNotPinchedAtALoopPoint) {
+    expectSolidCutOfFile(test::makeBox(glm::dvec3(-1.0), glm::dvec3(1.0), 1), "box1_seed_73327_pinched_vertex.json",
+                         "box-1 seed 73327");
+}
+
+// Found by tools/soak (rock.glb, seed 5035): a second edge crossed twice
+// (see RockEdgeCrossedTwiceIsNoFalseEndsInsideMesh), there a CapFailure.
+TEST(Regression, RockEdgeCrossedTwiceMakesNoTwoPointLoop) {
+    expectSolidCutOfFile(loadedMesh(test::assetPath("rock.glb")), "rock_seed_5035_edge_crossed_twice.json",
+                         "rock seed 5035");
 }
 
 }  // namespace

@@ -107,6 +107,11 @@ namespace {
 
 /// Tries of the caps stage, each with a cap grid twice as fine as the last.
 constexpr int kCapAttempts = 3;
+/// Per grid, first a plain merge, then one that subtracts the cap triangles
+/// lying in a face's plane from the face (merge.h): that subtraction is only
+/// needed where the cut runs along a face, and it can pinch a piece where
+/// the plain merge leaves a valid one.
+constexpr int kMergeTries = 2;
 /// A closed piece whose volume is below this fraction of the diagonal cubed
 /// is a zero-thickness double layer (rounding leaves ~1e-16 relative), not a chip.
 constexpr double kMinPieceVolumeRelative = 1e-14;
@@ -118,7 +123,7 @@ enum class SeamOutcome { Closed, Open, Failed };
 /// finer grid). Failed: result holds the failure status already.
 SeamOutcome capAndMerge(const RuledSurface& surface, const LoopGeometry& loops, SplitResult& split,
                         std::size_t loopCount, const BoundingBox& box, const CutOptions& options, int attempt,
-                        CutResult& result) {
+                        bool subtractCoplanar, CutResult& result) {
     Clock::time_point stage = Clock::now();
     CapOptions capOptions;
     const double finer = std::ldexp(1.0, -attempt);
@@ -137,7 +142,8 @@ SeamOutcome capAndMerge(const RuledSurface& surface, const LoopGeometry& loops, 
     result.capParameters = caps.cap.parameters;
     result.stats.degenerateFaces = split.degenerateTriangles + countDegenerateCapTriangles(caps.cap, degenerateAreaThreshold(box));
     stage = Clock::now();
-    MergeResult merged = mergeCaps(std::move(split.pieces), caps.cap, loopCount);
+    MergeResult merged = mergeCaps(std::move(split.pieces), caps.cap, loopCount,
+                                   subtractCoplanar ? kCoplanarRelative * box.diagonal() : 0.0);
     result.stats.ms.merge += millisecondsSince(stage);
     if (merged.status != MergeStatus::Ok) {
         result = failure(std::move(result), CutStatus::CapFailure, "a cap region has no piece on one side");
@@ -157,7 +163,8 @@ SeamOutcome capAndMerge(const RuledSurface& surface, const LoopGeometry& loops, 
         const VolumeProperties properties = volumeProperties(piece.mesh, 0.5 * (box.min + box.max));
         piece.volume = properties.volume;
         piece.centroid = properties.centroid;
-        closed = closed && piece.volume > minVolume && countOverusedEdges(piece.mesh, seam) == 0;
+        closed = closed && piece.volume > minVolume && mergedPiece.pinchedVertices == 0 &&
+                 countOverusedEdges(piece.mesh, seam) == 0;
         result.pieces.push_back(std::move(piece));
     }
     return closed ? SeamOutcome::Closed : SeamOutcome::Open;
@@ -240,10 +247,11 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
         // merge consumes its pieces); only a failed try costs anything.
         for (int attempt = 0;; ++attempt) {
             if (attempt > 0) split = splitMesh(mesh, welding, paths, degenerateAreaThreshold(box));
-            const SeamOutcome outcome = capAndMerge(surface, loops, split, paths.loops.size(), box, options, attempt, result);
+            const SeamOutcome outcome = capAndMerge(surface, loops, split, paths.loops.size(), box, options,
+                                                    attempt / kMergeTries, attempt % kMergeTries == 1, result);
             if (outcome == SeamOutcome::Closed) break;
             if (outcome == SeamOutcome::Failed) return result;
-            if (attempt + 1 == kCapAttempts) {
+            if (attempt + 1 == kCapAttempts * kMergeTries) {
                 return failure(std::move(result), CutStatus::GeometryFailure,
                                "the caps would leave a piece that is not a closed 2-manifold (a cap folds onto the "
                                "mesh where the cut runs along a face); nothing was cut");

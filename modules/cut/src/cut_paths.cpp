@@ -323,24 +323,48 @@ std::uint64_t nodeKey(const PathNode& node) {
 
 // Removes a straight chord that repeats another's end nodes: a cut running
 // along a mesh edge is seen by both triangles of that edge, and a triangle
-// seen edge-on can pair the same two events both ways.
+// seen edge-on can pair the same two events both ways (one of the two is
+// kept). Two straight chords of different triangles joining the same two
+// nodes, not both vertices, are both removed: two triangles share at most
+// one edge, so both nodes lie on that edge and the chords run along it. The
+// surface crosses the edge twice there (it shaves the edge's dihedral tip
+// within the chord tolerance), and the two-node loop they make encloses
+// nothing: keeping one chord would leave an open path, keeping both a loop
+// whose cap has no area.
 void dropRepeatedChords(CutPaths& paths) {
-    std::unordered_map<std::uint64_t, std::vector<std::uint64_t>> seen;  // start key -> end keys
+    struct Seen {
+        std::uint64_t end;
+        std::size_t kept;  // index in `kept`
+    };
+    std::unordered_map<std::uint64_t, std::vector<Seen>> seen;  // start key -> end keys
     std::vector<TriangleChord> kept;
+    std::vector<bool> dropped;
     kept.reserve(paths.chords.size());
     for (const TriangleChord& chord : paths.chords) {
         if (chord.interiorBegin == chord.interiorEnd) {
             const bool alongEdge = chord.start.kind == PathNode::Kind::Vertex && chord.end.kind == PathNode::Kind::Vertex;
             std::uint64_t a = nodeKey(chord.start), b = nodeKey(chord.end);
             if (a > b) std::swap(a, b);
-            std::vector<std::uint64_t>& ends = seen[a];
-            const bool repeated = std::find(ends.begin(), ends.end(), b) != ends.end();
-            const bool sameTriangle = !kept.empty() && kept.back().triangle == chord.triangle;
-            if (repeated && (alongEdge || sameTriangle)) continue;
-            ends.push_back(b);
+            std::vector<Seen>& ends = seen[a];
+            const auto repeated = std::find_if(ends.begin(), ends.end(), [b](const Seen& s) { return s.end == b; });
+            if (repeated != ends.end()) {
+                const bool sameTriangle = kept[repeated->kept].triangle == chord.triangle;
+                if (alongEdge || sameTriangle) continue;
+                if (!dropped[repeated->kept]) {
+                    dropped[repeated->kept] = true;
+                    continue;
+                }
+            }
+            ends.push_back({b, kept.size()});
         }
         kept.push_back(chord);
+        dropped.push_back(false);
     }
+    std::size_t out = 0;
+    for (std::size_t c = 0; c < kept.size(); ++c) {
+        if (!dropped[c]) kept[out++] = kept[c];
+    }
+    kept.resize(out);
     paths.chords = std::move(kept);
 }
 

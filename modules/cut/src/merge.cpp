@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <numbers>
 #include <unordered_map>
 
 #include <glm/geometric.hpp>
 
 #include "freecut/cut/validate.h"
 
+#include "polygon_triangulate.h"
 #include "union_find.h"
 
 namespace freecut {
@@ -127,19 +130,219 @@ glm::dvec3 faceNormal(const Mesh& mesh, std::size_t t) {
     return glm::cross(mesh.positions[mesh.indices[3 * t + 1]] - a, mesh.positions[mesh.indices[3 * t + 2]] - a);
 }
 
+struct PositionHash {
+    std::size_t operator()(const glm::dvec3& p) const {
+        return std::hash<double>{}(p.x) * 7 + std::hash<double>{}(p.y) * 3 + std::hash<double>{}(p.z);
+    }
+};
+
+// A plane of the piece's surface that cap triangles of three loop points
+// lie in, with the opposite orientation: where a cut runs along a mesh face,
+// the cap and the piece both fill parts of that face with triangles of loop
+// points (three points fix a triangle, but a polygon of loop points has many
+// triangulations, and the piece's may include the face's corners). Their
+// overlap has no thickness. The piece's triangles in the plane minus the
+// cap's is the face as it is after the cut: it replaces both (cancelled).
+class CoplanarOverlap {
+public:
+    CoplanarOverlap(Mesh& mesh, std::vector<bool>& removed, double planeTolerance)
+        : mesh_(mesh), removed_(removed), tolerance_(planeTolerance) {}
+
+    /// `cut`: the piece's re-triangulated triangles, `caps`: its cap
+    /// triangles of three loop points (those not cancelled yet). Appends the
+    /// new piece triangles to the mesh and to `made`; false when an overlap
+    /// is not a plain subtraction (the seam check then refuses the cut).
+    bool resolve(const std::vector<std::uint32_t>& cut, const std::vector<std::uint32_t>& caps,
+                 std::vector<std::uint32_t>& made, std::size_t& cancelledCaps, double& cancelledArea) {
+        std::unordered_map<glm::dvec3, std::vector<std::uint32_t>, PositionHash> cutAt;
+        for (std::uint32_t t : cut) {
+            if (removed_[t]) continue;
+            for (int k = 0; k < 3; ++k) cutAt[corner(t, k)].push_back(t);
+        }
+        std::vector<bool> done(mesh_.triangleCount(), false);
+        for (std::uint32_t c : caps) {
+            if (removed_[c] || done[c]) continue;
+            std::uint32_t plane = ~0u;
+            for (int k = 0; k < 3 && plane == ~0u; ++k) {
+                const auto it = cutAt.find(corner(c, k));
+                if (it == cutAt.end()) continue;
+                for (std::uint32_t t : it->second) {
+                    if (!removed_[t] && inPlaneOf(c, t) && glm::dot(normal(c), normal(t)) < 0.0) {
+                        plane = t;
+                        break;
+                    }
+                }
+            }
+            if (plane == ~0u) continue;
+            std::vector<std::uint32_t> faces, holes;
+            for (std::uint32_t t : cut) {
+                if (!removed_[t] && inPlaneOf(t, plane) && glm::dot(normal(t), normal(plane)) > 0.0) faces.push_back(t);
+            }
+            for (std::uint32_t h : caps) {
+                if (!removed_[h] && !done[h] && inPlaneOf(h, plane) && glm::dot(normal(h), normal(plane)) < 0.0) {
+                    holes.push_back(h);
+                    done[h] = true;
+                }
+            }
+            if (!subtract(faces, holes, plane, cutAt, made)) return false;
+            cancelledCaps += holes.size();
+            for (std::uint32_t h : holes) cancelledArea += triangleArea(mesh_, h);
+        }
+        return true;
+    }
+
+private:
+    [[nodiscard]] const glm::dvec3& corner(std::uint32_t t, int k) const { return mesh_.positions[mesh_.indices[3 * t + k]]; }
+    [[nodiscard]] glm::dvec3 normal(std::uint32_t t) const {
+        return glm::cross(corner(t, 1) - corner(t, 0), corner(t, 2) - corner(t, 0));
+    }
+    // Every corner of a within the tolerance of b's plane.
+    [[nodiscard]] bool inPlaneOf(std::uint32_t a, std::uint32_t b) const {
+        const glm::dvec3 n = normal(b);
+        const double length = glm::length(n);
+        if (!(length > 0.0)) return false;
+        for (int k = 0; k < 3; ++k) {
+            if (std::abs(glm::dot(corner(a, k) - corner(b, 0), n)) > tolerance_ * length) return false;
+        }
+        return true;
+    }
+
+    // faces - holes as a planar chain: the directed edges left once the two
+    // directions of each edge cancel bound the part of the faces the holes
+    // do not cover; each of their cycles is ear-clipped into new triangles.
+    bool subtract(const std::vector<std::uint32_t>& faces, const std::vector<std::uint32_t>& holes, std::uint32_t plane,
+                  const std::unordered_map<glm::dvec3, std::vector<std::uint32_t>, PositionHash>& cutAt,
+                  std::vector<std::uint32_t>& made) {
+        std::vector<std::uint32_t> vertexOf;  // local id -> piece vertex (a surface one where the faces have it)
+        std::unordered_map<glm::dvec3, int, PositionHash> idOf;
+        auto id = [&](std::uint32_t t, int k) {
+            const glm::dvec3& p = corner(t, k);
+            const auto [it, fresh] = idOf.try_emplace(p, static_cast<int>(vertexOf.size()));
+            if (fresh) {
+                std::uint32_t vertex = mesh_.indices[3 * t + k];
+                const auto surface = cutAt.find(p);
+                if (surface != cutAt.end()) {
+                    const std::uint32_t s = surface->second.front();
+                    for (int j = 0; j < 3; ++j) {
+                        if (corner(s, j) == p) vertex = mesh_.indices[3 * s + j];
+                    }
+                }
+                vertexOf.push_back(vertex);
+            }
+            return it->second;
+        };
+        std::unordered_map<std::uint64_t, int> net;  // directed (a, b): uses a -> b minus uses b -> a
+        auto add = [&](int a, int b) {
+            if (a < b) {
+                ++net[(std::uint64_t(a) << 32) | std::uint32_t(b)];
+            } else {
+                --net[(std::uint64_t(b) << 32) | std::uint32_t(a)];
+            }
+        };
+        for (const std::vector<std::uint32_t>* list : {&faces, &holes}) {
+            for (std::uint32_t t : *list) {
+                const int a = id(t, 0), b = id(t, 1), c = id(t, 2);
+                add(a, b);
+                add(b, c);
+                add(c, a);
+            }
+        }
+        // The plane's frame, counter-clockwise seen from the faces' outside.
+        const glm::dvec3 n = glm::normalize(normal(plane));
+        const glm::dvec3 x = glm::normalize(corner(plane, 1) - corner(plane, 0));
+        const glm::dvec3 y = glm::cross(n, x);
+        std::vector<glm::dvec2> planar(vertexOf.size());
+        for (const auto& [p, i] : idOf) planar[i] = {glm::dot(p - corner(plane, 0), x), glm::dot(p - corner(plane, 0), y)};
+        std::vector<std::vector<int>> outgoing(vertexOf.size());
+        std::size_t edges = 0;
+        for (const auto& [key, count] : net) {
+            if (count == 0) continue;
+            if (count != 1 && count != -1) return false;  // the faces overlap themselves, or a hole is covered twice
+            const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
+            if (count > 0) {
+                outgoing[a].push_back(b);
+            } else {
+                outgoing[b].push_back(a);
+            }
+            ++edges;
+        }
+        std::vector<std::array<int, 3>> triangles;
+        std::size_t walked = 0;
+        for (int start = 0; start < static_cast<int>(outgoing.size()); ++start) {
+            while (!outgoing[start].empty()) {
+                std::vector<int> cycle{start};
+                int from = start, at = takeNext(outgoing, planar, -1, start);
+                while (at != start) {
+                    if (at < 0 || cycle.size() > edges) return false;
+                    cycle.push_back(at);
+                    const int next = takeNext(outgoing, planar, from, at);
+                    from = at;
+                    at = next;
+                }
+                walked += cycle.size();
+                if (!detail::triangulatePolygon(planar, cycle, triangles)) return false;  // clockwise: a hole not inside the faces
+            }
+        }
+        if (walked != edges) return false;
+        const MaterialSlot material = mesh_.material(plane);
+        for (std::uint32_t t : faces) removed_[t] = true;
+        for (std::uint32_t h : holes) removed_[h] = true;
+        for (const auto& tri : triangles) {
+            made.push_back(static_cast<std::uint32_t>(mesh_.triangleCount()));
+            mesh_.indices.insert(mesh_.indices.end(), {vertexOf[tri[0]], vertexOf[tri[1]], vertexOf[tri[2]]});
+            if (!mesh_.materials.empty()) mesh_.materials.push_back(material);
+            removed_.push_back(false);
+        }
+        return true;
+    }
+
+    // Takes the edge out of `at` that turns most to the right coming from
+    // `from` (any edge at the start), so that regions touching at a vertex
+    // are walked as separate cycles.
+    static int takeNext(std::vector<std::vector<int>>& outgoing, const std::vector<glm::dvec2>& planar, int from, int at) {
+        std::vector<int>& out = outgoing[at];
+        if (out.empty()) return -1;
+        std::size_t best = 0;
+        if (from >= 0 && out.size() > 1) {
+            const glm::dvec2 back = planar[from] - planar[at];
+            double bestAngle = 0.0;
+            for (std::size_t i = 0; i < out.size(); ++i) {
+                const glm::dvec2 d = planar[out[i]] - planar[at];
+                double clockwise = std::atan2(d.x * back.y - d.y * back.x, glm::dot(back, d));
+                if (clockwise <= 0.0) clockwise += 2.0 * std::numbers::pi;
+                if (i == 0 || clockwise < bestAngle) {
+                    best = i;
+                    bestAngle = clockwise;
+                }
+            }
+        }
+        const int next = out[best];
+        out.erase(out.begin() + static_cast<std::ptrdiff_t>(best));
+        return next;
+    }
+
+    Mesh& mesh_;
+    std::vector<bool>& removed_;
+    double tolerance_;
+};
+
 // Removes each cap triangle that coincides with one of the piece's
-// re-triangulated triangles, together with that triangle. Only cap triangles
-// of three loop points (`loopOnlyCaps`, increasing) can: a piece triangle
-// has no grid point.
-// `seam` (indices before the removal) becomes piece.seamTriangles (after it).
+// re-triangulated triangles, together with that triangle, then subtracts the
+// remaining cap triangles that lie in the plane of the piece's own
+// (CoplanarOverlap). Only cap triangles of three loop points
+// (`loopOnlyCaps`, increasing) can: a piece triangle has no grid point.
+// `seam` (indices before the removal) becomes piece.seamTriangles (after it,
+// with the triangles made for the subtraction).
 // The first `cutCount` seam entries are the piece's re-triangulated triangles.
 void cancelCoincidentTriangles(MergedPiece& piece, std::size_t cutCount, const std::vector<std::uint32_t>& loopOnlyCaps,
-                               std::vector<std::uint32_t>&& seam) {
+                               std::vector<std::uint32_t>&& seam, double planeTolerance) {
     Mesh& mesh = piece.mesh;
+    const std::size_t firstCap = mesh.triangleCount() - piece.capTriangles;
     std::unordered_map<TriangleKey, std::size_t, TriangleKeyHash> caps;
     caps.reserve(loopOnlyCaps.size());
     for (std::uint32_t t : loopOnlyCaps) caps.emplace(keyOf(mesh, t), t);
     std::vector<bool> removed(mesh.triangleCount(), false);
+    std::size_t cancelledCaps = 0;
     for (std::size_t i = 0; i < cutCount; ++i) {
         const std::uint32_t t = seam[i];
         const auto it = caps.find(keyOf(mesh, t));
@@ -147,32 +350,118 @@ void cancelCoincidentTriangles(MergedPiece& piece, std::size_t cutCount, const s
         if (glm::dot(faceNormal(mesh, t), faceNormal(mesh, it->second)) >= 0.0) continue;  // not a zero-thickness pocket
         removed[t] = removed[it->second] = true;
         ++piece.cancelledPairs;
+        ++cancelledCaps;
         piece.cancelledArea += triangleArea(mesh, t);
     }
-    if (piece.cancelledPairs == 0) {
+    std::vector<std::uint32_t> made;
+    if (!loopOnlyCaps.empty() && planeTolerance > 0.0) {
+        const std::vector<std::uint32_t> cut(seam.begin(), seam.begin() + static_cast<std::ptrdiff_t>(cutCount));
+        CoplanarOverlap overlap(mesh, removed, planeTolerance);
+        std::size_t subtracted = 0;
+        // On failure what was subtracted stays; the seam check finds the rest.
+        (void)overlap.resolve(cut, loopOnlyCaps, made, subtracted, piece.cancelledArea);
+        cancelledCaps += subtracted;
+    }
+    if (cancelledCaps == 0) {
         piece.seamTriangles = std::move(seam);
         return;
     }
-    std::vector<std::uint32_t> keptIndex(mesh.triangleCount());
-    std::size_t kept = 0;
-    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
-        keptIndex[t] = static_cast<std::uint32_t>(kept);
+    // The piece's own triangles, those made by the subtraction, then the caps (Piece::capTriangles are the last).
+    const std::size_t total = mesh.triangleCount();
+    std::vector<std::uint32_t> order;
+    order.reserve(total);
+    for (std::size_t t = 0; t < firstCap; ++t) order.push_back(static_cast<std::uint32_t>(t));
+    order.insert(order.end(), made.begin(), made.end());
+    for (std::size_t t = firstCap; t < total - made.size(); ++t) order.push_back(static_cast<std::uint32_t>(t));
+    std::vector<std::uint32_t> keptIndex(total);
+    Mesh compacted;
+    compacted.indices.reserve(mesh.indices.size());
+    if (!mesh.materials.empty()) compacted.materials.reserve(total);
+    for (std::uint32_t t : order) {
+        keptIndex[t] = static_cast<std::uint32_t>(compacted.triangleCount());
         if (removed[t]) continue;
-        for (int k = 0; k < 3; ++k) mesh.indices[3 * kept + k] = mesh.indices[3 * t + k];
-        if (!mesh.materials.empty()) mesh.materials[kept] = mesh.materials[t];
-        ++kept;
+        compacted.indices.insert(compacted.indices.end(), mesh.indices.begin() + 3 * t, mesh.indices.begin() + 3 * t + 3);
+        if (!mesh.materials.empty()) compacted.materials.push_back(mesh.materials[t]);
     }
-    mesh.indices.resize(3 * kept);
-    if (!mesh.materials.empty()) mesh.materials.resize(kept);
-    piece.capTriangles -= piece.cancelledPairs;
+    mesh.indices = std::move(compacted.indices);
+    mesh.materials = std::move(compacted.materials);
+    piece.capTriangles -= cancelledCaps;
     for (std::uint32_t t : seam) {
+        if (!removed[t]) piece.seamTriangles.push_back(keptIndex[t]);
+    }
+    for (std::uint32_t t : made) {
         if (!removed[t]) piece.seamTriangles.push_back(keptIndex[t]);
     }
 }
 
+// Loop points where the piece's surface touches itself: the triangles
+// around the point make more than one closed fan (two parts of the piece
+// meeting at one point, e.g. where a subtraction left a face in two parts,
+// or a cut across one arm of a ring). Only the cut's triangles are looked
+// at (the seam and the caps); a point where they do not close a fan (a mesh
+// vertex with uncut triangles around it) is skipped.
+std::size_t countPinchedLoopPoints(const MergedPiece& piece, const Cap& cap) {
+    const Mesh& mesh = piece.mesh;
+    const std::size_t loopPoints = cap.positions.size() - cap.gridVertices;
+    std::unordered_map<glm::dvec3, std::uint32_t, PositionHash> loopPoint;
+    for (std::uint32_t i = 0; i < loopPoints; ++i) loopPoint.emplace(cap.positions[i], i);
+    std::vector<std::uint32_t> triangles = piece.seamTriangles;
+    for (std::size_t t = mesh.triangleCount() - piece.capTriangles; t < mesh.triangleCount(); ++t) {
+        triangles.push_back(static_cast<std::uint32_t>(t));
+    }
+    std::sort(triangles.begin(), triangles.end());
+    triangles.erase(std::unique(triangles.begin(), triangles.end()), triangles.end());
+    struct Corner {
+        std::uint32_t point, triangle;
+        glm::dvec3 next, prev;
+    };
+    std::vector<Corner> corners;
+    for (std::uint32_t t : triangles) {
+        for (int k = 0; k < 3; ++k) {
+            const auto it = loopPoint.find(mesh.positions[mesh.indices[3 * t + k]]);
+            if (it == loopPoint.end()) continue;
+            corners.push_back({it->second, t, mesh.positions[mesh.indices[3 * t + (k + 1) % 3]],
+                               mesh.positions[mesh.indices[3 * t + (k + 2) % 3]]});
+        }
+    }
+    std::sort(corners.begin(), corners.end(), [](const Corner& a, const Corner& b) { return a.point < b.point; });
+    std::size_t pinched = 0;
+    for (std::size_t begin = 0; begin < corners.size();) {
+        std::size_t end = begin;
+        while (end < corners.size() && corners[end].point == corners[begin].point) ++end;
+        // Around a manifold point each neighbour is one triangle's next and another's prev.
+        std::unordered_map<glm::dvec3, std::array<std::uint32_t, 2>, PositionHash> sides;
+        bool complete = true;
+        for (std::size_t c = begin; c < end && complete; ++c) {
+            const std::uint32_t local = static_cast<std::uint32_t>(c - begin);
+            auto [next, freshNext] = sides.try_emplace(corners[c].next, std::array<std::uint32_t, 2>{~0u, ~0u});
+            auto [prev, freshPrev] = sides.try_emplace(corners[c].prev, std::array<std::uint32_t, 2>{~0u, ~0u});
+            complete = next->second[0] == ~0u && prev->second[1] == ~0u;
+            next->second[0] = local;
+            prev->second[1] = local;
+        }
+        detail::UnionFind fans(end - begin);
+        std::size_t fanCount = end - begin;
+        for (const auto& [neighbour, pair] : sides) {
+            if (pair[0] == ~0u || pair[1] == ~0u) {
+                complete = false;
+                break;
+            }
+            if (fans.find(pair[0]) != fans.find(pair[1])) {
+                fans.unite(pair[0], pair[1]);
+                --fanCount;
+            }
+        }
+        if (complete && fanCount > 1) ++pinched;
+        begin = end;
+    }
+    return pinched;
+}
+
 }  // namespace
 
-MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::size_t loopCount) {
+MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::size_t loopCount,
+                      double planeTolerance) {
     MergeResult result;
     const std::vector<std::array<std::uint32_t, 2>> sides = piecesBySide(pieces, loopCount);
     detail::UnionFind together(pieces.size());
@@ -244,8 +533,19 @@ MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::siz
         }
     }
     for (std::size_t m = 0; m < result.pieces.size(); ++m) {
-        cancelCoincidentTriangles(result.pieces[m], cutCounts[m], loopOnlyCaps[m], std::move(seams[m]));
+        cancelCoincidentTriangles(result.pieces[m], cutCounts[m], loopOnlyCaps[m], std::move(seams[m]), planeTolerance);
     }
+    // A sliver the cut shaved off flat (its faces and its cap cancelled
+    // entirely) is no piece; its cancelled area stays counted (on a piece
+    // that remains), so the pieces' cancelled areas still add up to the
+    // surface the cut removed.
+    double shavedArea = 0.0;
+    for (const MergedPiece& piece : result.pieces) {
+        if (piece.mesh.empty()) shavedArea += piece.cancelledArea;
+    }
+    std::erase_if(result.pieces, [](const MergedPiece& piece) { return piece.mesh.empty(); });
+    if (!result.pieces.empty()) result.pieces.front().cancelledArea += shavedArea;
+    for (MergedPiece& piece : result.pieces) piece.pinchedVertices = countPinchedLoopPoints(piece, cap);
     return result;
 }
 

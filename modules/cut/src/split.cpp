@@ -160,10 +160,19 @@ private:
 };
 
 // Crossings on each edge, found by their (low, high) pair: crossings of one
-// edge are stored contiguously by the intersection stage.
+// edge are stored contiguously by the intersection stage. Only crossings a
+// chord ends at become vertices: one no loop uses (a tangential touch, or
+// the ends of a two-node loop of no area, see cut_paths.cpp) would otherwise
+// be a vertex on the edge in one of its triangles and not in the other when
+// only one of them is subdivided.
 class CrossingsByEdge {
 public:
-    explicit CrossingsByEdge(const CutPaths& paths) {
+    explicit CrossingsByEdge(const CutPaths& paths) : used_(paths.crossings.size(), 0) {
+        for (const TriangleChord& chord : paths.chords) {
+            for (const PathNode& node : {chord.start, chord.end}) {
+                if (node.kind == PathNode::Kind::Edge) used_[node.id] = 1;
+            }
+        }
         for (std::uint32_t c = 0; c < paths.crossings.size();) {
             std::uint32_t end = c + 1;
             while (end < paths.crossings.size() && paths.crossings[end].low == paths.crossings[c].low &&
@@ -178,9 +187,11 @@ public:
         const auto it = ranges_.find(pairKey(a, b));
         return it == ranges_.end() ? std::pair{0u, 0u} : it->second;
     }
+    [[nodiscard]] bool used(std::uint32_t crossing) const { return used_[crossing] != 0; }
 
 private:
     std::unordered_map<std::uint64_t, std::pair<std::uint32_t, std::uint32_t>> ranges_;
+    std::vector<std::uint8_t> used_;  // per crossing: a chord ends there
 };
 
 // One crossed triangle, subdivided along its chords.
@@ -292,6 +303,7 @@ private:
             for (std::uint32_t c = begin; c < end; ++c) {
                 const double t = paths_.crossings[c].hit.t;
                 if (t == 0.0 || t == 1.0) continue;  // snapped: that is the corner itself
+                if (!byEdge.used(c)) continue;
                 along.emplace_back(a < b ? t : 1.0 - t, c);
             }
             std::sort(along.begin(), along.end());

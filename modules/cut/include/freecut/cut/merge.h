@@ -6,7 +6,8 @@
 // same side (a cut through a hollow shell: outer and inner wall) become one
 // piece. The cap triangles go in the Interior material slot. A cap triangle
 // that coincides with one of the piece's own (same three points, opposite
-// orientation) cancels with it.
+// orientation) cancels with it; cap triangles that lie in the plane of the
+// piece's face, overlapping it, can be subtracted from it (planeTolerance).
 
 #include <cstdint>
 #include <vector>
@@ -30,6 +31,9 @@ struct MergedPiece {
     /// countOverusedEdges (validate.h) over them finds every edge the cut
     /// made non-manifold; cut.cpp checks it.
     std::vector<std::uint32_t> seamTriangles;
+    /// Loop points where the piece touches itself (two closed fans of the
+    /// cut's triangles meet there): not a 2-manifold; cut.cpp refuses it.
+    std::size_t pinchedVertices = 0;
 };
 
 enum class MergeStatus {
@@ -44,6 +48,13 @@ struct MergeResult {
 
 /// Preconditions: `cap` was built from the loops `pieces` refer to. Pieces
 /// are consumed. No cap regions: the pieces come back unchanged.
-[[nodiscard]] MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::size_t loopCount);
+/// `planeTolerance` (world units, 0: off): cap triangles of three loop
+/// points whose corners are this close to the plane of one of the piece's
+/// re-triangulated triangles, facing the other way, overlap the piece's face
+/// (the cut runs along it): they are subtracted from the face and both are
+/// replaced by a triangulation of what remains (kCoplanarRelative).
+/// Pieces left with no triangles (a flat sliver) are dropped.
+[[nodiscard]] MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::size_t loopCount,
+                                    double planeTolerance = 0.0);
 
 }  // namespace freecut

@@ -29,6 +29,13 @@ inline constexpr double kInsideRelative = 1e-12;
 /// in the span's local parameter: about 8 ulps of a double on [0, 1].
 inline constexpr double kRootParameterTolerance = 1e-15;
 
+/// A cap triangle whose corners lie this close to the plane of one of the
+/// piece's triangles (relative to the diagonal) lies in that plane (merge.h):
+/// loop points on one mesh face are in its plane to rounding (1e-16 of the
+/// coordinates, 1e-10 of the diagonal at an offset of 1e6), while a cap
+/// triangle leaving the face is off it by far more than this.
+inline constexpr double kCoplanarRelative = 1e-9;
+
 /// Upper bound on extra points inserted along one chord inside a triangle.
 inline constexpr int kMaxChordPointsPerTriangle = 256;
 
