@@ -97,11 +97,12 @@ TEST(Degeneracies, StrokeTangentToTheSurface) {
     expectTouchIsHarmless(sphere, planeAtX(1.0), "sphere grazed at its equator vertex");
 }
 
-// Found here (issue 9), not fixed yet: the plane z = r touches the torus
-// along its top ring of vertices (every other vertex below it). The cut
-// reports Cut and returns a piece with 951 non-manifold edges instead of
-// MissesMesh: a touch along a closed ring of vertices is taken for a cut loop.
-TEST(Degeneracies, DISABLED_StrokeTangentAlongARingOfVertices) {
+// The plane z = r touches the torus along its top ring of vertices (every
+// other vertex below it). The cut used to take the ring of edges for a cut
+// loop (Cut with 951 non-manifold edges, later GeometryFailure); both
+// triangles of each ring edge lie on one side of the plane, so the chords
+// along it are a touch and are dropped: MissesMesh.
+TEST(Degeneracies, StrokeTangentAlongARingOfVertices) {
     const Mesh torus = test::makeTorus(2.0, 0.5, 48, 24);
     ASSERT_EQ(verticesWhere(torus, [](const glm::dvec3& p) { return p.z == 0.5; }), 48u)
         << "a ring of vertices at the top";

@@ -190,3 +190,19 @@ TEST(Regression, RockEdgeCrossedTwiceMakesNoTwoPointLoop) {
 
 }  // namespace
 }  // namespace freecut
+
+namespace freecut {
+namespace {
+
+// A face in a plane through the eye (the box's x = 0 face, eye at x = 0) is
+// seen edge-on: the generator crossing it lies in its plane, where the "in
+// front of the eye" test divided 0 by a rounding-sized number and said no
+// for one of the face's two triangles (an odd path: EndsInsideMesh). The
+// tie-break for such a triangle is in cut_paths.h.
+TEST(Regression, FaceSeenEdgeOnThroughTheEyeIsNoFalseEndsInsideMesh) {
+    const Mesh box = test::makeBox({0.0, 1.2, -0.4}, {0.5, 1.8, 0.4}, 1);
+    expectSolidCutOfFile(box, "edge_on_face_through_the_eye.json", "edge-on face");
+}
+
+}  // namespace
+}  // namespace freecut

@@ -125,8 +125,18 @@ bool generatorInside(const RuledSurface& surface, double u, const TriangleFrame&
     }
     if (positive > 0 && negative > 0) return false;
     if (surface.kind == SurfaceKind::Cone) {
+        const glm::dvec3 toCorner = tri.corner[0] - o;
+        const double offset = glm::dot(toCorner, tri.normal);
+        if (std::abs(offset) <= kInsideRelative * glm::length(toCorner) * glm::length(tri.normal)) {
+            // The plane passes through the apex (seen edge-on, cut_paths.h):
+            // the generator lies in it; it counts if the triangle is in front.
+            for (const glm::dvec3& corner : tri.corner) {
+                if (glm::dot(corner - o, g) > 0.0) return true;
+            }
+            return false;
+        }
         const double facing = glm::dot(g, tri.normal);
-        if (facing != 0.0 && glm::dot(tri.corner[0] - o, tri.normal) / facing <= 0.0) return false;
+        if (facing != 0.0 && offset / facing <= 0.0) return false;
     }
     return true;
 }
@@ -321,6 +331,35 @@ std::uint64_t nodeKey(const PathNode& node) {
     return (static_cast<std::uint64_t>(node.kind) << 32) | node.id;
 }
 
+// The chords a and b run along the mesh edge between their two vertex
+// nodes, seen from the edge's two triangles: does the surface only touch
+// the mesh there, both triangles' third corners strictly on one side of it?
+// `snappedIndex`: welded id -> index in paths.snappedVertices.
+bool touchesAlongEdge(const Mesh& mesh, const Welding& welding, const RuledSurface& surface, const CutPaths& paths,
+                      const std::unordered_map<std::uint32_t, std::size_t>& snappedIndex, const TriangleChord& a,
+                      const TriangleChord& b) {
+    const LineHit& from = paths.snappedHits[snappedIndex.at(a.start.id)];
+    const LineHit& to = paths.snappedHits[snappedIndex.at(a.end.id)];
+    const double u = 0.5 * (from.u + to.u);
+    const glm::dvec3 c = surface.curvePoint(u);
+    const glm::dvec3 normal = glm::cross(surface.curveDerivative(u), surface.generatorDirection(c));
+    const glm::dvec3 middle = 0.5 * (from.point + to.point);
+    double side[2] = {0.0, 0.0};
+    for (int k = 0; k < 2; ++k) {
+        const std::uint32_t t = (k == 0 ? a : b).triangle;
+        for (int j = 0; j < 3; ++j) {
+            const std::uint32_t vertex = mesh.indices[3 * t + j];
+            const std::uint32_t w = welding.canonical[vertex];
+            if (w == a.start.id || w == a.end.id) continue;
+            const glm::dvec3 offset = mesh.positions[vertex] - middle;
+            const double distance = glm::dot(offset, normal);
+            // Within rounding of the surface (a face lying in it) is no side.
+            if (std::abs(distance) > kInsideRelative * glm::length(offset) * glm::length(normal)) side[k] = distance;
+        }
+    }
+    return side[0] * side[1] > 0.0;
+}
+
 // Removes a straight chord that repeats another's end nodes: a cut running
 // along a mesh edge is seen by both triangles of that edge, and a triangle
 // seen edge-on can pair the same two events both ways (one of the two is
@@ -330,8 +369,11 @@ std::uint64_t nodeKey(const PathNode& node) {
 // surface crosses the edge twice there (it shaves the edge's dihedral tip
 // within the chord tolerance), and the two-node loop they make encloses
 // nothing: keeping one chord would leave an open path, keeping both a loop
-// whose cap has no area.
-void dropRepeatedChords(CutPaths& paths) {
+// whose cap has no area. Two chords along one edge (from its two triangles)
+// are both removed too when the triangles' third corners lie strictly on
+// the same side of the surface: it touches the mesh along that edge without
+// crossing it (a plane tangent along a ring of vertices), which cuts nothing.
+void dropRepeatedChords(const Mesh& mesh, const Welding& welding, const RuledSurface& surface, CutPaths& paths) {
     struct Seen {
         std::uint64_t end;
         std::size_t kept;  // index in `kept`
@@ -340,6 +382,8 @@ void dropRepeatedChords(CutPaths& paths) {
     std::vector<TriangleChord> kept;
     std::vector<bool> dropped;
     kept.reserve(paths.chords.size());
+    std::unordered_map<std::uint32_t, std::size_t> snappedIndex;
+    for (std::size_t i = 0; i < paths.snappedVertices.size(); ++i) snappedIndex.emplace(paths.snappedVertices[i], i);
     for (const TriangleChord& chord : paths.chords) {
         if (chord.interiorBegin == chord.interiorEnd) {
             const bool alongEdge = chord.start.kind == PathNode::Kind::Vertex && chord.end.kind == PathNode::Kind::Vertex;
@@ -348,7 +392,13 @@ void dropRepeatedChords(CutPaths& paths) {
             std::vector<Seen>& ends = seen[a];
             const auto repeated = std::find_if(ends.begin(), ends.end(), [b](const Seen& s) { return s.end == b; });
             if (repeated != ends.end()) {
-                const bool sameTriangle = kept[repeated->kept].triangle == chord.triangle;
+                const TriangleChord& first = kept[repeated->kept];
+                const bool sameTriangle = first.triangle == chord.triangle;
+                if (alongEdge && !sameTriangle && !dropped[repeated->kept] &&
+                    touchesAlongEdge(mesh, welding, surface, paths, snappedIndex, first, chord)) {
+                    dropped[repeated->kept] = true;
+                    continue;
+                }
                 if (alongEdge || sameTriangle) continue;
                 if (!dropped[repeated->kept]) {
                     dropped[repeated->kept] = true;
@@ -474,7 +524,7 @@ CutPaths traceCutPaths(const Mesh& mesh, const Welding& welding, const Candidate
         tracer.traceTriangle(t, table);
         if (paths.status != CutPathStatus::Ok) return paths;
     }
-    dropRepeatedChords(paths);
+    dropRepeatedChords(mesh, welding, surface, paths);
     if (paths.chords.empty()) {
         paths.status = CutPathStatus::NoCrossing;
         return paths;

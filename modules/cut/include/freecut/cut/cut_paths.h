@@ -17,6 +17,13 @@
 // every triangle around the vertex sees the same vertex node, and each
 // triangle's inside tests decide on their own whether the cut passes through
 // its interior there.
+//
+// Tie-break rule for a triangle seen edge-on (its plane through the cone's
+// apex, so every generator in that plane lies in the triangle's plane),
+// written once, here: where the generator is inside the triangle's edges to
+// kInsideRelative it counts as crossing the triangle when any corner lies in
+// front of the apex. The exact intersection point of the generator with the
+// plane (0 / 0 there) is never used to decide.
 
 #include <cstdint>
 #include <glm/vec2.hpp>
@@ -77,7 +84,7 @@ struct CutPaths {
     std::vector<EdgeCrossing> crossings;
     std::vector<InteriorPoint> interior;
     std::vector<TriangleChord> chords;        ///< grouped by triangle, triangles increasing
-    std::vector<std::uint32_t> snappedVertices;  ///< welded ids the surface passes through (sorted)
+    std::vector<std::uint32_t> snappedVertices;  ///< welded ids the surface passes through (in the order found)
     std::vector<LineHit> snappedHits;         ///< per snapped vertex: (u, v), point = the vertex
     std::vector<CutLoopNodes> loops;
     std::size_t candidateEdges = 0;
