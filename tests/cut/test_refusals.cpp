@@ -73,3 +73,28 @@ INSTANTIATE_TEST_SUITE_P(Regressions, HardCutIsSafe, ::testing::ValuesIn(kHardCu
 
 }  // namespace
 }  // namespace freecut
+
+namespace freecut {
+namespace {
+
+// A cut across one arm of a ring (the torus's tube at x = 2, the stroke
+// ending in the hole) does not separate it: one piece lies on both sides of
+// the loop, and its two caps would coincide, the piece touching itself along
+// them (by position a non-manifold surface; the seam's edge check saw only
+// some of these). Refused with GeometryFailure before any cap is merged;
+// without caps the open C-shaped piece is valid.
+TEST(Refusals, CutAcrossOneArmOfARingIsGeometryFailure) {
+    const Mesh torus = test::makeTorus(2.0, 0.6, 40, 20);
+    for (double y : {0.0, 0.3}) {  // y = 0 runs through a ring of the tube's vertices
+        SCOPED_TRACE("y = " + std::to_string(y));
+        const RuledSurface surface = test::surfaceOf(test::worldLine({1.0, y, 5.0}, {5.0, y, 5.0}));
+        const CutResult result = cutMesh(torus, surface);
+        EXPECT_EQ(result.status, CutStatus::GeometryFailure) << result.message;
+        EXPECT_TRUE(result.pieces.empty());
+        EXPECT_NE(result.message.find("ring"), std::string::npos) << result.message;
+        test::expectValidOpenCut(torus, surface, cutMesh(torus, surface, test::openCut()), "open C");
+    }
+}
+
+}  // namespace
+}  // namespace freecut

@@ -145,6 +145,12 @@ SeamOutcome capAndMerge(const RuledSurface& surface, const LoopGeometry& loops, 
     MergeResult merged = mergeCaps(std::move(split.pieces), caps.cap, loopCount,
                                    subtractCoplanar ? kCoplanarRelative * box.diagonal() : 0.0);
     result.stats.ms.merge += millisecondsSince(stage);
+    if (merged.status == MergeStatus::SamePieceOnBothSides) {
+        result = failure(std::move(result), CutStatus::GeometryFailure,
+                         "the cut does not separate the mesh (it crosses one arm of a ring): the piece would touch "
+                         "itself along the cut; nothing was cut");
+        return SeamOutcome::Failed;
+    }
     if (merged.status != MergeStatus::Ok) {
         result = failure(std::move(result), CutStatus::CapFailure, "a cap region has no piece on one side");
         return SeamOutcome::Failed;

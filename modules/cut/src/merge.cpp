@@ -477,6 +477,10 @@ MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::siz
                 result.status = MergeStatus::UnmatchedLoop;
                 return result;
             }
+            if (plus == minus) {
+                result.status = MergeStatus::SamePieceOnBothSides;
+                return result;
+            }
             if (plusPiece == kNoPiece) plusPiece = plus;
             if (minusPiece == kNoPiece) minusPiece = minus;
             together.unite(plusPiece, plus);

@@ -31,7 +31,9 @@ enum class CutStatus {
     SelfIntersectingStroke,  ///< the surface crosses itself inside a triangle
     /// A crossed triangle could not be subdivided consistently, or the caps
     /// would leave a piece that is not a closed 2-manifold (a cap folding onto
-    /// the mesh where the cut runs along a face, even on finer cap grids).
+    /// the mesh where the cut runs along a face, even on finer cap grids), or
+    /// a cut that does not separate the mesh (across one arm of a ring: the
+    /// piece's two caps there would coincide).
     /// Every successful cut is checked for this on the seam it made
     /// (countOverusedEdges), so a Cut result never holds a broken piece.
     GeometryFailure,

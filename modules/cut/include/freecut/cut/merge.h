@@ -39,6 +39,9 @@ struct MergedPiece {
 enum class MergeStatus {
     Ok,
     UnmatchedLoop,   ///< a loop bounds a cap region but has no piece on one of its sides
+    /// One piece on both sides of a loop (a cut across one arm of a ring):
+    /// its two caps would coincide, the piece touching itself along them.
+    SamePieceOnBothSides,
 };
 
 struct MergeResult {
