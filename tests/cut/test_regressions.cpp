@@ -206,3 +206,23 @@ TEST(Regression, FaceSeenEdgeOnThroughTheEyeIsNoFalseEndsInsideMesh) {
 
 }  // namespace
 }  // namespace freecut
+
+namespace freecut {
+namespace {
+
+// Found by tools/soak (uvsphere, seed 67511): the cut takes off a real chip
+// about 2e-5 of the diagonal across (volume 1.8e-13), which the seam check
+// took for a zero-thickness double layer by its volume alone (below 1e-14 of
+// the diagonal cubed) and refused. A double layer is told by its volume
+// against its area now (cut.cpp), and the chip is a piece.
+TEST(Regression, UVSphereSmallChipIsAPiece) {
+    const Mesh sphere = test::makeUVSphere(1.0, 16, 24);
+    const StrokeSurfaceResult surface = buildRuledSurface(strokeFrom("uvsphere_seed_67511_small_chip.json"));
+    ASSERT_EQ(surface.status, StrokeStatus::Ok);
+    const CutResult result = cutMesh(sphere, surface.surface);
+    test::expectValidSolidCut(sphere, surface.surface, result, "uvsphere seed 67511");
+    EXPECT_EQ(result.pieces.size(), 3u);
+}
+
+}  // namespace
+}  // namespace freecut

@@ -113,8 +113,13 @@ constexpr int kCapAttempts = 3;
 /// the plain merge leaves a valid one.
 constexpr int kMergeTries = 2;
 /// A closed piece whose volume is below this fraction of the diagonal cubed
-/// is a zero-thickness double layer (rounding leaves ~1e-16 relative), not a chip.
+/// may be a zero-thickness double layer (rounding leaves ~1e-16 relative)...
 constexpr double kMinPieceVolumeRelative = 1e-14;
+/// ...which it is when its volume is also below this fraction of diagonal x
+/// its area: rounding leaves ~1e-16 of that, while a real chip of size s
+/// (volume ~ s * area) passes for s down to ~1e-12 of the diagonal (soak
+/// seed 67511 on the UV sphere cuts off a chip 2e-5 of the diagonal across).
+constexpr double kMinPieceThicknessRelative = 1e-12;
 
 enum class SeamOutcome { Closed, Open, Failed };
 
@@ -169,7 +174,9 @@ SeamOutcome capAndMerge(const RuledSurface& surface, const LoopGeometry& loops, 
         const VolumeProperties properties = volumeProperties(piece.mesh, 0.5 * (box.min + box.max));
         piece.volume = properties.volume;
         piece.centroid = properties.centroid;
-        closed = closed && piece.volume > minVolume && mergedPiece.pinchedVertices == 0 &&
+        const bool solid = piece.volume > minVolume ||
+                           piece.volume > kMinPieceThicknessRelative * diagonal * surfaceArea(piece.mesh);
+        closed = closed && solid && mergedPiece.pinchedVertices == 0 &&
                  countOverusedEdges(piece.mesh, seam) == 0;
         result.pieces.push_back(std::move(piece));
     }
