@@ -66,10 +66,12 @@ std::vector<std::size_t> regionVertexCounts(const Cap& cap, const std::vector<st
 
 // Appends the region's triangles (`triangles`, indices into cap.triangles)
 // and the cap vertices they use to `mesh`; the mesh triangles made of three
-// loop points go to `loopOnly` too, those with two or more to `seam`. `local` (one entry per cap vertex, all
+// loop points go to `loopOnly` too, those with two or more to `seam`, those
+// with one to `touching`. `local` (one entry per cap vertex, all
 // ~0u) is scratch and is left all ~0u again.
 void appendCap(Mesh& mesh, const Cap& cap, const std::vector<std::uint32_t>& triangles, const CapUse& use,
-               std::vector<std::uint32_t>& local, std::vector<std::uint32_t>& loopOnly, std::vector<std::uint32_t>& seam) {
+               std::vector<std::uint32_t>& local, std::vector<std::uint32_t>& loopOnly, std::vector<std::uint32_t>& seam,
+               std::vector<std::uint32_t>& touching) {
     // Loop points come first in the cap's vertex pool, grid points after them.
     const std::size_t loopPoints = cap.positions.size() - cap.gridVertices;
     if (mesh.materials.empty()) mesh.materials.assign(mesh.triangleCount(), MaterialSlot::Surface);
@@ -90,6 +92,7 @@ void appendCap(Mesh& mesh, const Cap& cap, const std::vector<std::uint32_t>& tri
         const int loopCorners = (tri[0] < loopPoints) + (tri[1] < loopPoints) + (tri[2] < loopPoints);
         if (loopCorners == 3) loopOnly.push_back(static_cast<std::uint32_t>(mesh.triangleCount()));
         if (loopCorners >= 2) seam.push_back(static_cast<std::uint32_t>(mesh.triangleCount()));
+        if (loopCorners == 1) touching.push_back(static_cast<std::uint32_t>(mesh.triangleCount()));
         if (use.flipped) {
             mesh.indices.insert(mesh.indices.end(), {a, c, b});
         } else {
@@ -334,8 +337,10 @@ private:
 // `seam` (indices before the removal) becomes piece.seamTriangles (after it,
 // with the triangles made for the subtraction).
 // The first `cutCount` seam entries are the piece's re-triangulated triangles.
+// `touching` (cap triangles with one loop corner) is renumbered in place.
 void cancelCoincidentTriangles(MergedPiece& piece, std::size_t cutCount, const std::vector<std::uint32_t>& loopOnlyCaps,
-                               std::vector<std::uint32_t>&& seam, double planeTolerance) {
+                               std::vector<std::uint32_t>&& seam, std::vector<std::uint32_t>& touching,
+                               double planeTolerance) {
     Mesh& mesh = piece.mesh;
     const std::size_t firstCap = mesh.triangleCount() - piece.capTriangles;
     std::unordered_map<TriangleKey, std::size_t, TriangleKeyHash> caps;
@@ -392,67 +397,63 @@ void cancelCoincidentTriangles(MergedPiece& piece, std::size_t cutCount, const s
     for (std::uint32_t t : made) {
         if (!removed[t]) piece.seamTriangles.push_back(keptIndex[t]);
     }
+    for (std::uint32_t& t : touching) t = keptIndex[t];  // never removed: no cancelled triangle has a grid point
 }
 
-// Loop points where the piece's surface touches itself: the triangles
+// Points of the cut where the piece's surface touches itself: the triangles
 // around the point make more than one closed fan (two parts of the piece
-// meeting at one point, e.g. where a subtraction left a face in two parts,
-// or a cut across one arm of a ring). Only the cut's triangles are looked
-// at (the seam and the caps); a point where they do not close a fan (a mesh
-// vertex with uncut triangles around it) is skipped.
-std::size_t countPinchedLoopPoints(const MergedPiece& piece, const Cap& cap) {
-    const Mesh& mesh = piece.mesh;
-    const std::size_t loopPoints = cap.positions.size() - cap.gridVertices;
-    std::unordered_map<glm::dvec3, std::uint32_t, PositionHash> loopPoint;
-    for (std::uint32_t i = 0; i < loopPoints; ++i) loopPoint.emplace(cap.positions[i], i);
-    std::vector<std::uint32_t> triangles = piece.seamTriangles;
-    for (std::size_t t = mesh.triangleCount() - piece.capTriangles; t < mesh.triangleCount(); ++t) {
-        triangles.push_back(static_cast<std::uint32_t>(t));
-    }
+// meeting at one point, e.g. where a subtraction left a face in two parts).
+// Only the cut's triangles are looked at (`triangles`: the seam and the cap
+// triangles with a loop corner); a point where they do not close every fan
+// (a mesh vertex with uncut triangles around it) is skipped.
+std::size_t countPinchedPoints(const Mesh& mesh, std::vector<std::uint32_t> triangles) {
     std::sort(triangles.begin(), triangles.end());
     triangles.erase(std::unique(triangles.begin(), triangles.end()), triangles.end());
     struct Corner {
-        std::uint32_t point, triangle;
-        glm::dvec3 next, prev;
+        glm::dvec3 point, next, prev;
     };
     std::vector<Corner> corners;
+    corners.reserve(3 * triangles.size());
     for (std::uint32_t t : triangles) {
         for (int k = 0; k < 3; ++k) {
-            const auto it = loopPoint.find(mesh.positions[mesh.indices[3 * t + k]]);
-            if (it == loopPoint.end()) continue;
-            corners.push_back({it->second, t, mesh.positions[mesh.indices[3 * t + (k + 1) % 3]],
+            corners.push_back({mesh.positions[mesh.indices[3 * t + k]], mesh.positions[mesh.indices[3 * t + (k + 1) % 3]],
                                mesh.positions[mesh.indices[3 * t + (k + 2) % 3]]});
         }
     }
-    std::sort(corners.begin(), corners.end(), [](const Corner& a, const Corner& b) { return a.point < b.point; });
+    const auto before = [](const glm::dvec3& a, const glm::dvec3& b) {
+        return a.x != b.x ? a.x < b.x : (a.y != b.y ? a.y < b.y : a.z < b.z);
+    };
+    std::sort(corners.begin(), corners.end(), [&](const Corner& a, const Corner& b) { return before(a.point, b.point); });
     std::size_t pinched = 0;
+    std::unordered_map<glm::dvec3, std::array<std::uint32_t, 2>, PositionHash> sides;
     for (std::size_t begin = 0; begin < corners.size();) {
         std::size_t end = begin;
         while (end < corners.size() && corners[end].point == corners[begin].point) ++end;
-        // Around a manifold point each neighbour is one triangle's next and another's prev.
-        std::unordered_map<glm::dvec3, std::array<std::uint32_t, 2>, PositionHash> sides;
+        // Around a closed manifold point each neighbour is one triangle's next and another's prev.
+        sides.clear();
         bool complete = true;
         for (std::size_t c = begin; c < end && complete; ++c) {
-            const std::uint32_t local = static_cast<std::uint32_t>(c - begin);
-            auto [next, freshNext] = sides.try_emplace(corners[c].next, std::array<std::uint32_t, 2>{~0u, ~0u});
-            auto [prev, freshPrev] = sides.try_emplace(corners[c].prev, std::array<std::uint32_t, 2>{~0u, ~0u});
-            complete = next->second[0] == ~0u && prev->second[1] == ~0u;
-            next->second[0] = local;
-            prev->second[1] = local;
+            const auto local = static_cast<std::uint32_t>(c - begin);
+            std::array<std::uint32_t, 2>& next = sides.try_emplace(corners[c].next, std::array<std::uint32_t, 2>{~0u, ~0u}).first->second;
+            complete = next[0] == ~0u;
+            next[0] = local;
+            std::array<std::uint32_t, 2>& prev = sides.try_emplace(corners[c].prev, std::array<std::uint32_t, 2>{~0u, ~0u}).first->second;
+            complete = complete && prev[1] == ~0u;
+            prev[1] = local;
         }
-        detail::UnionFind fans(end - begin);
-        std::size_t fanCount = end - begin;
+        std::size_t fans = end - begin;
+        detail::UnionFind fan(end - begin);
         for (const auto& [neighbour, pair] : sides) {
-            if (pair[0] == ~0u || pair[1] == ~0u) {
+            if (!complete || pair[0] == ~0u || pair[1] == ~0u) {
                 complete = false;
                 break;
             }
-            if (fans.find(pair[0]) != fans.find(pair[1])) {
-                fans.unite(pair[0], pair[1]);
-                --fanCount;
+            if (fan.find(pair[0]) != fan.find(pair[1])) {
+                fan.unite(pair[0], pair[1]);
+                --fans;
             }
         }
-        if (complete && fanCount > 1) ++pinched;
+        if (complete && fans > 1) ++pinched;
         begin = end;
     }
     return pinched;
@@ -523,6 +524,7 @@ MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::siz
     }
     std::vector<std::uint32_t> local(cap.positions.size(), ~0u);
     std::vector<std::vector<std::uint32_t>> loopOnlyCaps(result.pieces.size());
+    std::vector<std::vector<std::uint32_t>> touching(result.pieces.size());
     // Each seam starts with the piece's cut triangles; appendCap adds its rim caps.
     std::vector<std::size_t> cutCounts(result.pieces.size());
     for (std::size_t m = 0; m < result.pieces.size(); ++m) cutCounts[m] = cutTriangles[m].size();
@@ -532,12 +534,19 @@ MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::siz
         MergedPiece& merged = result.pieces[m];
         for (const CapUse& use : uses[p]) {
             const std::size_t before = merged.mesh.triangleCount();
-            appendCap(merged.mesh, cap, regionTriangles[use.region], use, local, loopOnlyCaps[m], seams[m]);
+            appendCap(merged.mesh, cap, regionTriangles[use.region], use, local, loopOnlyCaps[m], seams[m], touching[m]);
             merged.capTriangles += merged.mesh.triangleCount() - before;
         }
     }
     for (std::size_t m = 0; m < result.pieces.size(); ++m) {
-        cancelCoincidentTriangles(result.pieces[m], cutCounts[m], loopOnlyCaps[m], std::move(seams[m]), planeTolerance);
+        cancelCoincidentTriangles(result.pieces[m], cutCounts[m], loopOnlyCaps[m], std::move(seams[m]), touching[m],
+                                  planeTolerance);
+    }
+    for (std::size_t m = 0; m < result.pieces.size(); ++m) {
+        MergedPiece& piece = result.pieces[m];
+        std::vector<std::uint32_t> around = piece.seamTriangles;
+        around.insert(around.end(), touching[m].begin(), touching[m].end());
+        piece.pinchedVertices = countPinchedPoints(piece.mesh, std::move(around));
     }
     // A sliver the cut shaved off flat (its faces and its cap cancelled
     // entirely) is no piece; its cancelled area stays counted (on a piece
@@ -549,7 +558,6 @@ MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::siz
     }
     std::erase_if(result.pieces, [](const MergedPiece& piece) { return piece.mesh.empty(); });
     if (!result.pieces.empty()) result.pieces.front().cancelledArea += shavedArea;
-    for (MergedPiece& piece : result.pieces) piece.pinchedVertices = countPinchedLoopPoints(piece, cap);
     return result;
 }
 

@@ -31,8 +31,9 @@ struct MergedPiece {
     /// countOverusedEdges (validate.h) over them finds every edge the cut
     /// made non-manifold; cut.cpp checks it.
     std::vector<std::uint32_t> seamTriangles;
-    /// Loop points where the piece touches itself (two closed fans of the
-    /// cut's triangles meet there): not a 2-manifold; cut.cpp refuses it.
+    /// Points of the cut where the piece touches itself (two closed fans of
+    /// the cut's triangles meet there): not a 2-manifold; cut.cpp retries or
+    /// refuses the cut.
     std::size_t pinchedVertices = 0;
 };
 
