@@ -100,6 +100,7 @@ PreparedMesh prepareMesh(const Mesh& mesh) {
     prepared.bbox = boundingBox(mesh);
     prepared.closed = hasClosedOrientedEdges(mesh, prepared.welding);
     prepared.volume = signedVolume(mesh);
+    prepared.topology = splitTopology(mesh, prepared.welding);
     return prepared;
 }
 
@@ -243,7 +244,7 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
     result.loops = paths.loops;
 
     stage = Clock::now();
-    SplitResult split = splitMesh(mesh, welding, paths, degenerateAreaThreshold(box));
+    SplitResult split = splitMesh(mesh, welding, prepared.topology, paths, degenerateAreaThreshold(box));
     result.stats.ms.split = millisecondsSince(stage);
     if (split.status == SplitStatus::SelfIntersecting) {
         return failure(std::move(result), CutStatus::SelfIntersectingStroke,
@@ -259,7 +260,7 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
         // finer grid separates them. The split is redone for each try (the
         // merge consumes its pieces); only a failed try costs anything.
         for (int attempt = 0;; ++attempt) {
-            if (attempt > 0) split = splitMesh(mesh, welding, paths, degenerateAreaThreshold(box));
+            if (attempt > 0) split = splitMesh(mesh, welding, prepared.topology, paths, degenerateAreaThreshold(box));
             const SeamOutcome outcome = capAndMerge(surface, loops, split, paths.loops.size(), box, options,
                                                     attempt / kMergeTries, attempt % kMergeTries == 1, result);
             if (outcome == SeamOutcome::Closed) break;

@@ -476,19 +476,20 @@ public:
     /// Triangles are numbered as the input's (those in `replaced` are gone)
     /// followed by the subdivisions' (`newIndices`, `newMaterials`): the
     /// input's are read in place, never copied.
-    PieceSeparator(RefinedMesh& refined, const std::vector<std::uint8_t>& replaced,
+    PieceSeparator(RefinedMesh& refined, const SplitTopology& topology, const std::vector<std::uint8_t>& replaced,
                    const std::vector<std::uint32_t>& newIndices, const std::vector<MaterialSlot>& newMaterials,
-                   const std::vector<std::uint64_t>& marked)
-        : refined_(refined), input_(refined.input()), replaced_(replaced), newIndices_(newIndices),
-          newMaterials_(newMaterials), marked_(marked),
+                   const std::vector<std::uint64_t>& marked, std::vector<std::uint32_t> replacedList)
+        : replacedList_(std::move(replacedList)), refined_(refined), input_(refined.input()), topology_(topology), replaced_(replaced),
+          newIndices_(newIndices), newMaterials_(newMaterials), marked_(marked),
           inputTriangles_(static_cast<std::uint32_t>(refined.input().triangleCount())),
+          inputWelded_(static_cast<std::uint32_t>(topology.aroundBegin.size() - 1)),
           triangleCount_(inputTriangles_ + static_cast<std::uint32_t>(newIndices.size() / 3)) {}
 
     void run(const CutPaths& paths, SplitResult& result) {
         findLoopTriangles();
         collectFanEdges();
         splitFans();
-        findComponents();
+        labelPieces();
         buildPieces(result);
         attachLoops(paths, result);
     }
@@ -519,14 +520,28 @@ private:
         return t < inputTriangles_ ? input_.material(t) : newMaterials_[t - inputTriangles_];
     }
 
+    // Triangles with a corner on a loop: the input's found around the loop's
+    // input vertices (never by a pass over the mesh), then the new ones.
     void findLoopTriangles() {
         onLoop_.assign(refined_.weldedCount, 0);
         for (std::uint64_t key : marked_) {
             onLoop_[static_cast<std::uint32_t>(key >> 32)] = 1;
             onLoop_[static_cast<std::uint32_t>(key)] = 1;
         }
-        for (std::uint32_t t = 0; t < triangleCount_; ++t) {
-            if (!alive(t)) continue;
+        for (std::uint64_t key : marked_) {
+            for (const std::uint32_t w : {static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key)}) {
+                if (w >= inputWelded_) continue;
+                for (std::uint32_t i = topology_.aroundBegin[w]; i < topology_.aroundBegin[w + 1]; ++i) {
+                    if (!replaced_[topology_.around[i]]) loopTriangles_.push_back(topology_.around[i]);
+                }
+            }
+        }
+        std::sort(loopTriangles_.begin(), loopTriangles_.end());
+        loopTriangles_.erase(std::unique(loopTriangles_.begin(), loopTriangles_.end()), loopTriangles_.end());
+        for (std::uint32_t t : loopTriangles_) {
+            for (int k = 0; k < 3; ++k) loopCorners_.push_back(madeCorner(t, k));
+        }
+        for (std::uint32_t t = inputTriangles_; t < triangleCount_; ++t) {
             const std::uint32_t a = madeCorner(t, 0), b = madeCorner(t, 1), c = madeCorner(t, 2);
             if (!onLoop_[refined_.welded(a)] && !onLoop_[refined_.welded(b)] && !onLoop_[refined_.welded(c)]) continue;
             loopTriangles_.push_back(t);
@@ -597,29 +612,153 @@ private:
         return next < loopTriangles_.size() && loopTriangles_[next] == t ? static_cast<std::int64_t>(next++) : -1;
     }
 
-    void findComponents() {
-        detail::UnionFind ids(topologyCount_);
-        std::size_t next = 0;
-        for (std::uint32_t t = 0; t < triangleCount_; ++t) {
-            if (!alive(t)) continue;
-            const std::int64_t local = loopIndexOf(t, next);
-            ids.unite(topologyOf(t, 0, local), topologyOf(t, 1, local));
-            ids.unite(topologyOf(t, 0, local), topologyOf(t, 2, local));
+    // Local triangles: the input's on a loop, then every new one. Only these
+    // can meet at a new or cloned vertex, or at an input vertex through a new
+    // triangle; every other triangle keeps the input's connections.
+    [[nodiscard]] std::uint32_t localTriangle(std::uint32_t local) const {
+        return local < inputLoopTriangles_ ? loopTriangles_[local] : inputTriangles_ + (local - inputLoopTriangles_);
+    }
+
+    void indexLocalTriangles() {
+        inputLoopTriangles_ = static_cast<std::uint32_t>(
+            std::lower_bound(loopTriangles_.begin(), loopTriangles_.end(), inputTriangles_) - loopTriangles_.begin());
+        localCount_ = inputLoopTriangles_ + (triangleCount_ - inputTriangles_);
+        // A new triangle's loopTriangles_ index (the new ones there are a subsequence of them).
+        std::vector<std::int64_t> loopIndex(triangleCount_ - inputTriangles_, -1);
+        for (std::uint32_t i = inputLoopTriangles_; i < loopTriangles_.size(); ++i) loopIndex[loopTriangles_[i] - inputTriangles_] = i;
+        for (std::uint32_t local = 0; local < localCount_; ++local) {
+            const std::uint32_t t = localTriangle(local);
+            const std::int64_t onLoop = local < inputLoopTriangles_ ? std::int64_t{local} : loopIndex[t - inputTriangles_];
+            for (int k = 0; k < 3; ++k) {
+                localCorners_.push_back((static_cast<std::uint64_t>(topologyOf(t, k, onLoop)) << 32) | local);
+            }
         }
-        pieceOfTriangle_.assign(triangleCount_, ~0u);
-        std::vector<std::uint32_t> pieceOfRoot(topologyCount_, ~0u);
-        next = 0;
-        for (std::uint32_t t = 0; t < triangleCount_; ++t) {
-            if (!alive(t)) continue;
-            const std::int64_t local = loopIndexOf(t, next);
-            std::uint32_t& piece = pieceOfRoot[ids.find(topologyOf(t, 0, local))];
+        std::sort(localCorners_.begin(), localCorners_.end());
+    }
+
+    // Node of an input triangle in the union-find: its patch while the patch
+    // is clean, else its own (a local triangle's, or one per slot of a dirty
+    // patch); ~0u when replaced.
+    [[nodiscard]] std::uint32_t nodeOf(std::uint32_t t) const {
+        const std::uint32_t patch = topology_.patchOf[t];
+        const std::uint32_t offset = slotOffset_[patch];
+        return offset == ~0u ? patch : slotNode_[offset + topology_.patchSlot[t]];
+    }
+
+    // Pieces: sets of nodes joined where they share a topological id. The
+    // mesh is cut into small edge-connected patches once (splitTopology); a
+    // patch with no replaced or loop triangle (clean) is one node joined to
+    // its neighbour patches as in the input, so the labels cost a pass over
+    // the patches plus the triangles of the few patches the cut touches
+    // (dirty). Pieces are numbered as they are met in the copy
+    // (buildPieces), by their first triangle.
+    void labelPieces() {
+        indexLocalTriangles();
+        const auto patches = static_cast<std::uint32_t>(topology_.patchBegin.size() - 1);
+        slotOffset_.assign(patches, ~0u);
+        std::vector<std::uint32_t> dirty;
+        auto markDirty = [&](std::uint32_t t) {
+            std::uint32_t& offset = slotOffset_[topology_.patchOf[t]];
+            if (offset != ~0u) return;
+            offset = 0;
+            dirty.push_back(topology_.patchOf[t]);
+        };
+        for (std::uint32_t t : replacedList_) markDirty(t);
+        for (std::uint32_t l = 0; l < inputLoopTriangles_; ++l) markDirty(loopTriangles_[l]);
+        std::sort(dirty.begin(), dirty.end());
+        std::uint32_t slots = 0;
+        for (std::uint32_t p : dirty) {
+            slotOffset_[p] = slots;
+            slots += topology_.patchBegin[p + 1] - topology_.patchBegin[p];
+        }
+        // Slot nodes: after the patches' and the local triangles'.
+        const std::uint32_t slotBase = patches + localCount_;
+        slotNode_.resize(slots);
+        for (std::uint32_t p : dirty) {
+            for (std::uint32_t i = topology_.patchBegin[p]; i < topology_.patchBegin[p + 1]; ++i) {
+                const std::uint32_t s = slotOffset_[p] + (i - topology_.patchBegin[p]);
+                slotNode_[s] = replaced_[topology_.patchTriangles[i]] ? ~0u : slotBase + s;
+            }
+        }
+        for (std::uint32_t l = 0; l < inputLoopTriangles_; ++l) {
+            const std::uint32_t t = loopTriangles_[l];
+            slotNode_[slotOffset_[topology_.patchOf[t]] + topology_.patchSlot[t]] = patches + l;
+        }
+        detail::UnionFind nodes(slotBase + slots);
+        auto uniteAround = [&](std::uint32_t w, std::uint32_t node) {
+            for (std::uint32_t k = topology_.aroundBegin[w]; k < topology_.aroundBegin[w + 1]; ++k) {
+                const std::uint32_t n = nodeOf(topology_.around[k]);
+                if (n != ~0u) nodes.unite(node, n);
+            }
+        };
+        // Clean patches with their clean neighbours.
+        for (std::uint32_t p = 0; p < patches; ++p) {
+            if (slotOffset_[p] != ~0u) continue;
+            for (std::uint32_t i = topology_.patchNeighbourBegin[p]; i < topology_.patchNeighbourBegin[p + 1]; ++i) {
+                const std::uint32_t q = topology_.patchNeighbours[i];
+                if (slotOffset_[q] == ~0u) nodes.unite(p, q);
+            }
+        }
+        // The other triangles of dirty patches, across their edges (they have
+        // no loop vertex, so the cut separates no edge of theirs) and pinches.
+        const bool pinches = !topology_.pinchedCorners.empty();
+        for (std::uint32_t p : dirty) {
+            for (std::uint32_t i = topology_.patchBegin[p]; i < topology_.patchBegin[p + 1]; ++i) {
+                const std::uint32_t node = slotNode_[slotOffset_[p] + (i - topology_.patchBegin[p])];
+                if (node == ~0u || node < slotBase) continue;  // replaced or local
+                const std::uint32_t t = topology_.patchTriangles[i];
+                for (int k = 0; k < 3; ++k) {
+                    const std::uint32_t m = topology_.neighbours[3 * std::size_t{t} + k];
+                    if (m == ~0u) continue;
+                    const std::uint32_t n = nodeOf(m);
+                    if (n != ~0u) nodes.unite(node, n);
+                }
+                if (!pinches || topology_.pinchedCorners[t] == 0) continue;
+                for (int k = 0; k < 3; ++k) {
+                    if ((topology_.pinchedCorners[t] >> k) & 1u) uniteAround(refined_.welded(input_.indices[3 * std::size_t{t} + k]), node);
+                }
+            }
+        }
+        // Local triangles sharing an id; at an input vertex off the loops, with every triangle around it.
+        for (std::size_t i = 0; i < localCorners_.size();) {
+            const auto id = static_cast<std::uint32_t>(localCorners_[i] >> 32);
+            const std::uint32_t node = patches + static_cast<std::uint32_t>(localCorners_[i]);
+            std::size_t end = i + 1;
+            for (; end < localCorners_.size() && (localCorners_[end] >> 32) == id; ++end) {
+                nodes.unite(node, patches + static_cast<std::uint32_t>(localCorners_[end]));
+            }
+            if (id < inputWelded_ && !onLoop_[id]) uniteAround(id, node);
+            i = end;
+        }
+        // One piece per set; its triangles: clean patches whole, local and dirty-patch triangles one each.
+        pieceOfNode_.assign(slotBase + slots, ~0u);
+        std::vector<std::uint32_t> pieceOfRoot(slotBase + slots, ~0u);
+        auto pieceFor = [&](std::uint32_t n, std::uint32_t triangles) {
+            std::uint32_t& piece = pieceOfRoot[nodes.find(n)];
             if (piece == ~0u) {
                 piece = static_cast<std::uint32_t>(pieceCount_++);
                 trianglesOfPiece_.push_back(0);
             }
-            pieceOfTriangle_[t] = piece;
-            ++trianglesOfPiece_[piece];
+            pieceOfNode_[n] = piece;
+            trianglesOfPiece_[piece] += triangles;
+        };
+        for (std::uint32_t p = 0; p < patches; ++p) {
+            if (slotOffset_[p] == ~0u) pieceFor(p, topology_.patchBegin[p + 1] - topology_.patchBegin[p]);
         }
+        for (std::uint32_t l = 0; l < localCount_; ++l) pieceFor(patches + l, 1);
+        for (std::uint32_t s = 0; s < slots; ++s) {
+            if (slotNode_[s] != ~0u && slotNode_[s] >= slotBase) pieceFor(slotNode_[s], 1);
+        }
+        std::vector<std::uint64_t>().swap(localCorners_);
+    }
+
+    /// The piece of a triangle that is not replaced, whose loopTriangles_ index is `onLoop` (-1: none).
+    /// An input triangle's local index is its loopTriangles_ index.
+    [[nodiscard]] std::uint32_t pieceOf(std::uint32_t t, std::int64_t onLoop) const {
+        const auto patches = static_cast<std::uint32_t>(slotOffset_.size());
+        if (t >= inputTriangles_) return pieceOfNode_[patches + inputLoopTriangles_ + (t - inputTriangles_)];
+        if (onLoop >= 0) return pieceOfNode_[patches + static_cast<std::uint32_t>(onLoop)];
+        return pieceOfNode_[nodeOf(t)];
     }
 
     // Every vertex belongs to exactly one piece (vertices on a cut were given
@@ -633,56 +772,76 @@ private:
         for (std::uint32_t t = 0; t < input_.materials.size() && !anyInterior; ++t) {
             anyInterior = !replaced_[t] && input_.materials[t] != MaterialSlot::Surface;
         }
+        std::vector<std::uint32_t*> indices(pieceCount_);
         for (std::size_t p = 0; p < pieceCount_; ++p) {
             result.pieces[p].mesh.indices.resize(3 * std::size_t{trianglesOfPiece_[p]});
+            indices[p] = result.pieces[p].mesh.indices.data();
             if (anyInterior) result.pieces[p].mesh.materials.resize(trianglesOfPiece_[p]);
         }
         const std::size_t vertexCount = refined_.vertexCount();
         localVertex_.assign(vertexCount, ~0u);
         pieceOfVertex_.assign(vertexCount, ~0u);
         std::vector<std::uint32_t> vertices(pieceCount_, 0), triangles(pieceCount_, 0);
+        std::vector<std::uint32_t> met;  // pieces in order of their first triangle
         std::size_t next = 0;
         for (std::uint32_t t = 0; t < triangleCount_; ++t) {
             if (!alive(t)) continue;
             const std::int64_t onLoop = loopIndexOf(t, next);
-            const std::uint32_t p = pieceOfTriangle_[t];
-            SplitPiece& split = result.pieces[p];
+            const std::uint32_t p = pieceOf(t, onLoop);
+            const std::uint32_t* made = t < inputTriangles_ ? &input_.indices[3 * std::size_t{t}]
+                                                            : &newIndices_[3 * std::size_t{t - inputTriangles_}];
+            const std::uint32_t* corners = onLoop >= 0 ? &loopCorners_[3 * onLoop] : made;
             const std::uint32_t local = triangles[p]++;
-            if (t >= inputTriangles_) split.cutTriangles.push_back(local);
+            if (local == 0) met.push_back(p);
+            if (t >= inputTriangles_) result.pieces[p].cutTriangles.push_back(local);
+            std::uint32_t* out = indices[p] + 3 * std::size_t{local};
             for (int k = 0; k < 3; ++k) {
-                const std::uint32_t v = corner(t, k, onLoop);
-                if (localVertex_[v] == ~0u) {
-                    localVertex_[v] = vertices[p]++;
+                const std::uint32_t v = corners[k];
+                std::uint32_t& lv = localVertex_[v];
+                if (lv == ~0u) {
+                    lv = vertices[p]++;
                     pieceOfVertex_[v] = p;
                 }
-                split.mesh.indices[3 * std::size_t{local} + k] = localVertex_[v];
+                out[k] = lv;
             }
-            if (anyInterior) split.mesh.materials[local] = materialOf(t);
+            if (anyInterior) result.pieces[p].mesh.materials[local] = materialOf(t);
         }
-        const Mesh& input = refined_.input();
         for (std::size_t p = 0; p < pieceCount_; ++p) {
             Mesh& mesh = result.pieces[p].mesh;
             mesh.positions.resize(vertices[p]);
-            if (input.hasNormals()) mesh.normals.resize(vertices[p]);
-            if (input.hasUVs()) mesh.uvs.resize(vertices[p]);
-            if (input.hasTangents()) mesh.tangents.resize(vertices[p]);
-            if (input.hasColors()) mesh.colors.resize(vertices[p]);
+            if (input_.hasNormals()) mesh.normals.resize(vertices[p]);
+            if (input_.hasUVs()) mesh.uvs.resize(vertices[p]);
+            if (input_.hasTangents()) mesh.tangents.resize(vertices[p]);
+            if (input_.hasColors()) mesh.colors.resize(vertices[p]);
         }
-        fillVertices(result);
+        fillVertices(result, input_, 0, refined_.inputVertexCount());
+        fillVertices(result, refined_.added, refined_.inputVertexCount(), static_cast<std::uint32_t>(vertexCount));
+        // Pieces numbered by their first triangle.
+        FREECUT_ASSERT(met.size() == pieceCount_, "every piece has a triangle");
+        rank_.assign(pieceCount_, 0);
+        std::vector<SplitPiece> ordered(pieceCount_);
+        for (std::uint32_t i = 0; i < met.size(); ++i) {
+            rank_[met[i]] = i;
+            ordered[i] = std::move(result.pieces[met[i]]);
+        }
+        result.pieces = std::move(ordered);
     }
 
-    // One pass over the vertices in order: the input's arrays are read front to back.
-    void fillVertices(SplitResult& result) {
-        const Mesh& input = refined_.input();
-        for (std::uint32_t v = 0; v < localVertex_.size(); ++v) {
-            if (pieceOfVertex_[v] == ~0u) continue;
-            Mesh& mesh = result.pieces[pieceOfVertex_[v]].mesh;
-            const std::uint32_t local = localVertex_[v];
-            mesh.positions[local] = refined_.position(v);
-            if (input.hasNormals()) mesh.normals[local] = refined_.at(&Mesh::normals, v);
-            if (input.hasUVs()) mesh.uvs[local] = refined_.at(&Mesh::uvs, v);
-            if (input.hasTangents()) mesh.tangents[local] = refined_.at(&Mesh::tangents, v);
-            if (input.hasColors()) mesh.colors[local] = refined_.at(&Mesh::colors, v);
+    // Vertices [begin, end) in order, from `source` (the input's, or the new
+    // ones at offset `begin`): the source's arrays are read front to back.
+    void fillVertices(SplitResult& result, const Mesh& source, std::uint32_t begin, std::uint32_t end) {
+        const bool normals = input_.hasNormals(), uvs = input_.hasUVs(), tangents = input_.hasTangents(),
+                   colors = input_.hasColors();
+        for (std::uint32_t v = begin; v < end; ++v) {
+            const std::uint32_t p = pieceOfVertex_[v];
+            if (p == ~0u) continue;
+            Mesh& mesh = result.pieces[p].mesh;
+            const std::uint32_t local = localVertex_[v], from = v - begin;
+            mesh.positions[local] = source.positions[from];
+            if (normals) mesh.normals[local] = source.normals[from];
+            if (uvs) mesh.uvs[local] = source.uvs[from];
+            if (tangents) mesh.tangents[local] = source.tangents[from];
+            if (colors) mesh.colors[local] = source.colors[from];
         }
     }
 
@@ -709,7 +868,7 @@ private:
                     const bool forward = it->from == wa;
                     const int side = forward ? 0 : 1;
                     const int cornerA = forward ? it->corner : (it->corner + 1) % 3;
-                    const std::int64_t p = pieceOfTriangle_[t];
+                    const std::int64_t p = rank_[pieceOf(t, it->localTriangle)];
                     if (side == 0) result.loopSegmentNormals[l][i] = loopTriangleNormal(it->localTriangle);
                     if (piece[side] < 0) piece[side] = p;
                     if (piece[side] != p) consistent = false;
@@ -733,13 +892,16 @@ private:
         return glm::cross(refined_.position(c[1]) - a, refined_.position(c[2]) - a);
     }
 
+    std::vector<std::uint32_t> replacedList_;     // the replaced input triangles
     RefinedMesh& refined_;
     const Mesh& input_;
+    const SplitTopology& topology_;
     const std::vector<std::uint8_t>& replaced_;
     const std::vector<std::uint32_t>& newIndices_;
     const std::vector<MaterialSlot>& newMaterials_;
     const std::vector<std::uint64_t>& marked_;
     std::uint32_t inputTriangles_ = 0;
+    std::uint32_t inputWelded_ = 0;
     std::uint32_t triangleCount_ = 0;  // input's and subdivisions' (replaced ones included, never visited)
     std::vector<std::uint8_t> onLoop_;
     std::vector<std::uint32_t> loopTriangles_;
@@ -747,7 +909,13 @@ private:
     std::vector<FanEdge> fanEdges_;
     std::vector<std::uint32_t> cornerTopology_;
     std::uint32_t topologyCount_ = 0;
-    std::vector<std::uint32_t> pieceOfTriangle_;
+    std::uint32_t inputLoopTriangles_ = 0;        // loopTriangles_ of the input (they come first there)
+    std::uint32_t localCount_ = 0;
+    std::vector<std::uint64_t> localCorners_;     // (topological id << 32 | local index), sorted
+    std::vector<std::uint32_t> slotOffset_;       // per patch: its first slot if dirty, ~0u if clean
+    std::vector<std::uint32_t> slotNode_;         // per slot of a dirty patch: its triangle's node (~0u: replaced)
+    std::vector<std::uint32_t> pieceOfNode_;
+    std::vector<std::uint32_t> rank_;             // per piece as labelled: its place in the result
     std::size_t pieceCount_ = 0;
     std::vector<std::uint32_t> localVertex_;
     std::vector<std::uint32_t> pieceOfVertex_;
@@ -756,7 +924,151 @@ private:
 
 }  // namespace
 
-SplitResult splitMesh(const Mesh& mesh, const Welding& welding, const CutPaths& paths, double degenerateArea) {
+/// Triangles per patch of SplitTopology: small enough that the patches a cut
+/// touches are few triangles in all, large enough that the patch graph is
+/// small against the mesh (a slot index fits a byte).
+constexpr std::size_t kPatchTriangles = 64;
+
+SplitTopology splitTopology(const Mesh& mesh, const Welding& welding) {
+    SplitTopology topology;
+    const auto triangles = static_cast<std::uint32_t>(mesh.triangleCount());
+    // Triangles around each welded vertex by a counting sort: increasing within each vertex.
+    topology.aroundBegin.assign(std::size_t{welding.weldedCount} + 1, 0);
+    for (std::uint32_t index : mesh.indices) ++topology.aroundBegin[welding.canonical[index] + 1];
+    for (std::uint32_t w = 0; w < welding.weldedCount; ++w) topology.aroundBegin[w + 1] += topology.aroundBegin[w];
+    topology.around.resize(mesh.indices.size());
+    std::vector<std::uint32_t> fill(topology.aroundBegin.begin(), topology.aroundBegin.end() - 1);
+    for (std::uint32_t t = 0; t < triangles; ++t) {
+        std::uint32_t w[3];
+        for (int k = 0; k < 3; ++k) w[k] = welding.canonical[mesh.indices[3 * std::size_t{t} + k]];
+        // A triangle with a repeated vertex is listed once there.
+        for (int k = 0; k < 3; ++k) {
+            if ((k > 0 && w[k] == w[0]) || (k == 2 && w[2] == w[1])) continue;
+            topology.around[fill[w[k]]++] = t;
+        }
+    }
+    // Repeated corners were counted but not listed: close the gaps.
+    std::uint32_t write = 0;
+    for (std::uint32_t w = 0; w < welding.weldedCount; ++w) {
+        const std::uint32_t begin = topology.aroundBegin[w];
+        topology.aroundBegin[w] = write;
+        for (std::uint32_t i = begin; i < fill[w]; ++i) topology.around[write++] = topology.around[i];
+    }
+    topology.aroundBegin[welding.weldedCount] = write;
+    topology.around.resize(write);
+    // Neighbours: the triangles around an edge's first end that also use its other end.
+    topology.neighbours.assign(3 * std::size_t{triangles}, ~0u);
+    auto weldedCorner = [&](std::uint32_t t, int k) { return welding.canonical[mesh.indices[3 * std::size_t{t} + k]]; };
+    auto uses = [&](std::uint32_t t, std::uint32_t w) {
+        return weldedCorner(t, 0) == w || weldedCorner(t, 1) == w || weldedCorner(t, 2) == w;
+    };
+    for (std::uint32_t t = 0; t < triangles; ++t) {
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = weldedCorner(t, k), b = weldedCorner(t, (k + 1) % 3);
+            if (a == b) continue;
+            std::uint32_t other = ~0u, count = 0;
+            for (std::uint32_t i = topology.aroundBegin[a]; i < topology.aroundBegin[a + 1]; ++i) {
+                const std::uint32_t s = topology.around[i];
+                if (s == t || !uses(s, b)) continue;
+                other = s;
+                ++count;
+            }
+            if (count == 1) topology.neighbours[3 * std::size_t{t} + k] = other;
+        }
+    }
+    // Pinched: a vertex's triangles in more than one set joined across its edges.
+    std::vector<std::uint32_t> fanSet, pending, pinched;
+    for (std::uint32_t w = 0; w < welding.weldedCount; ++w) {
+        const std::uint32_t* fan = topology.around.data() + topology.aroundBegin[w];
+        const std::uint32_t n = topology.aroundBegin[w + 1] - topology.aroundBegin[w];
+        if (n < 2) continue;
+        // Label propagation over the fan (fans are small; sorted, so positions are found by bisection).
+        fanSet.assign(n, ~0u);
+        std::uint32_t sets = 0;
+        for (std::uint32_t start = 0; start < n; ++start) {
+            if (fanSet[start] != ~0u) continue;
+            fanSet[start] = sets;
+            pending.assign(1, start);
+            while (!pending.empty()) {
+                const std::uint32_t i = pending.back();
+                pending.pop_back();
+                for (int k = 0; k < 3; ++k) {
+                    if (weldedCorner(fan[i], k) != w && weldedCorner(fan[i], (k + 1) % 3) != w) continue;
+                    const std::uint32_t s = topology.neighbours[3 * std::size_t{fan[i]} + k];
+                    const std::uint32_t* at = std::lower_bound(fan, fan + n, s);
+                    if (s == ~0u || at == fan + n || *at != s || fanSet[at - fan] != ~0u) continue;
+                    fanSet[at - fan] = sets;
+                    pending.push_back(static_cast<std::uint32_t>(at - fan));
+                }
+            }
+            ++sets;
+        }
+        if (sets <= 1) continue;
+        pinched.push_back(w);
+        topology.pinchedCorners.resize(triangles, 0);
+        for (std::uint32_t i = 0; i < n; ++i) {
+            for (int k = 0; k < 3; ++k) {
+                if (weldedCorner(fan[i], k) == w) topology.pinchedCorners[fan[i]] |= static_cast<std::uint8_t>(1u << k);
+            }
+        }
+    }
+    // Patches: up to kPatchTriangles triangles grown breadth-first across edges from the first unassigned one.
+    topology.patchOf.assign(triangles, ~0u);
+    topology.patchSlot.resize(triangles);
+    topology.patchTriangles.reserve(triangles);
+    topology.patchBegin.push_back(0);
+    for (std::uint32_t seed = 0; seed < triangles; ++seed) {
+        if (topology.patchOf[seed] != ~0u) continue;
+        const auto patch = static_cast<std::uint32_t>(topology.patchBegin.size() - 1);
+        const std::size_t begin = topology.patchTriangles.size();
+        topology.patchOf[seed] = patch;
+        topology.patchTriangles.push_back(seed);
+        for (std::size_t i = begin; i < topology.patchTriangles.size(); ++i) {
+            const std::uint32_t t = topology.patchTriangles[i];
+            for (int k = 0; k < 3 && topology.patchTriangles.size() - begin < kPatchTriangles; ++k) {
+                const std::uint32_t n = topology.neighbours[3 * std::size_t{t} + k];
+                if (n == ~0u || topology.patchOf[n] != ~0u) continue;
+                topology.patchOf[n] = patch;
+                topology.patchTriangles.push_back(n);
+            }
+        }
+        for (std::size_t i = begin; i < topology.patchTriangles.size(); ++i) {
+            topology.patchSlot[topology.patchTriangles[i]] = static_cast<std::uint8_t>(i - begin);
+        }
+        topology.patchBegin.push_back(static_cast<std::uint32_t>(topology.patchTriangles.size()));
+    }
+    // Patch neighbours: across edges, and all the patches around a pinch.
+    const auto patches = static_cast<std::uint32_t>(topology.patchBegin.size() - 1);
+    std::vector<std::uint64_t> pairs;
+    for (std::uint32_t t = 0; t < triangles; ++t) {
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t n = topology.neighbours[3 * std::size_t{t} + k];
+            if (n != ~0u && topology.patchOf[n] != topology.patchOf[t]) {
+                pairs.push_back((static_cast<std::uint64_t>(topology.patchOf[t]) << 32) | topology.patchOf[n]);
+            }
+        }
+    }
+    for (std::uint32_t w : pinched) {
+        const std::uint32_t first = topology.around[topology.aroundBegin[w]];
+        for (std::uint32_t i = topology.aroundBegin[w] + 1; i < topology.aroundBegin[w + 1]; ++i) {
+            const std::uint32_t a = topology.patchOf[first], b = topology.patchOf[topology.around[i]];
+            if (a == b) continue;
+            pairs.push_back((static_cast<std::uint64_t>(a) << 32) | b);
+            pairs.push_back((static_cast<std::uint64_t>(b) << 32) | a);
+        }
+    }
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    topology.patchNeighbourBegin.assign(std::size_t{patches} + 1, 0);
+    for (std::uint64_t pair : pairs) ++topology.patchNeighbourBegin[(pair >> 32) + 1];
+    for (std::uint32_t p = 0; p < patches; ++p) topology.patchNeighbourBegin[p + 1] += topology.patchNeighbourBegin[p];
+    topology.patchNeighbours.reserve(pairs.size());
+    for (std::uint64_t pair : pairs) topology.patchNeighbours.push_back(static_cast<std::uint32_t>(pair));
+    return topology;
+}
+
+SplitResult splitMesh(const Mesh& mesh, const Welding& welding, const SplitTopology& topology, const CutPaths& paths,
+                      double degenerateArea) {
     FREECUT_ASSERT(paths.status == CutPathStatus::Ok, "splitMesh needs closed cut paths");
     SplitResult result;
     SplitContext ctx{mesh, paths, RefinedMesh(mesh, welding, paths),
@@ -777,7 +1089,12 @@ SplitResult splitMesh(const Mesh& mesh, const Welding& welding, const CutPaths& 
     ctx.markedEdges.erase(std::unique(ctx.markedEdges.begin(), ctx.markedEdges.end()), ctx.markedEdges.end());
 
     // Untouched triangles first, in input order, then the subdivisions.
-    PieceSeparator separator(ctx.refined, ctx.replaced, ctx.newIndices, ctx.newMaterials, ctx.markedEdges);
+    std::vector<std::uint32_t> replacedList;
+    for (const TriangleChord& chord : paths.chords) {
+        if (replacedList.empty() || replacedList.back() != chord.triangle) replacedList.push_back(chord.triangle);
+    }
+    PieceSeparator separator(ctx.refined, topology, ctx.replaced, ctx.newIndices, ctx.newMaterials, ctx.markedEdges,
+                             std::move(replacedList));
     separator.run(paths, result);
     return result;
 }

@@ -126,6 +126,7 @@ struct PreparedMesh {
     BoundingBox bbox;
     bool closed = false;    ///< every edge used once in each direction (hasClosedOrientedEdges)
     double volume = 0.0;    ///< signed volume (meaningful when closed; negative: inside out)
+    SplitTopology topology; ///< what every split reuses (triangles per welded vertex, components)
 };
 [[nodiscard]] PreparedMesh prepareMesh(const Mesh& mesh);
 

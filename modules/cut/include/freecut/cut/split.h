@@ -49,10 +49,39 @@ struct SplitResult {
     std::vector<std::vector<glm::dvec3>> loopSegmentNormals;
 };
 
-/// Preconditions: paths.status == Ok (loops closed), welding = weldByPosition(mesh.positions).
+/// What the split reuses from cut to cut of one mesh, so that a cut labels
+/// its pieces with a union-find over patches and the triangles near the cut
+/// instead of over every vertex: built once per mesh (prepareMesh). About 4
+/// bytes per welded vertex + 37 per triangle (+1 with pinches).
+struct SplitTopology {
+    std::vector<std::uint32_t> aroundBegin;   ///< per welded vertex, and one past the last: offsets into `around`
+    std::vector<std::uint32_t> around;        ///< the triangles using each welded vertex, increasing
+    /// Per triangle, per edge k (corner k to k+1): the one other triangle on
+    /// that welded edge; ~0u on a boundary, non-manifold or collapsed edge.
+    std::vector<std::uint32_t> neighbours;
+    /// Per triangle, bit k: corner k is a pinch, a welded vertex whose
+    /// triangles are not all joined through `neighbours` across the edges at
+    /// it (two sheets meeting at a point, a non-manifold edge). Empty when
+    /// the mesh has none.
+    std::vector<std::uint8_t> pinchedCorners;
+    /// Patches: small sets of triangles joined across their edges, which a
+    /// cut that does not touch them leaves together (one label each).
+    std::vector<std::uint32_t> patchOf;        ///< per triangle
+    std::vector<std::uint8_t> patchSlot;       ///< per triangle: its place in its patch
+    std::vector<std::uint32_t> patchBegin;     ///< per patch, and one past the last: offsets into patchTriangles
+    std::vector<std::uint32_t> patchTriangles;
+    /// Per patch: the patches it shares an edge or a pinch with (CSR, like aroundBegin/around).
+    std::vector<std::uint32_t> patchNeighbourBegin;
+    std::vector<std::uint32_t> patchNeighbours;
+};
+/// Precondition: welding = weldByPosition(mesh.positions).
+[[nodiscard]] SplitTopology splitTopology(const Mesh& mesh, const Welding& welding);
+
+/// Preconditions: paths.status == Ok (loops closed), welding = weldByPosition(mesh.positions),
+/// topology = splitTopology(mesh, welding).
 /// `degenerateArea` is the absolute area threshold (degenerateAreaThreshold()).
 /// The input mesh is never modified; on failure the result holds no pieces.
-[[nodiscard]] SplitResult splitMesh(const Mesh& mesh, const Welding& welding, const CutPaths& paths,
-                                    double degenerateArea);
+[[nodiscard]] SplitResult splitMesh(const Mesh& mesh, const Welding& welding, const SplitTopology& topology,
+                                    const CutPaths& paths, double degenerateArea);
 
 }  // namespace freecut
