@@ -187,5 +187,21 @@ TEST(Validate, SeamCheckCountsACollapsedEdge) {
     EXPECT_EQ(countOverusedEdges(mesh, {0}), 1u);
 }
 
+// Two boxes touching at one corner, (1, 1, 1): every edge has two triangles,
+// yet the corner is not a 2-manifold vertex (two closed fans meet there).
+TEST(Validate, SeamCheckFindsAPointWhereTwoFansTouch) {
+    Mesh two = test::makeBox(glm::dvec3(0.0), glm::dvec3(1.0), 1);
+    appendMesh(two, test::makeBox(glm::dvec3(1.0), glm::dvec3(2.0), 1));
+    const SeamReport both = checkSeam(two, allTriangles(two));
+    EXPECT_EQ(both.overusedEdges, 0u);
+    EXPECT_EQ(both.pinchedVertices, 1u);
+    EXPECT_FALSE(both.clean());
+    EXPECT_EQ(analyzeMesh(two).nonManifoldVertices, 1u) << "the full validator agrees";
+    const Mesh one = test::makeBox(glm::dvec3(0.0), glm::dvec3(1.0), 3);
+    EXPECT_TRUE(checkSeam(one, allTriangles(one)).clean());
+    // Only part of a fan listed: that point is not judged.
+    EXPECT_EQ(checkSeam(two, {0, 1, 2}).pinchedVertices, 0u);
+}
+
 }  // namespace
 }  // namespace freecut

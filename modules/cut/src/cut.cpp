@@ -177,8 +177,7 @@ SeamOutcome capAndMerge(const RuledSurface& surface, const LoopGeometry& loops, 
         piece.centroid = properties.centroid;
         const bool solid = piece.volume > minVolume ||
                            piece.volume > kMinPieceThicknessRelative * diagonal * surfaceArea(piece.mesh);
-        closed = closed && solid && mergedPiece.pinchedVertices == 0 &&
-                 countOverusedEdges(piece.mesh, seam) == 0;
+        closed = closed && solid && checkSeam(piece.mesh, seam).clean();
         result.pieces.push_back(std::move(piece));
     }
     return closed ? SeamOutcome::Closed : SeamOutcome::Open;

@@ -66,12 +66,10 @@ std::vector<std::size_t> regionVertexCounts(const Cap& cap, const std::vector<st
 
 // Appends the region's triangles (`triangles`, indices into cap.triangles)
 // and the cap vertices they use to `mesh`; the mesh triangles made of three
-// loop points go to `loopOnly` too, those with two or more to `seam`, those
-// with one to `touching`. `local` (one entry per cap vertex, all
+// loop points go to `loopOnly` too, those with one or more to `seam`. `local` (one entry per cap vertex, all
 // ~0u) is scratch and is left all ~0u again.
 void appendCap(Mesh& mesh, const Cap& cap, const std::vector<std::uint32_t>& triangles, const CapUse& use,
-               std::vector<std::uint32_t>& local, std::vector<std::uint32_t>& loopOnly, std::vector<std::uint32_t>& seam,
-               std::vector<std::uint32_t>& touching) {
+               std::vector<std::uint32_t>& local, std::vector<std::uint32_t>& loopOnly, std::vector<std::uint32_t>& seam) {
     // Loop points come first in the cap's vertex pool, grid points after them.
     const std::size_t loopPoints = cap.positions.size() - cap.gridVertices;
     if (mesh.materials.empty()) mesh.materials.assign(mesh.triangleCount(), MaterialSlot::Surface);
@@ -91,8 +89,7 @@ void appendCap(Mesh& mesh, const Cap& cap, const std::vector<std::uint32_t>& tri
         const std::uint32_t a = vertexOf(tri[0]), b = vertexOf(tri[1]), c = vertexOf(tri[2]);
         const int loopCorners = (tri[0] < loopPoints) + (tri[1] < loopPoints) + (tri[2] < loopPoints);
         if (loopCorners == 3) loopOnly.push_back(static_cast<std::uint32_t>(mesh.triangleCount()));
-        if (loopCorners >= 2) seam.push_back(static_cast<std::uint32_t>(mesh.triangleCount()));
-        if (loopCorners == 1) touching.push_back(static_cast<std::uint32_t>(mesh.triangleCount()));
+        if (loopCorners >= 1) seam.push_back(static_cast<std::uint32_t>(mesh.triangleCount()));
         if (use.flipped) {
             mesh.indices.insert(mesh.indices.end(), {a, c, b});
         } else {
@@ -337,10 +334,8 @@ private:
 // `seam` (indices before the removal) becomes piece.seamTriangles (after it,
 // with the triangles made for the subtraction).
 // The first `cutCount` seam entries are the piece's re-triangulated triangles.
-// `touching` (cap triangles with one loop corner) is renumbered in place.
 void cancelCoincidentTriangles(MergedPiece& piece, std::size_t cutCount, const std::vector<std::uint32_t>& loopOnlyCaps,
-                               std::vector<std::uint32_t>&& seam, std::vector<std::uint32_t>& touching,
-                               double planeTolerance) {
+                               std::vector<std::uint32_t>&& seam, double planeTolerance) {
     Mesh& mesh = piece.mesh;
     const std::size_t firstCap = mesh.triangleCount() - piece.capTriangles;
     std::unordered_map<TriangleKey, std::size_t, TriangleKeyHash> caps;
@@ -397,66 +392,6 @@ void cancelCoincidentTriangles(MergedPiece& piece, std::size_t cutCount, const s
     for (std::uint32_t t : made) {
         if (!removed[t]) piece.seamTriangles.push_back(keptIndex[t]);
     }
-    for (std::uint32_t& t : touching) t = keptIndex[t];  // never removed: no cancelled triangle has a grid point
-}
-
-// Points of the cut where the piece's surface touches itself: the triangles
-// around the point make more than one closed fan (two parts of the piece
-// meeting at one point, e.g. where a subtraction left a face in two parts).
-// Only the cut's triangles are looked at (`triangles`: the seam and the cap
-// triangles with a loop corner); a point where they do not close every fan
-// (a mesh vertex with uncut triangles around it) is skipped.
-std::size_t countPinchedPoints(const Mesh& mesh, std::vector<std::uint32_t> triangles) {
-    std::sort(triangles.begin(), triangles.end());
-    triangles.erase(std::unique(triangles.begin(), triangles.end()), triangles.end());
-    struct Corner {
-        glm::dvec3 point, next, prev;
-    };
-    std::vector<Corner> corners;
-    corners.reserve(3 * triangles.size());
-    for (std::uint32_t t : triangles) {
-        for (int k = 0; k < 3; ++k) {
-            corners.push_back({mesh.positions[mesh.indices[3 * t + k]], mesh.positions[mesh.indices[3 * t + (k + 1) % 3]],
-                               mesh.positions[mesh.indices[3 * t + (k + 2) % 3]]});
-        }
-    }
-    const auto before = [](const glm::dvec3& a, const glm::dvec3& b) {
-        return a.x != b.x ? a.x < b.x : (a.y != b.y ? a.y < b.y : a.z < b.z);
-    };
-    std::sort(corners.begin(), corners.end(), [&](const Corner& a, const Corner& b) { return before(a.point, b.point); });
-    std::size_t pinched = 0;
-    std::unordered_map<glm::dvec3, std::array<std::uint32_t, 2>, PositionHash> sides;
-    for (std::size_t begin = 0; begin < corners.size();) {
-        std::size_t end = begin;
-        while (end < corners.size() && corners[end].point == corners[begin].point) ++end;
-        // Around a closed manifold point each neighbour is one triangle's next and another's prev.
-        sides.clear();
-        bool complete = true;
-        for (std::size_t c = begin; c < end && complete; ++c) {
-            const auto local = static_cast<std::uint32_t>(c - begin);
-            std::array<std::uint32_t, 2>& next = sides.try_emplace(corners[c].next, std::array<std::uint32_t, 2>{~0u, ~0u}).first->second;
-            complete = next[0] == ~0u;
-            next[0] = local;
-            std::array<std::uint32_t, 2>& prev = sides.try_emplace(corners[c].prev, std::array<std::uint32_t, 2>{~0u, ~0u}).first->second;
-            complete = complete && prev[1] == ~0u;
-            prev[1] = local;
-        }
-        std::size_t fans = end - begin;
-        detail::UnionFind fan(end - begin);
-        for (const auto& [neighbour, pair] : sides) {
-            if (!complete || pair[0] == ~0u || pair[1] == ~0u) {
-                complete = false;
-                break;
-            }
-            if (fan.find(pair[0]) != fan.find(pair[1])) {
-                fan.unite(pair[0], pair[1]);
-                --fans;
-            }
-        }
-        if (complete && fans > 1) ++pinched;
-        begin = end;
-    }
-    return pinched;
 }
 
 }  // namespace
@@ -524,7 +459,6 @@ MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::siz
     }
     std::vector<std::uint32_t> local(cap.positions.size(), ~0u);
     std::vector<std::vector<std::uint32_t>> loopOnlyCaps(result.pieces.size());
-    std::vector<std::vector<std::uint32_t>> touching(result.pieces.size());
     // Each seam starts with the piece's cut triangles; appendCap adds its rim caps.
     std::vector<std::size_t> cutCounts(result.pieces.size());
     for (std::size_t m = 0; m < result.pieces.size(); ++m) cutCounts[m] = cutTriangles[m].size();
@@ -534,19 +468,12 @@ MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::siz
         MergedPiece& merged = result.pieces[m];
         for (const CapUse& use : uses[p]) {
             const std::size_t before = merged.mesh.triangleCount();
-            appendCap(merged.mesh, cap, regionTriangles[use.region], use, local, loopOnlyCaps[m], seams[m], touching[m]);
+            appendCap(merged.mesh, cap, regionTriangles[use.region], use, local, loopOnlyCaps[m], seams[m]);
             merged.capTriangles += merged.mesh.triangleCount() - before;
         }
     }
     for (std::size_t m = 0; m < result.pieces.size(); ++m) {
-        cancelCoincidentTriangles(result.pieces[m], cutCounts[m], loopOnlyCaps[m], std::move(seams[m]), touching[m],
-                                  planeTolerance);
-    }
-    for (std::size_t m = 0; m < result.pieces.size(); ++m) {
-        MergedPiece& piece = result.pieces[m];
-        std::vector<std::uint32_t> around = piece.seamTriangles;
-        around.insert(around.end(), touching[m].begin(), touching[m].end());
-        piece.pinchedVertices = countPinchedPoints(piece.mesh, std::move(around));
+        cancelCoincidentTriangles(result.pieces[m], cutCounts[m], loopOnlyCaps[m], std::move(seams[m]), planeTolerance);
     }
     // A sliver the cut shaved off flat (its faces and its cap cancelled
     // entirely) is no piece; its cancelled area stays counted (on a piece

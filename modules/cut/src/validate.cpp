@@ -319,21 +319,82 @@ std::vector<std::uint32_t> weldCorners(const std::vector<glm::dvec3>& corners) {
 
 }  // namespace
 
-std::size_t countOverusedEdges(const Mesh& mesh, const std::vector<std::uint32_t>& triangles) {
+namespace {
+
+// Welded ids of the triangles' corners, 3 per triangle in order.
+std::vector<std::uint32_t> weldTriangleCorners(const Mesh& mesh, const std::vector<std::uint32_t>& triangles) {
     std::vector<glm::dvec3> corners(3 * triangles.size());
     for (std::size_t i = 0; i < triangles.size(); ++i) {
         for (std::size_t k = 0; k < 3; ++k) corners[3 * i + k] = mesh.positions[mesh.indices[3 * triangles[i] + k]];
     }
-    const std::vector<std::uint32_t> ids = weldCorners(corners);
-    SmallCounter directed(corners.size());
+    return weldCorners(corners);
+}
+
+std::size_t overusedEdges(const std::vector<std::uint32_t>& ids) {
+    SmallCounter directed(ids.size());
     std::size_t overused = 0;
-    for (std::size_t c = 0; c < corners.size(); ++c) {
+    for (std::size_t c = 0; c < ids.size(); ++c) {
         const std::uint64_t a = ids[c];
         const std::uint64_t b = ids[c - c % 3 + (c + 1) % 3];
         if (a == b) ++overused;  // a collapsed edge is no 2-manifold edge either
         if (directed.add((a << 32) | b) == 2) ++overused;
     }
     return overused;
+}
+
+// Around a closed manifold point each triangle's next corner is exactly one
+// other triangle's previous one; following those links walks one fan.
+std::size_t pinchedPoints(const std::vector<std::uint32_t>& ids) {
+    std::uint32_t pointCount = 0;
+    for (std::uint32_t id : ids) pointCount = std::max(pointCount, id + 1);
+    struct Corner {
+        std::uint32_t next, prev;
+    };
+    // Corners grouped by point (a counting sort: the ids are dense).
+    std::vector<std::uint32_t> groupBegin(std::size_t{pointCount} + 1, 0);
+    for (std::uint32_t id : ids) ++groupBegin[id + 1];
+    for (std::size_t p = 0; p < pointCount; ++p) groupBegin[p + 1] += groupBegin[p];
+    std::vector<Corner> grouped(ids.size());
+    std::vector<std::uint32_t> fill(groupBegin.begin(), groupBegin.end() - 1);
+    for (std::size_t c = 0; c < ids.size(); ++c) {
+        const std::size_t first = c - c % 3;
+        grouped[fill[ids[c]]++] = {ids[first + (c + 1) % 3], ids[first + (c + 2) % 3]};
+    }
+    std::size_t pinched = 0;
+    std::vector<std::uint32_t> link;
+    for (std::size_t p = 0; p < pointCount; ++p) {
+        const std::uint32_t begin = groupBegin[p], count = groupBegin[p + 1] - begin;
+        link.assign(count, ~0u);
+        bool complete = true;
+        for (std::uint32_t i = 0; i < count && complete; ++i) {
+            for (std::uint32_t j = 0; j < count && complete; ++j) {
+                if (grouped[begin + j].prev != grouped[begin + i].next) continue;
+                complete = link[i] == ~0u;
+                link[i] = j;
+            }
+            complete = complete && link[i] != ~0u;
+        }
+        if (!complete) continue;
+        std::uint32_t walked = 0;
+        std::uint32_t at = 0;
+        do {
+            at = link[at];
+            ++walked;
+        } while (at != 0 && walked <= count);
+        if (walked < count) ++pinched;
+    }
+    return pinched;
+}
+
+}  // namespace
+
+std::size_t countOverusedEdges(const Mesh& mesh, const std::vector<std::uint32_t>& triangles) {
+    return overusedEdges(weldTriangleCorners(mesh, triangles));
+}
+
+SeamReport checkSeam(const Mesh& mesh, const std::vector<std::uint32_t>& triangles) {
+    const std::vector<std::uint32_t> ids = weldTriangleCorners(mesh, triangles);
+    return {overusedEdges(ids), pinchedPoints(ids)};
 }
 
 bool isClosed(const Mesh& mesh) { return analyzeMesh(mesh).closed; }

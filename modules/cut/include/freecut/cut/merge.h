@@ -26,15 +26,12 @@ struct MergedPiece {
     std::size_t cancelledPairs = 0;
     double cancelledArea = 0.0;
     /// The seam this cut made: the piece's re-triangulated (split) triangles
-    /// and its cap triangles with two or more loop-point corners. Every
-    /// triangle on an edge with a new (loop) endpoint is one of them, so
-    /// countOverusedEdges (validate.h) over them finds every edge the cut
-    /// made non-manifold; cut.cpp checks it.
+    /// and its cap triangles with a loop-point corner. Every triangle on an
+    /// edge with a new (loop) endpoint, and every triangle around a loop
+    /// point, is one of them, so checkSeam (validate.h) over them finds every
+    /// edge the cut made non-manifold and every point where the piece touches
+    /// itself; cut.cpp checks it.
     std::vector<std::uint32_t> seamTriangles;
-    /// Points of the cut where the piece touches itself (two closed fans of
-    /// the cut's triangles meet there): not a 2-manifold; cut.cpp retries or
-    /// refuses the cut.
-    std::size_t pinchedVertices = 0;
 };
 
 enum class MergeStatus {

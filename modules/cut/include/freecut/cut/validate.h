@@ -86,6 +86,18 @@ struct VolumeProperties {
 /// proportional to the seam, not the piece. Empty list: 0.
 [[nodiscard]] std::size_t countOverusedEdges(const Mesh& mesh, const std::vector<std::uint32_t>& triangles);
 
+/// The seam check of countOverusedEdges plus the points of `triangles`
+/// where they close more than one fan (two parts of a piece touching at a
+/// point: not a 2-manifold vertex, which no edge count shows). A point where
+/// the triangles do not close every fan (some of its triangles are not in
+/// the list) is not counted. Welds `triangles` by position once for both.
+struct SeamReport {
+    std::size_t overusedEdges = 0;
+    std::size_t pinchedVertices = 0;
+    [[nodiscard]] bool clean() const { return overusedEdges == 0 && pinchedVertices == 0; }
+};
+[[nodiscard]] SeamReport checkSeam(const Mesh& mesh, const std::vector<std::uint32_t>& triangles);
+
 /// Fast edge check for cutting: every welded edge is used exactly twice, once
 /// in each direction (closed, edge-manifold, oriented). Does not look at
 /// vertex fans; analyzeMesh does. Precondition: welding = weldByPosition(mesh.positions).
