@@ -9,7 +9,9 @@
 // stroke file is written to DIR (default soak-failures/). A progress line
 // every 10 s on stderr: cuts, cuts/s, failures, resident memory. At the end
 // it compares the resident memory after the first full round of meshes with
-// the final one: growth beyond kAllowedGrowthBytes is a leak and fails.
+// the final one: growth beyond kAllowedGrowthBytes is a leak and fails
+// (not under AddressSanitizer, whose quarantine grows resident memory; there
+// LeakSanitizer does the leak check at exit).
 // Exit codes: 0 all invariants held and no growth; 1 failures or growth; 2 usage.
 
 #include <unistd.h>
@@ -36,6 +38,21 @@ using Clock = std::chrono::steady_clock;
 /// one piece per cut would make over a long run (kilobytes x millions).
 constexpr long kAllowedGrowthBytes = 16L << 20;
 constexpr double kProgressSeconds = 10.0;
+
+/// Under AddressSanitizer freed memory waits in a quarantine (hundreds of
+/// MiB) before it is reused, so resident memory grows without any leak; the
+/// growth check is then left to LeakSanitizer, which reports leaks at exit.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kResidentGrowthIsMeaningful = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kResidentGrowthIsMeaningful = false;
+#else
+constexpr bool kResidentGrowthIsMeaningful = true;
+#endif
+#else
+constexpr bool kResidentGrowthIsMeaningful = true;
+#endif
 constexpr int kMaxSavedFailures = 100;
 
 struct Arguments {
@@ -192,5 +209,10 @@ int main(int argc, char** argv) {
         static_cast<unsigned long long>(args.firstSeed),
         static_cast<unsigned long long>(args.firstSeed + static_cast<std::uint64_t>(counts.cuts) - 1), counts.missed,
         counts.failures, mebibytes(baseline), mebibytes(final), mebibytes(growth), mebibytes(kAllowedGrowthBytes));
-    return counts.failures == 0 && growth <= kAllowedGrowthBytes ? 0 : 1;
+    if (!kResidentGrowthIsMeaningful) {
+        std::printf("soak: resident growth not checked under AddressSanitizer (its quarantine keeps freed memory; "
+                    "LeakSanitizer checks for leaks at exit)\n");
+    }
+    const bool grew = kResidentGrowthIsMeaningful && growth > kAllowedGrowthBytes;
+    return counts.failures == 0 && !grew ? 0 : 1;
 }
