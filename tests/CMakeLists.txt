@@ -1,27 +1,36 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The support code every suite shares (fixtures, primitives, the cut
+# invariants, random strokes), compiled once rather than once per suite.
+add_library(freecut_test_support STATIC
+  support/test_support.cpp support/primitives.cpp support/cut_checks.cpp
+  support/cut_invariants.cpp support/random_strokes.cpp support/run_command.cpp)
+target_include_directories(freecut_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(freecut_test_support PUBLIC GTest::gtest freecut_io freecut_cut PRIVATE freecut_warnings)
+target_compile_definitions(freecut_test_support PUBLIC
+  FREECUT_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/meshes"
+  FREECUT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+  FREECUT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  FREECUT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
 # One test executable per source module; files are picked up by directory so
-# that tests mirror the source tree.
+# that tests mirror the source tree. freecut_add_test_suite(NAME DIR [LABEL L] LIBRARIES...)
 function(freecut_add_test_suite name dir)
+  cmake_parse_arguments(PARSE_ARGV 2 suite "" "LABEL" "")
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   if(NOT sources)
     return()
   endif()
-  add_executable(${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/support/primitives.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/cut_checks.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/support/cut_invariants.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/support/random_strokes.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/support/run_command.cpp)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  add_executable(${name} ${sources})
   # The support files (cut_invariants: stroke files) use freecut_io in every suite.
-  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main freecut_warnings ${ARGN} freecut_io)
-  target_compile_definitions(${name} PRIVATE
-    FREECUT_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/meshes"
-    FREECUT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
-    FREECUT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-    FREECUT_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  target_link_libraries(${name} PRIVATE freecut_test_support GTest::gtest GTest::gtest_main freecut_warnings
+    ${suite_UNPARSED_ARGUMENTS} freecut_io)
+  set(properties TIMEOUT 600)
+  if(suite_LABEL)
+    list(APPEND properties LABELS ${suite_LABEL})
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
 
 freecut_add_test_suite(freecut_cut_tests cut freecut_cut freecut_io)
@@ -34,12 +43,13 @@ endif()
 # The renderer's tests open hidden GL windows: on a private Xvfb (started by
 # support/xvfb_display.cpp with -displayfd) when DISPLAY is unset, Mesa llvmpipe.
 if(TARGET freecut_render)
-  freecut_add_test_suite(freecut_render_tests render freecut_render freecut_engine freecut_cut)
+  # Label gl: the suites that load Mesa (see `tools/freecut sanitize`).
+  freecut_add_test_suite(freecut_render_tests render LABEL gl freecut_render freecut_engine freecut_cut)
   target_sources(freecut_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/xvfb_display.cpp)
 endif()
 # The demo's scripted mode runs the built game under the same private Xvfb.
 if(TARGET freecut_demo)
-  freecut_add_test_suite(freecut_demo_tests demo freecut_demo_lib freecut_gltf freecut_cut)
+  freecut_add_test_suite(freecut_demo_tests demo LABEL gl freecut_demo_lib freecut_gltf freecut_cut)
   find_package(nlohmann_json REQUIRED)
   pkg_check_modules(TEST_STB REQUIRED IMPORTED_TARGET stb)
   target_sources(freecut_demo_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support/xvfb_display.cpp)
