@@ -147,9 +147,11 @@ SeamOutcome capAndMerge(const RuledSurface& surface, const LoopGeometry& loops, 
     result.capPositions = caps.cap.positions;
     result.capParameters = caps.cap.parameters;
     result.stats.degenerateFaces = split.degenerateTriangles + countDegenerateCapTriangles(caps.cap, degenerateAreaThreshold(box));
+    MergeOptions mergeOptions;
+    if (subtractCoplanar) mergeOptions.planeTolerance = kCoplanarRelative * box.diagonal();
+    mergeOptions.degenerateArea = degenerateAreaThreshold(box);
     stage = Clock::now();
-    MergeResult merged = mergeCaps(std::move(split.pieces), caps.cap, loopCount,
-                                   subtractCoplanar ? kCoplanarRelative * box.diagonal() : 0.0);
+    MergeResult merged = mergeCaps(std::move(split.pieces), caps.cap, loopCount, mergeOptions);
     result.stats.ms.merge += millisecondsSince(stage);
     if (merged.status == MergeStatus::SamePieceOnBothSides) {
         result = failure(std::move(result), CutStatus::GeometryFailure,

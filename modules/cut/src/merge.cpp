@@ -145,8 +145,8 @@ struct PositionHash {
 // cap's is the face as it is after the cut: it replaces both (cancelled).
 class CoplanarOverlap {
 public:
-    CoplanarOverlap(Mesh& mesh, std::vector<bool>& removed, double planeTolerance)
-        : mesh_(mesh), removed_(removed), tolerance_(planeTolerance) {}
+    CoplanarOverlap(Mesh& mesh, std::vector<bool>& removed, const MergeOptions& options)
+        : mesh_(mesh), removed_(removed), tolerance_(options.planeTolerance), degenerateArea_(options.degenerateArea) {}
 
     /// `cut`: the piece's re-triangulated triangles, `caps`: its cap
     /// triangles of three loop points (those not cancelled yet). Appends the
@@ -284,6 +284,11 @@ private:
             }
         }
         if (walked != edges) return false;
+        for (const auto& tri : triangles) {
+            const glm::dvec3& a = mesh_.positions[vertexOf[tri[0]]];
+            const double area = 0.5 * glm::length(glm::cross(mesh_.positions[vertexOf[tri[1]]] - a, mesh_.positions[vertexOf[tri[2]]] - a));
+            if (!(area >= degenerateArea_)) return false;
+        }
         const MaterialSlot material = mesh_.material(plane);
         for (std::uint32_t t : faces) removed_[t] = true;
         for (std::uint32_t h : holes) removed_[h] = true;
@@ -324,6 +329,7 @@ private:
     Mesh& mesh_;
     std::vector<bool>& removed_;
     double tolerance_;
+    double degenerateArea_;
 };
 
 // Removes each cap triangle that coincides with one of the piece's
@@ -335,7 +341,7 @@ private:
 // with the triangles made for the subtraction).
 // The first `cutCount` seam entries are the piece's re-triangulated triangles.
 void cancelCoincidentTriangles(MergedPiece& piece, std::size_t cutCount, const std::vector<std::uint32_t>& loopOnlyCaps,
-                               std::vector<std::uint32_t>&& seam, double planeTolerance) {
+                               std::vector<std::uint32_t>&& seam, const MergeOptions& options) {
     Mesh& mesh = piece.mesh;
     const std::size_t firstCap = mesh.triangleCount() - piece.capTriangles;
     std::unordered_map<TriangleKey, std::size_t, TriangleKeyHash> caps;
@@ -354,9 +360,9 @@ void cancelCoincidentTriangles(MergedPiece& piece, std::size_t cutCount, const s
         piece.cancelledArea += triangleArea(mesh, t);
     }
     std::vector<std::uint32_t> made;
-    if (!loopOnlyCaps.empty() && planeTolerance > 0.0) {
+    if (!loopOnlyCaps.empty() && options.planeTolerance > 0.0) {
         const std::vector<std::uint32_t> cut(seam.begin(), seam.begin() + static_cast<std::ptrdiff_t>(cutCount));
-        CoplanarOverlap overlap(mesh, removed, planeTolerance);
+        CoplanarOverlap overlap(mesh, removed, options);
         std::size_t subtracted = 0;
         // On failure what was subtracted stays; the seam check finds the rest.
         (void)overlap.resolve(cut, loopOnlyCaps, made, subtracted, piece.cancelledArea);
@@ -397,7 +403,7 @@ void cancelCoincidentTriangles(MergedPiece& piece, std::size_t cutCount, const s
 }  // namespace
 
 MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::size_t loopCount,
-                      double planeTolerance) {
+                      const MergeOptions& options) {
     MergeResult result;
     const std::vector<std::array<std::uint32_t, 2>> sides = piecesBySide(pieces, loopCount);
     detail::UnionFind together(pieces.size());
@@ -473,7 +479,7 @@ MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::siz
         }
     }
     for (std::size_t m = 0; m < result.pieces.size(); ++m) {
-        cancelCoincidentTriangles(result.pieces[m], cutCounts[m], loopOnlyCaps[m], std::move(seams[m]), planeTolerance);
+        cancelCoincidentTriangles(result.pieces[m], cutCounts[m], loopOnlyCaps[m], std::move(seams[m]), options);
     }
     // A sliver the cut shaved off flat (its faces and its cap cancelled
     // entirely) is no piece; its cancelled area stays counted (on a piece

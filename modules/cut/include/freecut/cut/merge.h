@@ -7,7 +7,7 @@
 // piece. The cap triangles go in the Interior material slot. A cap triangle
 // that coincides with one of the piece's own (same three points, opposite
 // orientation) cancels with it; cap triangles that lie in the plane of the
-// piece's face, overlapping it, can be subtracted from it (planeTolerance).
+// piece's face, overlapping it, can be subtracted from it (MergeOptions).
 
 #include <cstdint>
 #include <vector>
@@ -47,15 +47,22 @@ struct MergeResult {
     std::vector<MergedPiece> pieces;
 };
 
+struct MergeOptions {
+    /// World units, 0: off. Cap triangles of three loop points whose corners
+    /// are this close to the plane of one of the piece's re-triangulated
+    /// triangles, facing the other way, overlap the piece's face (the cut
+    /// runs along it): they are subtracted from the face and both replaced by
+    /// a triangulation of what remains (cut.cpp: kCoplanarRelative x diagonal).
+    double planeTolerance = 0.0;
+    /// World units squared: a subtraction that would make a triangle smaller
+    /// than this is not done (cut.cpp: degenerateAreaThreshold).
+    double degenerateArea = 0.0;
+};
+
 /// Preconditions: `cap` was built from the loops `pieces` refer to. Pieces
-/// are consumed. No cap regions: the pieces come back unchanged.
-/// `planeTolerance` (world units, 0: off): cap triangles of three loop
-/// points whose corners are this close to the plane of one of the piece's
-/// re-triangulated triangles, facing the other way, overlap the piece's face
-/// (the cut runs along it): they are subtracted from the face and both are
-/// replaced by a triangulation of what remains (kCoplanarRelative).
-/// Pieces left with no triangles (a flat sliver) are dropped.
+/// are consumed. No cap regions: the pieces come back unchanged. Pieces left
+/// with no triangles (a flat sliver whose faces and cap cancel) are dropped.
 [[nodiscard]] MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::size_t loopCount,
-                                    double planeTolerance = 0.0);
+                                    const MergeOptions& options = {});
 
 }  // namespace freecut
