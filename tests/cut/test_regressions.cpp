@@ -226,3 +226,29 @@ TEST(Regression, UVSphereSmallChipIsAPiece) {
 
 }  // namespace
 }  // namespace freecut
+
+namespace freecut {
+namespace {
+
+// Found by tools/soak (calibration cube, seed 65153): the loop leaves a mesh
+// edge and comes back to it, and the cap joined the two loop points on that
+// edge with an edge of its own, hinging on the mesh edge (four triangles
+// there); the flip that avoids such edges needs a convex quadrilateral and
+// had none. Such a cap edge now gets a Steiner point at its middle (caps.cpp).
+TEST(Regression, CalibrationCubeCapEdgeOnAMeshEdgeIsSplit) {
+    FREECUT_REQUIRE_SHARED_MESHES();
+    expectSolidCutOfFile(loadedMesh(test::sharedMesh("xyz-calibration-cube-20mm.stl")),
+                         "xyz_cube_seed_65153_cap_edge_on_a_mesh_edge.json", "xyz cube seed 65153");
+}
+
+// Found by tools/soak (bob-small, seed 128346): the same cap edge between two
+// loop points made the piece touch itself at a loop point (two closed fans,
+// refused by the seam check); the Steiner point removes it.
+TEST(Regression, BobCapEdgeThatPinchedALoopPointIsSplit) {
+    FREECUT_REQUIRE_SHARED_MESHES();
+    expectSolidCutOfFile(loadedMesh(test::sharedMesh("bob-small.ply")), "bob_seed_128346_pinched_loop_point.json",
+                         "bob seed 128346");
+}
+
+}  // namespace
+}  // namespace freecut

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <array>
+#include <optional>
 
 #include <glm/geometric.hpp>
 
@@ -281,26 +282,17 @@ public:
         CapResult result;
         addLoopVertices();
         addGridVertices();
-        detail::CdtInput input;
-        for (const glm::dvec2& p : cap_.parameters) input.points.push_back(scale_.toScaled(p));
-        input.segments = constraints_;
-        detail::CdtResult cdt = detail::triangulateConstrained(input);
-        for (int attempt = 0; attempt < kUntangleAttempts && cdt.status == detail::CdtStatus::CrossingSegments; ++attempt) {
-            if (!untangleLocalCrossings(input.points)) break;
-            cdt = detail::triangulateConstrained(input);
+        std::optional<EdgeFaces> edgeFaces;
+        for (int pass = 0; pass < 2; ++pass) {
+            std::vector<glm::dvec2> planar;
+            if (!triangulate(planar, result)) return result;
+            edgeFaces.emplace(cap_.triangles, cap_.positions.size());
+            for (std::uint32_t c = 0; c < constraintKeys_.size(); ++c) edgeFaces->markConstraint(constraintKeys_[c].key, c);
+            flipAwayFrom(pieceEdges, planar, *edgeFaces);
+            if (pass == 1 || !splitRemainingPieceEdges(pieceEdges, planar, *edgeFaces)) break;
+            cap_.triangles.clear();
         }
-        if (cdt.status != detail::CdtStatus::Ok) {
-            result.status = CapStatus::TriangulationFailed;
-            result.message = "cap triangulation failed: " + cdt.message;
-            return result;
-        }
-        for (std::size_t t = 0; t < cdt.triangles.size(); ++t) {
-            if (cdt.depth[t] % 2 == 1) cap_.triangles.push_back(cdt.triangles[t]);
-        }
-        EdgeFaces edgeFaces(cap_.triangles, cap_.positions.size());
-        for (std::uint32_t c = 0; c < constraintKeys_.size(); ++c) edgeFaces.markConstraint(constraintKeys_[c].key, c);
-        flipAwayFrom(pieceEdges, input.points, edgeFaces);
-        findRegions(edgeFaces);
+        findRegions(*edgeFaces);
         if (!insideAgreesWithMesh(segmentNormals)) {
             result.status = CapStatus::InsideMismatch;
             result.message = "the loops' inside (even-odd) disagrees with the mesh's normals";
@@ -312,6 +304,50 @@ public:
     }
 
 private:
+    // The inside triangles of the constrained Delaunay triangulation of the
+    // cap vertices, into cap_.triangles; `planar` gets the points as
+    // triangulated (scaled Ω, folds untangled).
+    bool triangulate(std::vector<glm::dvec2>& planar, CapResult& result) {
+        detail::CdtInput input;
+        for (const glm::dvec2& p : cap_.parameters) input.points.push_back(scale_.toScaled(p));
+        input.segments = constraints_;
+        detail::CdtResult cdt = detail::triangulateConstrained(input);
+        for (int attempt = 0; attempt < kUntangleAttempts && cdt.status == detail::CdtStatus::CrossingSegments; ++attempt) {
+            if (!untangleLocalCrossings(input.points)) break;
+            cdt = detail::triangulateConstrained(input);
+        }
+        if (cdt.status != detail::CdtStatus::Ok) {
+            result.status = CapStatus::TriangulationFailed;
+            result.message = "cap triangulation failed: " + cdt.message;
+            return false;
+        }
+        for (std::size_t t = 0; t < cdt.triangles.size(); ++t) {
+            if (cdt.depth[t] % 2 == 1) cap_.triangles.push_back(cdt.triangles[t]);
+        }
+        planar = std::move(input.points);
+        return true;
+    }
+
+    // A cap edge that is also a piece edge and could not be flipped away (its
+    // quadrilateral is not convex: the loop runs off a mesh edge and back, and
+    // the cap would hinge on that edge) gets a Steiner point at its middle in
+    // Ω, on the surface, so that the next triangulation has no such edge.
+    // Returns whether any was added.
+    bool splitRemainingPieceEdges(const std::vector<std::array<std::uint32_t, 2>>& pieceEdges,
+                                  const std::vector<glm::dvec2>& planar, const EdgeFaces& edgeFaces) {
+        bool added = false;
+        for (const auto& [a, b] : pieceEdges) {
+            const EdgeFaces::Edge* edge = edgeFaces.find(edgeKey(a, b));
+            if (edge == nullptr || edge->count != 2) continue;
+            const glm::dvec2 uv = scale_.toParameters(0.5 * (planar[a] + planar[b]));
+            cap_.parameters.push_back(uv);
+            cap_.positions.push_back(surface_.point(uv.x, uv.y));
+            ++cap_.gridVertices;
+            added = true;
+        }
+        return added;
+    }
+
     void addLoopVertices() {
         cap_.loopOffset = loops_.offsets();
         for (std::size_t l = 0; l < loops_.points.size(); ++l) {
