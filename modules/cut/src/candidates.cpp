@@ -169,38 +169,165 @@ void SurfaceImage::spansOverlapping(const ImageBox& query, std::vector<std::uint
     });
 }
 
+namespace {
+
+/// Triangles per leaf of a TriangleTree.
+constexpr std::uint32_t kTrianglesPerLeaf = 16;
+/// A tree node's image box grows by this fraction of its size (plus its
+/// distance from the origin) so that rounding in projecting its corners can
+/// never make it miss a vertex inside it: the tree prunes, the triangle test decides.
+constexpr double kNodePaddingRelative = 1e-12;
+
+// Whether a triangle is a candidate, from its corners' images (projected,
+// in front of the apex, outcode).
+struct CornerImage {
+    glm::dvec2 point{0.0};
+    bool inFront = false;
+    std::uint8_t outcode = 0;
+};
+
+CornerImage cornerImage(const SurfaceImage& image, const glm::dvec3& p) {
+    CornerImage c;
+    c.inFront = image.project(p, c.point);
+    if (c.inFront) c.outcode = image.outcode(c.point);
+    return c;
+}
+
+bool isCandidate(const SurfaceImage& image, const CornerImage& a, const CornerImage& b, const CornerImage& c) {
+    const int front = a.inFront + b.inFront + c.inFront;
+    if (front == 0) return false;
+    if (front < 3) return true;
+    // Most triangles lie wholly to one side of the curve's image: one AND rejects them.
+    if ((a.outcode & b.outcode & c.outcode) != 0) return false;
+    ImageBox box;
+    box.expand(a.point);
+    box.expand(b.point);
+    box.expand(c.point);
+    return image.overlapsAny(box);
+}
+
+bool allCandidates(const Mesh& mesh, const SurfaceImage& image, CandidateResult& result) {
+    if (mesh.empty() || image.spanCount() == 0) return true;
+    if (!image.unbounded()) return false;
+    // No sound image bound: every triangle is a candidate (correct, only slower).
+    result.triangles.resize(mesh.triangleCount());
+    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) result.triangles[t] = static_cast<std::uint32_t>(t);
+    return true;
+}
+
+// Can a triangle in the box be a candidate? False only when the box lies
+// wholly behind the apex or its image overlaps no part of the curve's.
+bool boxMayHoldCandidates(const SurfaceImage& image, const glm::dvec3& lo, const glm::dvec3& hi) {
+    ImageBox box;
+    int front = 0;
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::dvec3 p((corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y, (corner & 4) ? hi.z : lo.z);
+        glm::dvec2 q;
+        if (!image.project(p, q)) continue;
+        ++front;
+        box.expand(q);
+    }
+    if (front == 0) return false;
+    if (front < 8) return true;  // partly behind a cone's apex: the triangles decide
+    const glm::dvec2 pad = kNodePaddingRelative * (box.max - box.min + glm::abs(box.max) + glm::abs(box.min));
+    box.min -= pad;
+    box.max += pad;
+    return image.overlapsAny(box);
+}
+
+struct TreeBuilder {
+    const Mesh& mesh;
+    TriangleTree& tree;
+    std::vector<glm::dvec3> centroid;
+
+    void build(std::uint32_t begin, std::uint32_t end) {
+        const auto index = static_cast<std::uint32_t>(tree.nodes.size());
+        tree.nodes.emplace_back();
+        glm::dvec3 lo(1e300), hi(-1e300), clo(1e300), chi(-1e300);
+        for (std::uint32_t i = begin; i < end; ++i) {
+            const std::uint32_t t = tree.order[i];
+            for (int k = 0; k < 3; ++k) {
+                const glm::dvec3& p = mesh.positions[mesh.indices[3 * std::size_t{t} + k]];
+                lo = glm::min(lo, p);
+                hi = glm::max(hi, p);
+            }
+            clo = glm::min(clo, centroid[t]);
+            chi = glm::max(chi, centroid[t]);
+        }
+        tree.nodes[index].min = lo;
+        tree.nodes[index].max = hi;
+        if (end - begin <= kTrianglesPerLeaf) {
+            tree.nodes[index].first = begin;
+            tree.nodes[index].count = end - begin;
+            return;
+        }
+        // Median split along the centroids' longest extent.
+        const glm::dvec3 extent = chi - clo;
+        const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
+        const std::uint32_t middle = begin + (end - begin) / 2;
+        std::nth_element(tree.order.begin() + begin, tree.order.begin() + middle, tree.order.begin() + end,
+                         [&](std::uint32_t a, std::uint32_t b) { return centroid[a][axis] < centroid[b][axis]; });
+        build(begin, middle);
+        tree.nodes[index].first = static_cast<std::uint32_t>(tree.nodes.size());
+        build(middle, end);
+    }
+};
+
+}  // namespace
+
+TriangleTree buildTriangleTree(const Mesh& mesh) {
+    TriangleTree tree;
+    const auto triangles = static_cast<std::uint32_t>(mesh.triangleCount());
+    if (triangles == 0) return tree;
+    TreeBuilder builder{mesh, tree, std::vector<glm::dvec3>(triangles)};
+    tree.order.resize(triangles);
+    for (std::uint32_t t = 0; t < triangles; ++t) {
+        tree.order[t] = t;
+        const std::uint32_t* c = &mesh.indices[3 * std::size_t{t}];
+        builder.centroid[t] = (mesh.positions[c[0]] + mesh.positions[c[1]] + mesh.positions[c[2]]) / 3.0;
+    }
+    tree.nodes.reserve(2 * (triangles / kTrianglesPerLeaf + 1));
+    builder.build(0, triangles);
+    return tree;
+}
+
 CandidateResult findCandidates(const Mesh& mesh, const SurfaceImage& image) {
     CandidateResult result;
-    if (mesh.empty() || image.spanCount() == 0) return result;
-    const std::size_t triangleCount = mesh.triangleCount();
-    if (image.unbounded()) {
-        // No sound image bound: every triangle is a candidate (correct, only slower).
-        result.triangles.resize(triangleCount);
-        for (std::size_t t = 0; t < triangleCount; ++t) result.triangles[t] = static_cast<std::uint32_t>(t);
-        return result;
+    if (allCandidates(mesh, image, result)) return result;
+    std::vector<CornerImage> corners(mesh.positions.size());
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) corners[v] = cornerImage(image, mesh.positions[v]);
+    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+        const std::uint32_t* c = &mesh.indices[3 * t];
+        if (isCandidate(image, corners[c[0]], corners[c[1]], corners[c[2]])) result.triangles.push_back(static_cast<std::uint32_t>(t));
     }
-    std::vector<glm::dvec2> projected(mesh.positions.size());
-    std::vector<std::uint8_t> inFront(mesh.positions.size());
-    std::vector<std::uint8_t> outcodes(mesh.positions.size(), 0);
-    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-        inFront[v] = image.project(mesh.positions[v], projected[v]);
-        if (inFront[v]) outcodes[v] = image.outcode(projected[v]);
-    }
+    return result;
+}
 
-    for (std::size_t t = 0; t < triangleCount; ++t) {
-        const std::uint32_t* corner = &mesh.indices[3 * t];
-        const int front = inFront[corner[0]] + inFront[corner[1]] + inFront[corner[2]];
-        if (front == 0) continue;
-        bool candidate = front < 3;
-        // Most triangles lie wholly to one side of the curve's image: one AND rejects them.
-        if (!candidate && (outcodes[corner[0]] & outcodes[corner[1]] & outcodes[corner[2]]) != 0) continue;
-        if (!candidate) {
-            ImageBox box;
-            for (int k = 0; k < 3; ++k) box.expand(projected[corner[k]]);
-            candidate = image.overlapsAny(box);
+CandidateResult findCandidates(const Mesh& mesh, const SurfaceImage& image, const TriangleTree& tree) {
+    CandidateResult result;
+    if (allCandidates(mesh, image, result) || tree.nodes.empty()) return result;
+    std::uint32_t stack[64];
+    std::size_t top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const std::uint32_t index = stack[--top];
+        const TriangleTree::Node& node = tree.nodes[index];
+        if (!boxMayHoldCandidates(image, node.min, node.max)) continue;
+        if (node.count == 0) {
+            stack[top++] = node.first;
+            stack[top++] = index + 1;
+            continue;
         }
-        if (candidate) result.triangles.push_back(static_cast<std::uint32_t>(t));
+        for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
+            const std::uint32_t t = tree.order[i];
+            const std::uint32_t* c = &mesh.indices[3 * std::size_t{t}];
+            if (isCandidate(image, cornerImage(image, mesh.positions[c[0]]), cornerImage(image, mesh.positions[c[1]]),
+                            cornerImage(image, mesh.positions[c[2]]))) {
+                result.triangles.push_back(t);
+            }
+        }
     }
+    std::sort(result.triangles.begin(), result.triangles.end());
     return result;
 }
 

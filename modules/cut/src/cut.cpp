@@ -101,6 +101,7 @@ PreparedMesh prepareMesh(const Mesh& mesh) {
     prepared.closed = hasClosedOrientedEdges(mesh, prepared.welding);
     prepared.volume = signedVolume(mesh);
     prepared.topology = splitTopology(mesh, prepared.welding);
+    prepared.tree = buildTriangleTree(mesh);
     return prepared;
 }
 
@@ -219,7 +220,7 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
     const SurfaceImage image(surface);
 
     Clock::time_point stage = Clock::now();
-    const CandidateResult candidates = findCandidates(mesh, image);
+    const CandidateResult candidates = findCandidates(mesh, image, prepared.tree);
     result.stats.ms.candidates = millisecondsSince(stage);
     result.stats.candidateFaces = candidates.triangles.size();
 

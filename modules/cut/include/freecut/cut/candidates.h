@@ -78,9 +78,26 @@ struct CandidateResult {
     std::vector<std::uint32_t> triangles;  ///< increasing triangle indices
 };
 
+/// A bounding-box tree over a mesh's triangles, built once per mesh
+/// (prepareMesh), so that a cut tests the few boxes near the surface's image
+/// instead of every vertex. About 11 bytes per triangle.
+struct TriangleTree {
+    struct Node {
+        glm::dvec3 min{0.0}, max{0.0};
+        std::uint32_t first = 0;  ///< leaf: first index into `order`; inner: the right child (the left is next)
+        std::uint32_t count = 0;  ///< leaf: how many triangles; 0 for an inner node
+    };
+    std::vector<Node> nodes;            ///< depth first; node 0 is the root (none for an empty mesh)
+    std::vector<std::uint32_t> order;   ///< triangles, each leaf's contiguous
+};
+/// Precondition: checkMeshData(mesh) == None.
+[[nodiscard]] TriangleTree buildTriangleTree(const Mesh& mesh);
+
 /// Preconditions: checkMeshData(mesh) == None. Empty mesh: no candidates.
 /// Triangles partly behind a cone's apex are always candidates
 /// (conservative); wholly behind, never.
 [[nodiscard]] CandidateResult findCandidates(const Mesh& mesh, const SurfaceImage& image);
+/// The same set, found through the mesh's tree (tree = buildTriangleTree(mesh)).
+[[nodiscard]] CandidateResult findCandidates(const Mesh& mesh, const SurfaceImage& image, const TriangleTree& tree);
 
 }  // namespace freecut

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "freecut/cut/candidates.h"
 #include "freecut/cut/caps.h"
 #include "freecut/cut/cut_paths.h"
 #include "freecut/cut/mesh.h"
@@ -126,7 +127,8 @@ struct PreparedMesh {
     BoundingBox bbox;
     bool closed = false;    ///< every edge used once in each direction (hasClosedOrientedEdges)
     double volume = 0.0;    ///< signed volume (meaningful when closed; negative: inside out)
-    SplitTopology topology; ///< what every split reuses (triangles per welded vertex, components)
+    SplitTopology topology; ///< what every split reuses (triangles per welded vertex, patches)
+    TriangleTree tree;      ///< boxes over the triangles, for the candidates
 };
 [[nodiscard]] PreparedMesh prepareMesh(const Mesh& mesh);
 

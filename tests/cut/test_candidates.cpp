@@ -1,0 +1,56 @@
+// The candidates found through the mesh's triangle tree are exactly those of
+// the test over every triangle, for every kind of surface (cylinder, cone
+// from a perspective view, orthographic) and meshes whose triangles are
+// very unequal (a UV sphere's poles) or far from the origin.
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "freecut/cut/candidates.h"
+#include "freecut/cut/ruled_surface.h"
+#include "freecut/cut/validate.h"
+#include "primitives.h"
+#include "random_strokes.h"
+
+namespace freecut {
+namespace {
+
+void expectTreeFindsTheSameCandidates(const Mesh& mesh, std::uint64_t seed) {
+    const TriangleTree tree = buildTriangleTree(mesh);
+    const BoundingBox box = boundingBox(mesh);
+    std::mt19937_64 rng(seed);
+    std::size_t hits = 0;
+    for (std::uint64_t i = 0; i < 2 * test::kStrokeShapes * test::kStrokeViews; ++i) {
+        const Stroke stroke = test::randomStroke(box, rng, test::cycledSpec(i));
+        const StrokeSurfaceResult surface = buildRuledSurface(stroke);
+        ASSERT_EQ(surface.status, StrokeStatus::Ok);
+        const SurfaceImage image(surface.surface);
+        const CandidateResult everyTriangle = findCandidates(mesh, image);
+        const CandidateResult throughTree = findCandidates(mesh, image, tree);
+        hits += everyTriangle.triangles.empty() ? 0 : 1;
+        EXPECT_EQ(throughTree.triangles, everyTriangle.triangles) << "stroke " << i;
+    }
+    EXPECT_GT(hits, test::kStrokeShapes * test::kStrokeViews);  // most strokes cross the mesh
+}
+
+TEST(Candidates, TreeFindsTheSameTrianglesOnAnIcosphere) { expectTreeFindsTheSameCandidates(test::makeIcosphere(1.0, 4), 3); }
+
+TEST(Candidates, TreeFindsTheSameTrianglesOnAUvSphereFarFromTheOrigin) {
+    expectTreeFindsTheSameCandidates(test::makeUVSphere(0.5, 40, 80, glm::dvec3(1e4, -2e4, 3e3)), 5);
+}
+
+TEST(Candidates, TreeFindsTheSameTrianglesOnATorus) { expectTreeFindsTheSameCandidates(test::makeTorus(1.0, 0.3, 64, 24), 7); }
+
+TEST(Candidates, TreeOfAnEmptyMeshFindsNothing) {
+    const Mesh empty;
+    const TriangleTree tree = buildTriangleTree(empty);
+    EXPECT_TRUE(tree.nodes.empty());
+    std::mt19937_64 rng(1);
+    const StrokeSurfaceResult surface =
+        buildRuledSurface(test::randomStroke(boundingBox(test::makeIcosphere(1.0, 1)), rng, test::cycledSpec(0)));
+    EXPECT_TRUE(findCandidates(empty, SurfaceImage(surface.surface), tree).triangles.empty());
+}
+
+}  // namespace
+}  // namespace freecut
