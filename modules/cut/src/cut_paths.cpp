@@ -18,6 +18,55 @@ std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) {
     return (static_cast<std::uint64_t>(low) << 32) | high;
 }
 
+// Edge key -> value by open addressing (linear probing) in one array sized
+// once per cut: no allocation per edge, as a node-based map makes. Keys are
+// edgeKey()s of two different vertices, never 0 (the empty slot).
+template <typename Value>
+class EdgeKeyTable {
+public:
+    explicit EdgeKeyTable(std::size_t capacity = 0) {
+        std::size_t slots = 16;
+        while (slots < 2 * capacity) slots *= 2;
+        keys_.assign(slots, 0);
+        values_.resize(slots);
+        mask_ = slots - 1;
+    }
+    /// The value of `key` and whether it was inserted just now (then value-initialised).
+    std::pair<Value*, bool> tryEmplace(std::uint64_t key) {
+        if (2 * (size_ + 1) > keys_.size()) grow();
+        std::size_t i = slotOf(key);
+        for (; keys_[i] != 0; i = (i + 1) & mask_) {
+            if (keys_[i] == key) return {&values_[i], false};
+        }
+        keys_[i] = key;
+        values_[i] = Value{};
+        ++size_;
+        return {&values_[i], true};
+    }
+    [[nodiscard]] const Value* find(std::uint64_t key) const {
+        for (std::size_t i = slotOf(key); keys_[i] != 0; i = (i + 1) & mask_) {
+            if (keys_[i] == key) return &values_[i];
+        }
+        return nullptr;
+    }
+    [[nodiscard]] std::size_t size() const { return size_; }
+
+private:
+    [[nodiscard]] std::size_t slotOf(std::uint64_t key) const {
+        return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 32) & mask_;
+    }
+    void grow() {
+        EdgeKeyTable bigger(keys_.size());
+        for (std::size_t i = 0; i < keys_.size(); ++i) {
+            if (keys_[i] != 0) *bigger.tryEmplace(keys_[i]).first = values_[i];
+        }
+        *this = std::move(bigger);
+    }
+    std::vector<std::uint64_t> keys_;
+    std::vector<Value> values_;
+    std::size_t mask_ = 0, size_ = 0;
+};
+
 // Crossings of every candidate edge, computed once per undirected welded edge.
 class EdgeCrossingTable {
 public:
@@ -29,27 +78,27 @@ public:
                const RuledSurface& surface, const SurfaceImage& image, const CutPathOptions& options, CutPaths& paths) {
         const double snapDistance = options.snapDistance;
         newton_ = options.newtonReference;
-        ranges_.reserve(candidates.triangles.size() * 2);
+        ranges_ = EdgeKeyTable<Range>(candidates.triangles.size() * 2);
         for (std::uint32_t t : candidates.triangles) {
             for (int k = 0; k < 3; ++k) {
                 const std::uint32_t ia = mesh.indices[3 * t + k];
                 const std::uint32_t ib = mesh.indices[3 * t + (k + 1) % 3];
                 const std::uint32_t a = welding.canonical[ia], b = welding.canonical[ib];
                 if (a == b) continue;
-                auto [it, inserted] = ranges_.try_emplace(edgeKey(a, b));
+                auto [range, inserted] = ranges_.tryEmplace(edgeKey(a, b));
                 if (!inserted) continue;
                 const bool aLow = a < b;
                 const glm::dvec3& p = mesh.positions[aLow ? ia : ib];
                 const glm::dvec3& q = mesh.positions[aLow ? ib : ia];
-                it->second = crossEdge(std::min(a, b), std::max(a, b), p, q, surface, image, snapDistance, paths);
+                *range = crossEdge(std::min(a, b), std::max(a, b), p, q, surface, image, snapDistance, paths);
             }
         }
         paths.candidateEdges = ranges_.size();
     }
 
     [[nodiscard]] Range find(std::uint32_t a, std::uint32_t b) const {
-        const auto it = ranges_.find(edgeKey(a, b));
-        return it == ranges_.end() ? Range{} : it->second;
+        const Range* range = ranges_.find(edgeKey(a, b));
+        return range == nullptr ? Range{} : *range;
     }
 
 private:
@@ -91,7 +140,7 @@ private:
         return range;
     }
 
-    std::unordered_map<std::uint64_t, Range> ranges_;
+    EdgeKeyTable<Range> ranges_;
     std::vector<std::uint32_t> spans_;
     std::vector<LineHit> hits_;
     bool newton_ = false;
@@ -227,17 +276,20 @@ private:
                 events_.push_back(event);
             }
         }
-        std::stable_sort(events_.begin(), events_.end(), [](const Event& x, const Event& y) { return x.u < y.u; });
+        // A triangle has a few events: a stable insertion sort (std::stable_sort allocates a buffer per call).
+        for (std::size_t i = 1; i < events_.size(); ++i) {
+            for (std::size_t j = i; j > 0 && events_[j].u < events_[j - 1].u; --j) std::swap(events_[j], events_[j - 1]);
+        }
         // A vertex node reached from both of its edges in this triangle is one
         // event (the first in u): on a triangle seen edge-on the two arrive at
         // the same u with the other edge's crossing between them.
-        std::vector<Event> unique;
+        unique_.clear();
         for (const Event& event : events_) {
             const bool repeated = event.node.kind == PathNode::Kind::Vertex &&
-                                  std::any_of(unique.begin(), unique.end(), [&](const Event& e) { return e.node == event.node; });
-            if (!repeated) unique.push_back(event);
+                                  std::any_of(unique_.begin(), unique_.end(), [&](const Event& e) { return e.node == event.node; });
+            if (!repeated) unique_.push_back(event);
         }
-        events_.swap(unique);
+        events_.swap(unique_);
     }
 
     void noteSnapped(std::uint32_t vertex, const LineHit& hit) {
@@ -323,6 +375,7 @@ private:
     const CutPathOptions& options_;
     CutPaths& paths_;
     std::vector<Event> events_;
+    std::vector<Event> unique_;  // scratch of collectEvents, kept between triangles
     std::size_t chordInteriorBegin_ = 0;
     std::unordered_map<std::uint32_t, std::size_t> snappedIndex_;
 };

@@ -62,6 +62,9 @@ int criticalPoints(const Cubic& f, std::array<double, 2>& out) {
 // Safeguarded Newton on a bracket where f changes sign (rtsafe): Newton steps
 // while they stay inside and shrink the bracket, bisection otherwise.
 double solveBracket(const Cubic& f, double lo, double hi, double flo) {
+    // A degree-1 span (a polyline's or a straight stroke's: the coefficients
+    // beyond the degree are exactly zero) has its one root in closed form.
+    if (f.c[2] == 0.0 && f.c[3] == 0.0 && f.c[1] != 0.0) return std::clamp(-f.c[0] / f.c[1], lo, hi);
     const bool loNegative = isNegative(flo);
     double x = 0.5 * (lo + hi);
     for (int iteration = 0; iteration < 100 && hi - lo > kRootParameterTolerance; ++iteration) {
