@@ -165,12 +165,17 @@ bool generatorInside(const RuledSurface& surface, double u, const TriangleFrame&
     const glm::dvec3 o = surface.generatorOrigin(c);
     const glm::dvec3 g = surface.generatorDirection(c);
     int positive = 0, negative = 0;
+    // |orientation| > slack compared squared: no square root (this runs a few times per candidate triangle).
+    const glm::dvec3 fromOrigin[3] = {tri.corner[0] - o, tri.corner[1] - o, tri.corner[2] - o};
+    const double squared[3] = {glm::dot(fromOrigin[0], fromOrigin[0]), glm::dot(fromOrigin[1], fromOrigin[1]),
+                               glm::dot(fromOrigin[2], fromOrigin[2])};
+    const double slackScale = kInsideRelative * kInsideRelative * glm::dot(g, g);
     for (int k = 0; k < 3; ++k) {
-        const glm::dvec3 a = tri.corner[k] - o, b = tri.corner[(k + 1) % 3] - o;
-        const double orientation = glm::dot(g, glm::cross(a, b));
-        const double slack = kInsideRelative * glm::length(g) * glm::length(a) * glm::length(b);
-        if (orientation > slack) ++positive;
-        if (orientation < -slack) ++negative;
+        const int next = (k + 1) % 3;
+        const double orientation = glm::dot(g, glm::cross(fromOrigin[k], fromOrigin[next]));
+        if (!(orientation * orientation > slackScale * squared[k] * squared[next])) continue;
+        if (orientation > 0.0) ++positive;
+        if (orientation < 0.0) ++negative;
     }
     if (positive > 0 && negative > 0) return false;
     if (surface.kind == SurfaceKind::Cone) {
@@ -474,16 +479,22 @@ void dropRepeatedChords(const Mesh& mesh, const Welding& welding, const RuledSur
 // Chains chords into closed loops through their shared end nodes. Every end
 // node must be shared by an even number of chords, else the path is open.
 void chainLoops(CutPaths& paths) {
-    std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> chordsAt;
+    // (node key, chord) for both ends of every chord, sorted: each node's chords in increasing order.
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> chordsAt;
+    chordsAt.reserve(2 * paths.chords.size());
     for (std::uint32_t c = 0; c < paths.chords.size(); ++c) {
-        chordsAt[nodeKey(paths.chords[c].start)].push_back(c);
-        chordsAt[nodeKey(paths.chords[c].end)].push_back(c);
+        chordsAt.emplace_back(nodeKey(paths.chords[c].start), c);
+        chordsAt.emplace_back(nodeKey(paths.chords[c].end), c);
     }
-    for (const auto& [key, list] : chordsAt) {
-        if (list.size() % 2 != 0) {
+    std::sort(chordsAt.begin(), chordsAt.end());
+    for (std::size_t i = 0; i < chordsAt.size();) {
+        std::size_t end = i + 1;
+        while (end < chordsAt.size() && chordsAt[end].first == chordsAt[i].first) ++end;
+        if ((end - i) % 2 != 0) {
             paths.status = CutPathStatus::OpenPath;
             return;
         }
+        i = end;
     }
     std::vector<bool> used(paths.chords.size(), false);
     for (std::uint32_t first = 0; first < paths.chords.size(); ++first) {
@@ -505,9 +516,11 @@ void chainLoops(CutPaths& paths) {
             }
             at = forward ? chord.end : chord.start;
             std::uint32_t next = current;
-            for (std::uint32_t candidate : chordsAt[nodeKey(at)]) {
-                if (!used[candidate]) {
-                    next = candidate;
+            const std::uint64_t key = nodeKey(at);
+            for (auto it = std::lower_bound(chordsAt.begin(), chordsAt.end(), std::pair{key, 0u});
+                 it != chordsAt.end() && it->first == key; ++it) {
+                if (!used[it->second]) {
+                    next = it->second;
                     break;
                 }
             }
