@@ -421,16 +421,12 @@ bool touchesAlongEdge(const Mesh& mesh, const Welding& welding, const RuledSurfa
 // Removes a straight chord that repeats another's end nodes: a cut running
 // along a mesh edge is seen by both triangles of that edge, and a triangle
 // seen edge-on can pair the same two events both ways (one of the two is
-// kept). Two straight chords of different triangles joining the same two
-// nodes, not both vertices, are both removed: two triangles share at most
-// one edge, so both nodes lie on that edge and the chords run along it. The
-// surface crosses the edge twice there (it shaves the edge's dihedral tip
-// within the chord tolerance), and the two-node loop they make encloses
-// nothing: keeping one chord would leave an open path, keeping both a loop
-// whose cap has no area. Two chords along one edge (from its two triangles)
-// are both removed too when the triangles' third corners lie strictly on
-// the same side of the surface: it touches the mesh along that edge without
-// crossing it (a plane tangent along a ring of vertices), which cuts nothing.
+// kept, unless the surface only touches the mesh along that edge: then both
+// go, see cut_paths.h). Two straight chords of different triangles joining
+// the same two nodes, not both vertices, are both removed: two triangles
+// share at most one edge, so both nodes lie on that edge and the chords run
+// along it; keeping one would leave an open path, keeping both a two-node
+// loop whose cap has no area.
 void dropRepeatedChords(const Mesh& mesh, const Welding& welding, const RuledSurface& surface, CutPaths& paths) {
     struct Seen {
         std::uint64_t end;

@@ -19,11 +19,19 @@
 // its interior there.
 //
 // Tie-break rule for a triangle seen edge-on (its plane through the cone's
-// apex, so every generator in that plane lies in the triangle's plane),
-// written once, here: where the generator is inside the triangle's edges to
+// apex, so the generators that meet it lie in its plane), written once,
+// here: where the generator is inside the triangle's edges to
 // kInsideRelative it counts as crossing the triangle when any corner lies in
 // front of the apex. The exact intersection point of the generator with the
 // plane (0 / 0 there) is never used to decide.
+//
+// Tie-break rule for a surface running along a mesh edge (both triangles of
+// the edge see it, kInsideRelative): it cuts along the edge unless the two
+// triangles' third corners lie strictly on the same side of the surface
+// (beyond kInsideRelative), which is a touch that cuts nothing (a plane
+// tangent along a ring of vertices). Two straight chords of the edge's two
+// triangles between two crossings of that edge (the surface crossing it
+// twice, within the chord tolerance) enclose nothing and are both dropped.
 
 #include <cstdint>
 #include <glm/vec2.hpp>
