@@ -298,8 +298,14 @@ TEST(StrokeFile, FileErrorsNameTheFile) {
 
 TEST(StrokeFile, HostileInputNeverThrows) {
     const std::string deep(100000, '[');
-    EXPECT_FALSE(parseStrokeJson(deep, "deep").ok);
+    const StrokeFileResult unclosed = parseStrokeJson(deep, "deep");
+    EXPECT_FALSE(unclosed.ok);
+    EXPECT_NE(unclosed.error.find("nested deeper than 64 levels"), std::string::npos) << unclosed.error;
     EXPECT_FALSE(parseStrokeJson(deep + std::string(100000, ']'), "deep").ok);
+    // Nesting up to the limit is only a type error, reported by its path.
+    const StrokeFileResult nested = parseStrokeJson(std::string(64, '[') + std::string(64, ']'), "nested");
+    EXPECT_FALSE(nested.ok);
+    EXPECT_EQ(nested.error.find("nested deeper"), std::string::npos) << nested.error;
     std::string binary;
     for (int i = 0; i < 256; ++i) {
         binary.push_back(static_cast<char>(i));

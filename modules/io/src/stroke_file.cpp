@@ -29,6 +29,11 @@ using Json = nlohmann::json;
 /// Names of the document's top level in JSON paths.
 constexpr std::string_view kSingleStrokeRoot = "stroke";
 constexpr std::string_view kStrokeArrayRoot = "strokes";
+/// Containers nested deeper than this are refused while parsing. A stroke
+/// file nests 4 deep (strokes > stroke > camera > eye); the limit keeps
+/// hostile input (100,000 '[') from building a deep document and an error
+/// path as long as the input, which took minutes under AddressSanitizer.
+constexpr std::size_t kMaxNestingDepth = 64;
 
 /// A stroke needs at least two points (stroke.md), a line at least.
 constexpr std::size_t kMinStrokePoints = 2;
@@ -145,6 +150,11 @@ private:
     }
 
     bool open(Json empty) {
+        if (open_.size() >= kMaxNestingDepth) {
+            error_ = name_ + ": invalid JSON: nested deeper than " + std::to_string(kMaxNestingDepth) +
+                     " levels (a stroke file nests 4)";
+            return false;
+        }
         open_.push_back({place(std::move(empty)), {}});
         return true;
     }
