@@ -37,6 +37,12 @@ freecut_add_test_suite(freecut_cut_tests cut freecut_cut freecut_io)
 freecut_add_test_suite(freecut_io_tests io freecut_io freecut_cut)
 freecut_add_test_suite(freecut_gltf_tests gltf freecut_gltf freecut_io freecut_cut)
 freecut_add_test_suite(freecut_tools_tests tools freecut_io freecut_cut)
+# A cut's peak heap bytes, counted by the benchmark's replacement operator new
+# (tools/memory_meter.cpp): a suite of its own, so no other suite's allocator changes.
+freecut_add_test_suite(freecut_memory_tests memory freecut_cut freecut_io)
+target_sources(freecut_memory_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/memory_meter.cpp)
+target_include_directories(freecut_memory_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools)
+target_compile_definitions(freecut_memory_tests PRIVATE FREECUT_BENCH_DIR="${PROJECT_SOURCE_DIR}/tools/bench")
 if(TARGET freecut_engine)
   freecut_add_test_suite(freecut_engine_tests engine freecut_engine freecut_gltf freecut_io freecut_cut)
 endif()

@@ -59,6 +59,24 @@ void resetPeakHeapBytes() {
     peak.store(live.load(std::memory_order_relaxed), std::memory_order_relaxed);
 }
 
+std::size_t meshBytes(const Mesh& mesh) {
+    return mesh.positions.size() * sizeof(glm::dvec3) + mesh.normals.size() * sizeof(glm::vec3) +
+           mesh.uvs.size() * sizeof(glm::vec2) + mesh.tangents.size() * sizeof(glm::vec4) +
+           mesh.colors.size() * sizeof(glm::vec4) + mesh.indices.size() * sizeof(std::uint32_t) +
+           mesh.materials.size() * sizeof(MaterialSlot);
+}
+
+std::size_t peakCutBytes(const Mesh& mesh, const PreparedMesh& prepared, const Stroke& stroke,
+                         const CutOptions& options) {
+    const std::size_t before = liveHeapBytes();
+    resetPeakHeapBytes();
+    {
+        const CutResult result = cutMesh(mesh, prepared, stroke, options);
+        (void)result;
+    }
+    return peakHeapBytes() - before;
+}
+
 }  // namespace freecut::bench
 
 void* operator new(std::size_t size) {

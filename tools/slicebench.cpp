@@ -83,25 +83,8 @@ struct Row {
     std::size_t newtonPoints = 0;
 };
 
-// What the mesh's arrays hold: positions, attributes, indices and materials.
-std::size_t meshBytes(const freecut::Mesh& mesh) {
-    return mesh.positions.size() * sizeof(glm::dvec3) + mesh.normals.size() * sizeof(glm::vec3) +
-           mesh.uvs.size() * sizeof(glm::vec2) + mesh.tangents.size() * sizeof(glm::vec4) +
-           mesh.colors.size() * sizeof(glm::vec4) + mesh.indices.size() * sizeof(std::uint32_t) +
-           mesh.materials.size() * sizeof(freecut::MaterialSlot);
-}
-
-// Heap bytes beyond those in use before the cut, at the cut's peak (its result included).
-std::size_t peakCutBytes(const freecut::Mesh& mesh, const freecut::PreparedMesh& prepared,
-                         const freecut::Stroke& stroke, const CutOptions& options) {
-    const std::size_t before = freecut::bench::liveHeapBytes();
-    freecut::bench::resetPeakHeapBytes();
-    {
-        const CutResult result = freecut::cutMesh(mesh, prepared, stroke, options);
-        (void)result;
-    }
-    return freecut::bench::peakHeapBytes() - before;
-}
+using freecut::bench::meshBytes;
+using freecut::bench::peakCutBytes;
 
 // The surface of the same curve sampled at n + 1 points and joined by lines.
 freecut::RuledSurface discretised(const freecut::RuledSurface& surface, int segments) {
