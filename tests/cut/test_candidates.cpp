@@ -9,6 +9,7 @@
 
 #include "freecut/cut/candidates.h"
 #include "freecut/cut/ruled_surface.h"
+#include "freecut/cut/split.h"
 #include "freecut/cut/validate.h"
 #include "primitives.h"
 #include "random_strokes.h"
@@ -16,8 +17,7 @@
 namespace freecut {
 namespace {
 
-void expectTreeFindsTheSameCandidates(const Mesh& mesh, std::uint64_t seed) {
-    const TriangleTree tree = buildTriangleTree(mesh);
+void expectTreeFindsTheSameCandidates(const Mesh& mesh, const TriangleTree& tree, std::uint64_t seed) {
     const BoundingBox box = boundingBox(mesh);
     std::mt19937_64 rng(seed);
     std::size_t hits = 0;
@@ -34,13 +34,20 @@ void expectTreeFindsTheSameCandidates(const Mesh& mesh, std::uint64_t seed) {
     EXPECT_GT(hits, test::kStrokeShapes * test::kStrokeViews);  // most strokes cross the mesh
 }
 
-TEST(Candidates, TreeFindsTheSameTrianglesOnAnIcosphere) { expectTreeFindsTheSameCandidates(test::makeIcosphere(1.0, 4), 3); }
-
-TEST(Candidates, TreeFindsTheSameTrianglesOnAUvSphereFarFromTheOrigin) {
-    expectTreeFindsTheSameCandidates(test::makeUVSphere(0.5, 40, 80, glm::dvec3(1e4, -2e4, 3e3)), 5);
+// Both trees: over single triangles, and over the split's patches (as prepareMesh builds it).
+void expectTreesFindTheSameCandidates(const Mesh& mesh, std::uint64_t seed) {
+    expectTreeFindsTheSameCandidates(mesh, buildTriangleTree(mesh), seed);
+    const SplitTopology topology = splitTopology(mesh, weldByPosition(mesh.positions));
+    expectTreeFindsTheSameCandidates(mesh, buildTriangleTree(mesh, topology.patchBegin, topology.patchTriangles), seed);
 }
 
-TEST(Candidates, TreeFindsTheSameTrianglesOnATorus) { expectTreeFindsTheSameCandidates(test::makeTorus(1.0, 0.3, 64, 24), 7); }
+TEST(Candidates, TreeFindsTheSameTrianglesOnAnIcosphere) { expectTreesFindTheSameCandidates(test::makeIcosphere(1.0, 4), 3); }
+
+TEST(Candidates, TreeFindsTheSameTrianglesOnAUvSphereFarFromTheOrigin) {
+    expectTreesFindTheSameCandidates(test::makeUVSphere(0.5, 40, 80, glm::dvec3(1e4, -2e4, 3e3)), 5);
+}
+
+TEST(Candidates, TreeFindsTheSameTrianglesOnATorus) { expectTreesFindTheSameCandidates(test::makeTorus(1.0, 0.3, 64, 24), 7); }
 
 TEST(Candidates, TreeOfAnEmptyMeshFindsNothing) {
     const Mesh empty;

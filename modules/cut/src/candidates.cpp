@@ -235,60 +235,103 @@ bool boxMayHoldCandidates(const SurfaceImage& image, const glm::dvec3& lo, const
     return image.overlapsAny(box);
 }
 
+// A tree over groups of triangles (each leaf: up to `perLeaf` whole groups).
 struct TreeBuilder {
     const Mesh& mesh;
+    const std::vector<std::uint32_t>& groupBegin;
+    const std::vector<std::uint32_t>& groupTriangles;
+    std::uint32_t perLeaf;
     TriangleTree& tree;
-    std::vector<glm::dvec3> centroid;
+    std::vector<glm::dvec3> low, high;            // per group: its triangles' box
+    std::vector<std::array<double, 3>> centre;    // per group: its box's centre (by axis, without glm's per-index switch)
+    std::vector<std::uint32_t> groups;            // in tree order
 
+    void boxGroups() {
+        const std::size_t count = groupBegin.size() - 1;
+        low.assign(count, glm::dvec3(1e300));
+        high.assign(count, glm::dvec3(-1e300));
+        centre.resize(count);
+        groups.resize(count);
+        for (std::uint32_t g = 0; g < count; ++g) {
+            groups[g] = g;
+            for (std::uint32_t i = groupBegin[g]; i < groupBegin[g + 1]; ++i) {
+                for (int k = 0; k < 3; ++k) {
+                    const glm::dvec3& p = mesh.positions[mesh.indices[3 * std::size_t{groupTriangles[i]} + k]];
+                    low[g] = glm::min(low[g], p);
+                    high[g] = glm::max(high[g], p);
+                }
+            }
+            const glm::dvec3 c = 0.5 * (low[g] + high[g]);
+            centre[g] = {c.x, c.y, c.z};
+        }
+    }
+
+    // A node's box: its groups' at a leaf, its children's union above.
     void build(std::uint32_t begin, std::uint32_t end) {
         const auto index = static_cast<std::uint32_t>(tree.nodes.size());
         tree.nodes.emplace_back();
-        glm::dvec3 lo(1e300), hi(-1e300), clo(1e300), chi(-1e300);
-        for (std::uint32_t i = begin; i < end; ++i) {
-            const std::uint32_t t = tree.order[i];
-            for (int k = 0; k < 3; ++k) {
-                const glm::dvec3& p = mesh.positions[mesh.indices[3 * std::size_t{t} + k]];
-                lo = glm::min(lo, p);
-                hi = glm::max(hi, p);
+        if (end - begin <= perLeaf) {
+            TriangleTree::Node node{glm::dvec3(1e300), glm::dvec3(-1e300), static_cast<std::uint32_t>(tree.order.size()), 0};
+            for (std::uint32_t i = begin; i < end; ++i) {
+                const std::uint32_t g = groups[i];
+                node.min = glm::min(node.min, low[g]);
+                node.max = glm::max(node.max, high[g]);
+                tree.order.insert(tree.order.end(), groupTriangles.begin() + groupBegin[g], groupTriangles.begin() + groupBegin[g + 1]);
             }
-            clo = glm::min(clo, centroid[t]);
-            chi = glm::max(chi, centroid[t]);
-        }
-        tree.nodes[index].min = lo;
-        tree.nodes[index].max = hi;
-        if (end - begin <= kTrianglesPerLeaf) {
-            tree.nodes[index].first = begin;
-            tree.nodes[index].count = end - begin;
+            node.count = static_cast<std::uint32_t>(tree.order.size()) - node.first;
+            tree.nodes[index] = node;
             return;
         }
-        // Median split along the centroids' longest extent.
-        const glm::dvec3 extent = chi - clo;
-        const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
+        // Median split along the centres' longest extent.
+        std::array<double, 3> lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+        for (std::uint32_t i = begin; i < end; ++i) {
+            for (int axis = 0; axis < 3; ++axis) {
+                lo[axis] = std::min(lo[axis], centre[groups[i]][axis]);
+                hi[axis] = std::max(hi[axis], centre[groups[i]][axis]);
+            }
+        }
+        const double ex = hi[0] - lo[0], ey = hi[1] - lo[1], ez = hi[2] - lo[2];
+        const int axis = ex >= ey && ex >= ez ? 0 : (ey >= ez ? 1 : 2);
         const std::uint32_t middle = begin + (end - begin) / 2;
-        std::nth_element(tree.order.begin() + begin, tree.order.begin() + middle, tree.order.begin() + end,
-                         [&](std::uint32_t a, std::uint32_t b) { return centroid[a][axis] < centroid[b][axis]; });
+        std::nth_element(groups.begin() + begin, groups.begin() + middle, groups.begin() + end,
+                         [&](std::uint32_t a, std::uint32_t b) { return centre[a][axis] < centre[b][axis]; });
         build(begin, middle);
-        tree.nodes[index].first = static_cast<std::uint32_t>(tree.nodes.size());
+        const auto right = static_cast<std::uint32_t>(tree.nodes.size());
         build(middle, end);
+        TriangleTree::Node& node = tree.nodes[index];
+        node.min = glm::min(tree.nodes[index + 1].min, tree.nodes[right].min);
+        node.max = glm::max(tree.nodes[index + 1].max, tree.nodes[right].max);
+        node.first = right;
+        node.count = 0;
     }
 };
+
+TriangleTree buildTree(const Mesh& mesh, const std::vector<std::uint32_t>& groupBegin,
+                       const std::vector<std::uint32_t>& groupTriangles, std::uint32_t perLeaf) {
+    TriangleTree tree;
+    if (mesh.empty() || groupBegin.size() < 2) return tree;
+    TreeBuilder builder{mesh, groupBegin, groupTriangles, perLeaf, tree, {}, {}, {}, {}};
+    builder.boxGroups();
+    tree.order.reserve(mesh.triangleCount());
+    tree.nodes.reserve(2 * (builder.groups.size() / perLeaf + 1));
+    builder.build(0, static_cast<std::uint32_t>(builder.groups.size()));
+    return tree;
+}
 
 }  // namespace
 
 TriangleTree buildTriangleTree(const Mesh& mesh) {
-    TriangleTree tree;
+    // Every triangle a group of its own.
     const auto triangles = static_cast<std::uint32_t>(mesh.triangleCount());
-    if (triangles == 0) return tree;
-    TreeBuilder builder{mesh, tree, std::vector<glm::dvec3>(triangles)};
-    tree.order.resize(triangles);
-    for (std::uint32_t t = 0; t < triangles; ++t) {
-        tree.order[t] = t;
-        const std::uint32_t* c = &mesh.indices[3 * std::size_t{t}];
-        builder.centroid[t] = (mesh.positions[c[0]] + mesh.positions[c[1]] + mesh.positions[c[2]]) / 3.0;
-    }
-    tree.nodes.reserve(2 * (triangles / kTrianglesPerLeaf + 1));
-    builder.build(0, triangles);
-    return tree;
+    std::vector<std::uint32_t> begin(std::size_t{triangles} + 1), each(triangles);
+    for (std::uint32_t t = 0; t <= triangles; ++t) begin[t] = t;
+    for (std::uint32_t t = 0; t < triangles; ++t) each[t] = t;
+    return buildTree(mesh, begin, each, kTrianglesPerLeaf);
+}
+
+TriangleTree buildTriangleTree(const Mesh& mesh, const std::vector<std::uint32_t>& groupBegin,
+                               const std::vector<std::uint32_t>& groupTriangles) {
+    return buildTree(mesh, groupBegin, groupTriangles, 1);
 }
 
 CandidateResult findCandidates(const Mesh& mesh, const SurfaceImage& image) {

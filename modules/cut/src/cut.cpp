@@ -101,7 +101,7 @@ PreparedMesh prepareMesh(const Mesh& mesh) {
     prepared.closed = hasClosedOrientedEdges(mesh, prepared.welding);
     prepared.volume = signedVolume(mesh);
     prepared.topology = splitTopology(mesh, prepared.welding);
-    prepared.tree = buildTriangleTree(mesh);
+    prepared.tree = buildTriangleTree(mesh, prepared.topology.patchBegin, prepared.topology.patchTriangles);
     return prepared;
 }
 

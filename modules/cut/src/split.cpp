@@ -958,7 +958,10 @@ SplitTopology splitTopology(const Mesh& mesh, const Welding& welding) {
     topology.around.resize(write);
     // Neighbours: the triangles around an edge's first end that also use its other end.
     topology.neighbours.assign(3 * std::size_t{triangles}, ~0u);
-    auto weldedCorner = [&](std::uint32_t t, int k) { return welding.canonical[mesh.indices[3 * std::size_t{t} + k]]; };
+    // The triangles' welded corners side by side: the neighbour search reads a fan's triangles, not the mesh.
+    std::vector<std::uint32_t> corners(mesh.indices.size());
+    for (std::size_t i = 0; i < mesh.indices.size(); ++i) corners[i] = welding.canonical[mesh.indices[i]];
+    auto weldedCorner = [&](std::uint32_t t, int k) { return corners[3 * std::size_t{t} + k]; };
     auto uses = [&](std::uint32_t t, std::uint32_t w) {
         return weldedCorner(t, 0) == w || weldedCorner(t, 1) == w || weldedCorner(t, 2) == w;
     };

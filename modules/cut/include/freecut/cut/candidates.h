@@ -80,7 +80,7 @@ struct CandidateResult {
 
 /// A bounding-box tree over a mesh's triangles, built once per mesh
 /// (prepareMesh), so that a cut tests the few boxes near the surface's image
-/// instead of every vertex. About 11 bytes per triangle.
+/// instead of every vertex. 4 bytes per triangle and a node (56 bytes) per leaf and inner node.
 struct TriangleTree {
     struct Node {
         glm::dvec3 min{0.0}, max{0.0};
@@ -92,6 +92,12 @@ struct TriangleTree {
 };
 /// Precondition: checkMeshData(mesh) == None.
 [[nodiscard]] TriangleTree buildTriangleTree(const Mesh& mesh);
+/// The same over given groups of nearby triangles, one group per leaf (CSR:
+/// group g is groupTriangles[groupBegin[g] .. groupBegin[g + 1]), every
+/// triangle in one group): prepareMesh passes the split's patches, so the
+/// tree sorts a few boxes per 64 triangles instead of every triangle.
+[[nodiscard]] TriangleTree buildTriangleTree(const Mesh& mesh, const std::vector<std::uint32_t>& groupBegin,
+                                             const std::vector<std::uint32_t>& groupTriangles);
 
 /// Preconditions: checkMeshData(mesh) == None. Empty mesh: no candidates.
 /// Triangles partly behind a cone's apex are always candidates
