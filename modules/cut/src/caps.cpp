@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <array>
+#include <limits>
 #include <optional>
 
 #include <glm/geometric.hpp>
@@ -97,6 +98,33 @@ DomainScale domainScale(const RuledSurface& surface, const LoopGeometry& loops) 
         scale.v = sv / double(n);
     }
     return scale;
+}
+
+/// Cap triangles near a loop span up to about two grid cells along u (grid
+/// points within half a cell of the loop are dropped), so the bending spacing
+/// is sized for a chord of twice the cell.
+constexpr double kCellsPerCapTriangle = 2.0;
+
+// The largest grid spacing (scaled Ω units) at which a chord of
+// kCellsPerCapTriangle cells along u stays within `tolerance` of the surface
+// over the caps' box [lo, hi] (scaled): a chord of length h in u deviates by
+// h^2 |R_uu| / 8, with R_uu = C'' on a cylinder and v C'' on a cone. C'' is
+// linear on each cubic span, so its largest length is at a span's end.
+// Infinite when the surface does not bend (a straight stroke: a plane).
+double bendingSpacing(const RuledSurface& surface, const DomainScale& scale, glm::dvec2 lo, glm::dvec2 hi,
+                      double tolerance) {
+    if (!(tolerance > 0.0)) return 0.0;
+    const double u0 = lo.x / scale.u, u1 = hi.x / scale.u;
+    double bending = 0.0;
+    for (const PolynomialSpan& span : surface.spans) {
+        if (span.u1 < u0 || span.u0 > u1 || !(span.u1 > span.u0)) continue;
+        const auto& a = span.coefficients;
+        const double width2 = (span.u1 - span.u0) * (span.u1 - span.u0);
+        bending = std::max({bending, glm::length(2.0 * a[2]) / width2, glm::length(2.0 * a[2] + 6.0 * a[3]) / width2});
+    }
+    if (surface.kind == SurfaceKind::Cone) bending *= std::max(std::abs(lo.y), std::abs(hi.y)) / scale.v;
+    if (!(bending > 0.0)) return std::numeric_limits<double>::infinity();
+    return scale.u * std::sqrt(8.0 * tolerance / bending) / kCellsPerCapTriangle;
 }
 
 struct Segment {
@@ -381,9 +409,13 @@ private:
             length3d += glm::length(cap_.positions[b] - cap_.positions[a]);
         }
         if (segments.empty()) return;
-        const double spacing = options_.resolution > 0      ? std::max(hi.x - lo.x, hi.y - lo.y) / options_.resolution
-                               : options_.automaticSpacing > 0.0 ? options_.automaticSpacing
-                                                                 : length3d / double(segments.size());
+        double spacing = options_.resolution > 0        ? std::max(hi.x - lo.x, hi.y - lo.y) / options_.resolution
+                         : options_.automaticSpacing > 0.0 ? options_.automaticSpacing
+                                                           : length3d / double(segments.size());
+        if (options_.resolution <= 0) {
+            spacing = std::max(spacing, bendingSpacing(surface_, scale_, lo, hi, options_.chordTolerance));
+            if (!std::isfinite(spacing)) return;  // a flat cap: its loops alone triangulate it exactly
+        }
         for (const glm::dvec2& q : gridPoints(segments, spacing, lo, hi)) {
             const glm::dvec2 uv = scale_.toParameters(q);
             cap_.parameters.push_back(uv);

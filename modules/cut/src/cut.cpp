@@ -137,6 +137,9 @@ SeamOutcome capAndMerge(const RuledSurface& surface, const LoopGeometry& loops, 
     capOptions.resolution = options.capResolution > 0 ? (options.capResolution << attempt) : 0;
     capOptions.uvScale = options.capUvScale;
     capOptions.automaticSpacing = typicalEdgeLength(split) * finer;
+    // The bending spacing grows as the square root of the tolerance: a
+    // quarter of it halves the spacing on a retry, as for automaticSpacing.
+    capOptions.chordTolerance = options.chordTolerance * box.diagonal() * finer * finer;
     const CapResult caps =
         buildCaps(surface, loops, split.loopSegmentNormals, edgesBetweenLoopPoints(split, loops), capOptions);
     result.stats.ms.caps += millisecondsSince(stage);

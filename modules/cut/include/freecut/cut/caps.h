@@ -36,6 +36,12 @@ struct CapOptions {
     /// it to the edge length of the mesh's triangles along the cut; 0 falls
     /// back to the mean spacing of the loop's own points.
     double automaticSpacing = 0.0;
+    /// World units: when resolution is 0, the grid may be coarser than
+    /// automaticSpacing where the cap's flat triangles still stay within this
+    /// distance of the surface. A ruled surface is straight along v, so only
+    /// its bending along u asks for Steiner points; a planar cut needs none.
+    /// 0 keeps the grid at automaticSpacing.
+    double chordTolerance = 0.0;
     /// Cap texture coordinates per world unit of (arc length along C,
     /// distance along the generator).
     double uvScale = 1.0;
