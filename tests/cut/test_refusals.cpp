@@ -38,6 +38,10 @@ const HardCut kHardCuts[] = {
     {"soak_box1_508023", "box-1", "box1_seed_508023_cap_region_without_piece.json"},
     {"soak_crate_580111", "crate.glb", "crate_seed_580111_geometry_failure.json"},
     {"soak_xyz_cube_514017", "xyz-calibration-cube-20mm.stl", "xyz_cube_seed_514017_cap_inside_mismatch.json"},
+    // From the long soak of the code before those fixes (b4a809e): of its 72
+    // saved failures on file meshes these two are still refused after them.
+    {"soak_xyz_cube_334323", "xyz-calibration-cube-20mm.stl", "xyz_cube_seed_334323_geometry_failure.json"},
+    {"soak_xyz_cube_396770", "xyz-calibration-cube-20mm.stl", "xyz_cube_seed_396770_cap_failure.json"},
 };
 
 class HardCutIsSafe : public ::testing::TestWithParam<HardCut> {};
