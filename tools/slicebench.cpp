@@ -1,4 +1,4 @@
-// slicebench [--scene NAME] [--runs N] [--csv FILE] [--sweep FILE]
+// slicebench [--scene NAME] [--stroke freeform|straight] [--runs N] [--timing-only] [--csv FILE] [--sweep FILE]
 //
 // The paper's Table 2 (milliseconds per stage, candidate faces) and Table 3
 // (intersection points and degenerate faces against the same curve
@@ -13,6 +13,10 @@
 // --sweep FILE instead cuts UV spheres of 1k to 1M triangles (the generator
 // of assets/sphere-hi.glb) with the sphere-hi freeform stroke and writes the
 // medians per size as CSV (plotted by tools/bench/scaling.gnuplot).
+//
+// --timing-only runs just the warm-up and the timed cuts of Table 2 (no
+// peak memory, no baselines), so that a profiler sees the cut alone:
+//   valgrind --tool=callgrind slicebench --scene armadillo --stroke freeform --runs 1 --timing-only
 
 #include <algorithm>
 #include <charconv>
@@ -48,6 +52,8 @@ struct Arguments {
     int runs = kDefaultRuns;
     std::string csv;
     std::string sweep;
+    std::string stroke;        ///< empty: both kinds
+    bool timingOnly = false;
 };
 
 struct Spread {
@@ -123,7 +129,7 @@ double medianIntersectionMs(const freecut::Mesh& mesh, const freecut::PreparedMe
 }
 
 Row benchScene(const std::string& scene, const std::string& strokeName, const freecut::Mesh& mesh,
-               const freecut::Stroke& stroke, int runs) {
+               const freecut::Stroke& stroke, int runs, bool timingOnly) {
     Row row;
     row.scene = scene;
     row.stroke = strokeName;
@@ -138,6 +144,7 @@ Row benchScene(const std::string& scene, const std::string& strokeName, const fr
     row.pieces = first.pieces.size();
     if (first.status != freecut::CutStatus::Cut) return row;
     row.ms = timeCuts(mesh, prepared, stroke, options, runs);
+    if (timingOnly) return row;
     row.meshBytes = meshBytes(mesh);
     row.peakBytes = peakCutBytes(mesh, prepared, stroke, options);
 
@@ -160,7 +167,7 @@ std::string fixed(double value, int digits = 2) {
     return buffer;
 }
 
-void printTables(const std::vector<Row>& rows, int runs) {
+void printTables(const std::vector<Row>& rows, int runs, bool timingOnly) {
     std::printf("## Table 2: milliseconds per stage (median of %d, [min-max] for the total)\n\n", runs);
     std::printf("| scene | stroke | triangles | candidate faces | ruled surface | candidates | intersection | split | caps | merge | total | CPU total | tris/ms | pieces | peak MiB | peak / mesh |\n");
     std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
@@ -179,6 +186,7 @@ void printTables(const std::vector<Row>& rows, int runs) {
                     fixed(double(r.peakBytes) / double(1 << 20)).c_str(),
                     fixed(double(r.peakBytes) / double(std::max<std::size_t>(r.meshBytes, 1))).c_str());
     }
+    if (timingOnly) return;
     std::printf("\n## Table 3: boundary quality on the same curve, and Figure 17: intersection stage, PCI+LLI vs Newton\n\n");
     std::printf("| scene | stroke | points: freecut | 30 segments | 100 segments | degenerate: freecut | 30 seg. | 100 seg. | intersection ms: PCI+LLI | Newton | speed-up | Newton points |\n");
     std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
@@ -218,9 +226,15 @@ void repairOnce(freecut::Mesh& mesh) {
 int parseArguments(int argc, char** argv, Arguments& args) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if ((a == "--scene" || a == "--runs" || a == "--csv" || a == "--sweep") && i + 1 < argc) {
+        if (a == "--timing-only") {
+            args.timingOnly = true;
+        } else if ((a == "--scene" || a == "--stroke" || a == "--runs" || a == "--csv" || a == "--sweep") && i + 1 < argc) {
             const std::string v = argv[++i];
             if (a == "--scene") args.scene = v;
+            if (a == "--stroke") {
+                if (v != "freeform" && v != "straight") return 2;
+                args.stroke = v;
+            }
             if (a == "--csv") args.csv = v;
             if (a == "--sweep") args.sweep = v;
             if (a == "--runs") {
@@ -228,7 +242,9 @@ int parseArguments(int argc, char** argv, Arguments& args) {
                 if (ec != std::errc() || ptr != v.data() + v.size() || args.runs < 1) return 2;
             }
         } else {
-            std::fprintf(stderr, "usage: slicebench [--scene NAME] [--runs N] [--csv FILE] [--sweep FILE]\n");
+            std::fprintf(stderr,
+                         "usage: slicebench [--scene NAME] [--stroke freeform|straight] [--runs N] [--timing-only] "
+                         "[--csv FILE] [--sweep FILE]\n");
             return 2;
         }
     }
@@ -297,18 +313,19 @@ int main(int argc, char** argv) {
             continue;
         }
         repairOnce(mesh.mesh);
-        for (const char* kind : {"freeform", "straight"}) {
-            std::fprintf(stderr, "\rslicebench: %zu/%zu %s (%s)          ", index, scenes.size(), scene.c_str(), kind);
+        for (const std::string kind : {"freeform", "straight"}) {
+            if (!args.stroke.empty() && kind != args.stroke) continue;
+            std::fprintf(stderr, "\rslicebench: %zu/%zu %s (%s)          ", index, scenes.size(), scene.c_str(), kind.c_str());
             const auto strokes = freecut::io::readStrokeFile((root / "tools/bench" / (scene + "-" + kind + ".json")).string());
             if (!strokes.ok) {
                 std::fprintf(stderr, "\nslicebench: %s\n", strokes.error.c_str());
                 return 1;
             }
-            rows.push_back(benchScene(scene, kind, mesh.mesh, strokes.strokes.front(), args.runs));
+            rows.push_back(benchScene(scene, kind, mesh.mesh, strokes.strokes.front(), args.runs, args.timingOnly));
         }
     }
     std::fprintf(stderr, "\n");
-    printTables(rows, args.runs);
+    printTables(rows, args.runs, args.timingOnly);
     if (!args.csv.empty() && !writeCsv(args.csv, rows)) {
         std::fprintf(stderr, "slicebench: cannot write %s\n", args.csv.c_str());
         return 1;
