@@ -18,6 +18,11 @@ std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) {
     return (static_cast<std::uint64_t>(low) << 32) | high;
 }
 
+/// Scratch capacity that covers the hits on an edge and the events of
+/// almost every triangle (two for a triangle a loop crosses once): the
+/// buffers rarely grow.
+constexpr std::size_t kTypicalEvents = 8;
+
 // Edge key -> value by open addressing (linear probing) in one array sized
 // once per cut: no allocation per edge, as a node-based map makes. Keys are
 // edgeKey()s of two different vertices, never 0 (the empty slot).
@@ -79,6 +84,8 @@ public:
         const double snapDistance = options.snapDistance;
         newton_ = options.newtonReference;
         ranges_ = EdgeKeyTable<Range>(candidates.triangles.size() * 2);
+        spans_.reserve(surface.spans.size());
+        hits_.reserve(kTypicalEvents);
         for (std::uint32_t t : candidates.triangles) {
             for (int k = 0; k < 3; ++k) {
                 const std::uint32_t ia = mesh.indices[3 * t + k];
@@ -229,7 +236,10 @@ class PathTracer {
 public:
     PathTracer(const Mesh& mesh, const Welding& welding, const RuledSurface& surface, const CutPathOptions& options,
                CutPaths& paths)
-        : mesh_(mesh), welding_(welding), surface_(surface), options_(options), paths_(paths) {}
+        : mesh_(mesh), welding_(welding), surface_(surface), options_(options), paths_(paths) {
+        events_.reserve(kTypicalEvents);
+        unique_.reserve(kTypicalEvents);
+    }
 
     void traceTriangle(std::uint32_t t, const EdgeCrossingTable& table) {
         TriangleFrame tri;
@@ -428,48 +438,59 @@ bool touchesAlongEdge(const Mesh& mesh, const Welding& welding, const RuledSurfa
 // along it; keeping one would leave an open path, keeping both a two-node
 // loop whose cap has no area.
 void dropRepeatedChords(const Mesh& mesh, const Welding& welding, const RuledSurface& surface, CutPaths& paths) {
-    struct Seen {
-        std::uint64_t end;
-        std::size_t kept;  // index in `kept`
+    // The straight chords by their two end nodes (smaller key first), then
+    // by index: a group of repeats comes in chord order, its first being the
+    // chord the rule keeps or drops. Sorting costs no allocation per chord.
+    struct Straight {
+        std::uint64_t low, high;
+        std::uint32_t chord;
+        bool operator<(const Straight& o) const {
+            return low != o.low ? low < o.low : high != o.high ? high < o.high : chord < o.chord;
+        }
     };
-    std::unordered_map<std::uint64_t, std::vector<Seen>> seen;  // start key -> end keys
-    std::vector<TriangleChord> kept;
-    std::vector<bool> dropped;
-    kept.reserve(paths.chords.size());
-    std::unordered_map<std::uint32_t, std::size_t> snappedIndex;
-    for (std::size_t i = 0; i < paths.snappedVertices.size(); ++i) snappedIndex.emplace(paths.snappedVertices[i], i);
-    for (const TriangleChord& chord : paths.chords) {
-        if (chord.interiorBegin == chord.interiorEnd) {
-            const bool alongEdge = chord.start.kind == PathNode::Kind::Vertex && chord.end.kind == PathNode::Kind::Vertex;
-            std::uint64_t a = nodeKey(chord.start), b = nodeKey(chord.end);
-            if (a > b) std::swap(a, b);
-            std::vector<Seen>& ends = seen[a];
-            const auto repeated = std::find_if(ends.begin(), ends.end(), [b](const Seen& s) { return s.end == b; });
-            if (repeated != ends.end()) {
-                const TriangleChord& first = kept[repeated->kept];
-                const bool sameTriangle = first.triangle == chord.triangle;
-                if (alongEdge && !sameTriangle && !dropped[repeated->kept] &&
-                    touchesAlongEdge(mesh, welding, surface, paths, snappedIndex, first, chord)) {
-                    dropped[repeated->kept] = true;
-                    continue;
+    std::vector<Straight> straight;
+    for (std::uint32_t c = 0; c < paths.chords.size(); ++c) {
+        const TriangleChord& chord = paths.chords[c];
+        if (chord.interiorBegin != chord.interiorEnd) continue;
+        const std::uint64_t a = nodeKey(chord.start), b = nodeKey(chord.end);
+        straight.push_back({std::min(a, b), std::max(a, b), c});
+    }
+    std::sort(straight.begin(), straight.end());
+    std::vector<std::uint8_t> keep;
+    std::unordered_map<std::uint32_t, std::size_t> snappedIndex;  // filled on the first edge touch test
+    for (std::size_t i = 0; i < straight.size();) {
+        std::size_t end = i + 1;
+        while (end < straight.size() && straight[end].low == straight[i].low && straight[end].high == straight[i].high) ++end;
+        if (end - i > 1 && keep.empty()) keep.assign(paths.chords.size(), 1);
+        const std::uint32_t first = straight[i].chord;
+        const TriangleChord& kept = paths.chords[first];
+        const bool alongEdge = kept.start.kind == PathNode::Kind::Vertex && kept.end.kind == PathNode::Kind::Vertex;
+        for (std::size_t j = i + 1; j < end; ++j) {
+            const std::uint32_t c = straight[j].chord;
+            const bool sameTriangle = kept.triangle == paths.chords[c].triangle;
+            if (alongEdge && !sameTriangle && keep[first] != 0) {
+                if (snappedIndex.empty()) {
+                    for (std::size_t k = 0; k < paths.snappedVertices.size(); ++k) snappedIndex.emplace(paths.snappedVertices[k], k);
                 }
-                if (alongEdge || sameTriangle) continue;
-                if (!dropped[repeated->kept]) {
-                    dropped[repeated->kept] = true;
+                if (touchesAlongEdge(mesh, welding, surface, paths, snappedIndex, kept, paths.chords[c])) {
+                    keep[first] = keep[c] = 0;
                     continue;
                 }
             }
-            ends.push_back({b, kept.size()});
+            if (alongEdge || sameTriangle) {
+                keep[c] = 0;
+            } else if (keep[first] != 0) {
+                keep[first] = keep[c] = 0;
+            }
         }
-        kept.push_back(chord);
-        dropped.push_back(false);
+        i = end;
     }
+    if (keep.empty()) return;
     std::size_t out = 0;
-    for (std::size_t c = 0; c < kept.size(); ++c) {
-        if (!dropped[c]) kept[out++] = kept[c];
+    for (std::size_t c = 0; c < paths.chords.size(); ++c) {
+        if (keep[c] != 0) paths.chords[out++] = paths.chords[c];
     }
-    kept.resize(out);
-    paths.chords = std::move(kept);
+    paths.chords.resize(out);
 }
 
 // Chains chords into closed loops through their shared end nodes. Every end
@@ -493,9 +514,12 @@ void chainLoops(CutPaths& paths) {
         i = end;
     }
     std::vector<bool> used(paths.chords.size(), false);
+    // Nodes not yet in a loop: one per chord plus the interior points, a bound for the next loop.
+    std::size_t unplaced = paths.chords.size() + paths.interior.size();
     for (std::uint32_t first = 0; first < paths.chords.size(); ++first) {
         if (used[first]) continue;
         CutLoopNodes loop;
+        loop.nodes.reserve(unplaced);
         std::uint32_t current = first;
         PathNode at = paths.chords[first].start;
         while (true) {
@@ -524,6 +548,7 @@ void chainLoops(CutPaths& paths) {
             current = next;
         }
         FREECUT_ASSERT(at == loop.nodes.front(), "an even-degree chord graph chains into closed loops");
+        unplaced -= loop.nodes.size();
         paths.loops.push_back(std::move(loop));
     }
 }
@@ -579,6 +604,9 @@ LoopGeometry loopGeometry(const Mesh& mesh, const Welding& welding, const CutPat
 CutPaths traceCutPaths(const Mesh& mesh, const Welding& welding, const CandidateResult& candidates,
                        const RuledSurface& surface, const SurfaceImage& image, const CutPathOptions& options) {
     CutPaths paths;
+    // A crossed triangle has about two crossings, each shared with a neighbour, and one chord.
+    paths.crossings.reserve(candidates.triangles.size());
+    paths.chords.reserve(candidates.triangles.size());
     EdgeCrossingTable table;
     table.build(mesh, welding, candidates, surface, image, options, paths);
     PathTracer tracer(mesh, welding, surface, options, paths);
