@@ -202,18 +202,26 @@ bool generatorInside(const RuledSurface& surface, double u, const TriangleFrame&
     return true;
 }
 
-// The point where the generator at u meets the triangle's plane.
-bool generatorOnPlane(const RuledSurface& surface, double u, const TriangleFrame& tri, LineHit& hit) {
+// The point where the generator at u meets the triangle's plane, with that
+// generator (origin and direction), so that other points on it cost no
+// second evaluation of the curve.
+struct GeneratorHit {
+    LineHit hit;
+    glm::dvec3 origin{0.0}, direction{0.0};
+    [[nodiscard]] glm::dvec3 at(double v) const { return origin + v * direction; }
+};
+
+bool generatorOnPlane(const RuledSurface& surface, double u, const TriangleFrame& tri, GeneratorHit& out) {
     const glm::dvec3 c = surface.curvePoint(u);
-    const glm::dvec3 o = surface.generatorOrigin(c);
-    const glm::dvec3 g = surface.generatorDirection(c);
-    const double facing = glm::dot(g, tri.normal);
+    out.origin = surface.generatorOrigin(c);
+    out.direction = surface.generatorDirection(c);
+    const double facing = glm::dot(out.direction, tri.normal);
     // Nearly edge-on: the meeting point is ill-conditioned; the chord stays straight.
     constexpr double kMinFacing = 1e-6;
-    if (std::abs(facing) <= kMinFacing * glm::length(g) * glm::length(tri.normal)) return false;
-    hit.u = u;
-    hit.v = glm::dot(tri.corner[0] - o, tri.normal) / facing;
-    hit.point = o + hit.v * g;
+    if (std::abs(facing) <= kMinFacing * glm::length(out.direction) * glm::length(tri.normal)) return false;
+    out.hit.u = u;
+    out.hit.v = glm::dot(tri.corner[0] - out.origin, tri.normal) / facing;
+    out.hit.point = out.at(out.hit.v);
     return true;
 }
 
@@ -339,16 +347,15 @@ private:
     // between a and b, both in space and in (u, v): the caps triangulate the
     // loops in (u, v), where a grazing cut's straight pieces could cross.
     [[nodiscard]] bool strays(const TriangleFrame& tri, double u, const ChordEnd& a, const ChordEnd& b) const {
-        LineHit hit;
+        GeneratorHit hit;
         return generatorOnPlane(surface_, u, tri, hit) && deviates(hit, a, b);
     }
 
-    [[nodiscard]] bool deviates(const LineHit& hit, const ChordEnd& a, const ChordEnd& b) const {
-        const double u = hit.u;
-        const double f = (u - a.u) / (b.u - a.u);
-        const glm::dvec3 straightInDomain = surface_.point(u, a.v + f * (b.v - a.v));
-        return distanceToSegment(hit.point, a.point, b.point) > options_.chordTolerance ||
-               glm::length(straightInDomain - hit.point) > options_.chordTolerance;
+    [[nodiscard]] bool deviates(const GeneratorHit& g, const ChordEnd& a, const ChordEnd& b) const {
+        const double f = (g.hit.u - a.u) / (b.u - a.u);
+        const glm::dvec3 straightInDomain = g.at(a.v + f * (b.v - a.v));
+        return distanceToSegment(g.hit.point, a.point, b.point) > options_.chordTolerance ||
+               glm::length(straightInDomain - g.hit.point) > options_.chordTolerance;
     }
 
     // Inserts points where the triangle's plane meets the surface until the
@@ -359,16 +366,16 @@ private:
         if (depth >= kMaxDepth || paths_.interior.size() - chordInteriorBegin_ >= kMaxChordPointsPerTriangle) return;
         if (!(b.u != a.u)) return;
         const double um = 0.5 * (a.u + b.u);
-        LineHit mid;
+        GeneratorHit mid;
         if (!generatorOnPlane(surface_, um, tri, mid)) return;
         bool needsSplit = deviates(mid, a, b);
         if (!needsSplit && depth == 0) {
             needsSplit = strays(tri, a.u + 0.25 * (b.u - a.u), a, b) || strays(tri, a.u + 0.75 * (b.u - a.u), a, b);
         }
         if (!needsSplit) return;
-        const ChordEnd middle{um, mid.v, mid.point};
+        const ChordEnd middle{um, mid.hit.v, mid.hit.point};
         refine(tri, t, a, middle, depth + 1);
-        addInterior(tri, t, mid, a.point, b.point);
+        addInterior(tri, t, mid.hit, a.point, b.point);
         refine(tri, t, middle, b, depth + 1);
     }
 
