@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <numbers>
+#include <optional>
 #include <unordered_map>
 
 #include <glm/geometric.hpp>
 
+#include "freecut/cut/assert.h"
 #include "freecut/cut/validate.h"
 
 #include "polygon_triangulate.h"
@@ -117,13 +120,24 @@ TriangleKey keyOf(const Mesh& mesh, std::size_t t) {
     return key;
 }
 
-struct TriangleKeyHash {
-    std::size_t operator()(const TriangleKey& k) const {
-        std::size_t h = 0;
-        for (const glm::dvec3& p : k.corners) h = h * 31 + std::hash<double>{}(p.x) * 7 + std::hash<double>{}(p.y) * 3 + std::hash<double>{}(p.z);
-        return h;
+// Hash of a position's bits, -0 counted as +0 (they compare equal).
+std::size_t positionHash(const glm::dvec3& p) {
+    std::uint64_t h = 0x9e3779b97f4a7c15ULL;
+    for (int k = 0; k < 3; ++k) {
+        const double c = p[k] + 0.0;
+        std::uint64_t bits = 0;
+        std::memcpy(&bits, &c, sizeof bits);
+        h = (h ^ bits) * 0xff51afd7ed558ccdULL;
+        h ^= h >> 29;
     }
-};
+    return static_cast<std::size_t>(h);
+}
+
+// Of the three corners in any order: a sum, so no sort is needed to look a triangle up.
+std::size_t triangleHash(const Mesh& mesh, std::size_t t) {
+    return positionHash(mesh.positions[mesh.indices[3 * t]]) + positionHash(mesh.positions[mesh.indices[3 * t + 1]]) +
+           positionHash(mesh.positions[mesh.indices[3 * t + 2]]);
+}
 
 glm::dvec3 faceNormal(const Mesh& mesh, std::size_t t) {
     const glm::dvec3& a = mesh.positions[mesh.indices[3 * t]];
@@ -131,9 +145,7 @@ glm::dvec3 faceNormal(const Mesh& mesh, std::size_t t) {
 }
 
 struct PositionHash {
-    std::size_t operator()(const glm::dvec3& p) const {
-        return std::hash<double>{}(p.x) * 7 + std::hash<double>{}(p.y) * 3 + std::hash<double>{}(p.z);
-    }
+    std::size_t operator()(const glm::dvec3& p) const { return positionHash(p); }
 };
 
 // A plane of the piece's surface that cap triangles of three loop points
@@ -332,6 +344,109 @@ private:
     double degenerateArea_;
 };
 
+// The loop-only cap triangles of a piece by their corners' positions: an
+// open-addressing table of a few entries (twice as many slots, at least 16).
+class CapTriangleTable {
+public:
+    CapTriangleTable(const Mesh& mesh, const std::vector<std::uint32_t>& caps) : mesh_(mesh) {
+        std::size_t size = 16;
+        while (size < 2 * caps.size()) size *= 2;
+        slots_.assign(size, kEmpty);
+        for (std::uint32_t c : caps) {
+            std::size_t slot = triangleHash(mesh, c) & (size - 1);
+            while (slots_[slot] != kEmpty) slot = (slot + 1) & (size - 1);
+            slots_[slot] = c;
+        }
+    }
+
+    /// The first listed cap triangle with the same three points as t, ~0u if none.
+    [[nodiscard]] std::uint32_t find(std::uint32_t t) const {
+        const std::size_t mask = slots_.size() - 1;
+        const std::size_t hash = triangleHash(mesh_, t);
+        std::optional<TriangleKey> key;
+        // Linear probing keeps the caps of one hash in the order they were listed.
+        for (std::size_t slot = hash & mask; slots_[slot] != kEmpty; slot = (slot + 1) & mask) {
+            const std::uint32_t c = slots_[slot];
+            if (triangleHash(mesh_, c) != hash) continue;
+            if (!key) key = keyOf(mesh_, t);
+            if (keyOf(mesh_, c) == *key) return c;
+        }
+        return kEmpty;
+    }
+
+private:
+    static constexpr std::uint32_t kEmpty = ~0u;
+    const Mesh& mesh_;
+    std::vector<std::uint32_t> slots_;
+};
+
+// Takes the `removed` triangles out of the piece without a pass over it: the
+// removed ones are a few of its re-triangulated triangles (before firstCap),
+// cap triangles, and none of the `made` ones (after the caps). Holes among
+// the piece's own triangles are filled with the made triangles, then with
+// the last of the piece's own; the made that are left and the kept caps
+// follow (Piece::capTriangles are the last). Returns old -> new index for
+// every triangle that moved, sorted by old index.
+std::vector<std::array<std::uint32_t, 2>> removeTriangles(Mesh& mesh, const std::vector<bool>& removed, std::size_t firstCap,
+                                                          const std::vector<std::uint32_t>& cut,
+                                                          const std::vector<std::uint32_t>& made) {
+    const bool materials = !mesh.materials.empty();
+    auto copyTriangle = [&](std::size_t from, std::size_t to) {
+        std::copy_n(mesh.indices.begin() + static_cast<std::ptrdiff_t>(3 * from), 3,
+                    mesh.indices.begin() + static_cast<std::ptrdiff_t>(3 * to));
+        if (materials) mesh.materials[to] = mesh.materials[from];
+    };
+    std::vector<std::uint32_t> holes;
+    for (std::uint32_t t : cut) {
+        if (removed[t]) holes.push_back(t);
+    }
+    std::sort(holes.begin(), holes.end());
+    holes.erase(std::unique(holes.begin(), holes.end()), holes.end());
+    std::vector<std::array<std::uint32_t, 2>> moved;
+    std::size_t next = 0, nextMade = 0;
+    for (; next < holes.size() && nextMade < made.size(); ++next, ++nextMade) {
+        FREECUT_ASSERT(!removed[made[nextMade]], "a triangle made by the subtraction is removed");
+        copyTriangle(made[nextMade], holes[next]);
+        moved.push_back({made[nextMade], holes[next]});
+    }
+    std::size_t surfaceEnd = firstCap;
+    for (std::size_t last = holes.size(); next < last;) {
+        const auto top = static_cast<std::uint32_t>(surfaceEnd - 1);
+        --surfaceEnd;
+        if (holes[last - 1] == top) {
+            --last;  // the last of the piece's own triangles is removed itself
+            continue;
+        }
+        copyTriangle(top, holes[next]);
+        moved.push_back({top, holes[next]});
+        ++next;
+    }
+    // What follows the piece's own triangles, gathered first: it may overlap where it goes.
+    const std::size_t capEnd = mesh.triangleCount() - made.size();
+    std::vector<std::uint32_t> tail(made.begin() + static_cast<std::ptrdiff_t>(nextMade), made.end());
+    for (std::size_t t = firstCap; t < capEnd; ++t) {
+        if (!removed[t]) tail.push_back(static_cast<std::uint32_t>(t));
+    }
+    std::vector<std::uint32_t> tailIndices;
+    std::vector<MaterialSlot> tailMaterials;
+    tailIndices.reserve(3 * tail.size());
+    for (std::uint32_t t : tail) {
+        tailIndices.insert(tailIndices.end(), mesh.indices.begin() + 3 * t, mesh.indices.begin() + 3 * t + 3);
+        if (materials) tailMaterials.push_back(mesh.materials[t]);
+    }
+    mesh.indices.resize(3 * surfaceEnd);
+    mesh.indices.insert(mesh.indices.end(), tailIndices.begin(), tailIndices.end());
+    if (materials) {
+        mesh.materials.resize(surfaceEnd);
+        mesh.materials.insert(mesh.materials.end(), tailMaterials.begin(), tailMaterials.end());
+    }
+    for (std::size_t i = 0; i < tail.size(); ++i) {
+        if (tail[i] != surfaceEnd + i) moved.push_back({tail[i], static_cast<std::uint32_t>(surfaceEnd + i)});
+    }
+    std::sort(moved.begin(), moved.end());
+    return moved;
+}
+
 // Removes each cap triangle that coincides with one of the piece's
 // re-triangulated triangles, together with that triangle, then subtracts the
 // remaining cap triangles that lie in the plane of the piece's own
@@ -342,26 +457,28 @@ private:
 // The first `cutCount` seam entries are the piece's re-triangulated triangles.
 void cancelCoincidentTriangles(MergedPiece& piece, std::size_t cutCount, const std::vector<std::uint32_t>& loopOnlyCaps,
                                std::vector<std::uint32_t>&& seam, const MergeOptions& options) {
+    if (loopOnlyCaps.empty()) {
+        piece.seamTriangles = std::move(seam);
+        return;
+    }
     Mesh& mesh = piece.mesh;
     const std::size_t firstCap = mesh.triangleCount() - piece.capTriangles;
-    std::unordered_map<TriangleKey, std::size_t, TriangleKeyHash> caps;
-    caps.reserve(loopOnlyCaps.size());
-    for (std::uint32_t t : loopOnlyCaps) caps.emplace(keyOf(mesh, t), t);
+    const CapTriangleTable caps(mesh, loopOnlyCaps);
     std::vector<bool> removed(mesh.triangleCount(), false);
     std::size_t cancelledCaps = 0;
     for (std::size_t i = 0; i < cutCount; ++i) {
         const std::uint32_t t = seam[i];
-        const auto it = caps.find(keyOf(mesh, t));
-        if (it == caps.end() || removed[it->second]) continue;
-        if (glm::dot(faceNormal(mesh, t), faceNormal(mesh, it->second)) >= 0.0) continue;  // not a zero-thickness pocket
-        removed[t] = removed[it->second] = true;
+        const std::uint32_t c = caps.find(t);
+        if (c == ~0u || removed[c]) continue;
+        if (glm::dot(faceNormal(mesh, t), faceNormal(mesh, c)) >= 0.0) continue;  // not a zero-thickness pocket
+        removed[t] = removed[c] = true;
         ++piece.cancelledPairs;
         ++cancelledCaps;
         piece.cancelledArea += triangleArea(mesh, t);
     }
+    const std::vector<std::uint32_t> cut(seam.begin(), seam.begin() + static_cast<std::ptrdiff_t>(cutCount));
     std::vector<std::uint32_t> made;
-    if (!loopOnlyCaps.empty() && options.planeTolerance > 0.0) {
-        const std::vector<std::uint32_t> cut(seam.begin(), seam.begin() + static_cast<std::ptrdiff_t>(cutCount));
+    if (options.planeTolerance > 0.0) {
         CoplanarOverlap overlap(mesh, removed, options);
         std::size_t subtracted = 0;
         // On failure what was subtracted stays; the seam check finds the rest.
@@ -372,31 +489,16 @@ void cancelCoincidentTriangles(MergedPiece& piece, std::size_t cutCount, const s
         piece.seamTriangles = std::move(seam);
         return;
     }
-    // The piece's own triangles, those made by the subtraction, then the caps (Piece::capTriangles are the last).
-    const std::size_t total = mesh.triangleCount();
-    std::vector<std::uint32_t> order;
-    order.reserve(total);
-    for (std::size_t t = 0; t < firstCap; ++t) order.push_back(static_cast<std::uint32_t>(t));
-    order.insert(order.end(), made.begin(), made.end());
-    for (std::size_t t = firstCap; t < total - made.size(); ++t) order.push_back(static_cast<std::uint32_t>(t));
-    std::vector<std::uint32_t> keptIndex(total);
-    Mesh compacted;
-    compacted.indices.reserve(mesh.indices.size());
-    if (!mesh.materials.empty()) compacted.materials.reserve(total);
-    for (std::uint32_t t : order) {
-        keptIndex[t] = static_cast<std::uint32_t>(compacted.triangleCount());
-        if (removed[t]) continue;
-        compacted.indices.insert(compacted.indices.end(), mesh.indices.begin() + 3 * t, mesh.indices.begin() + 3 * t + 3);
-        if (!mesh.materials.empty()) compacted.materials.push_back(mesh.materials[t]);
-    }
-    mesh.indices = std::move(compacted.indices);
-    mesh.materials = std::move(compacted.materials);
+    const std::vector<std::array<std::uint32_t, 2>> moved = removeTriangles(mesh, removed, firstCap, cut, made);
     piece.capTriangles -= cancelledCaps;
-    for (std::uint32_t t : seam) {
-        if (!removed[t]) piece.seamTriangles.push_back(keptIndex[t]);
-    }
-    for (std::uint32_t t : made) {
-        if (!removed[t]) piece.seamTriangles.push_back(keptIndex[t]);
+    auto newIndex = [&](std::uint32_t t) {
+        const auto it = std::lower_bound(moved.begin(), moved.end(), std::array<std::uint32_t, 2>{t, 0});
+        return it != moved.end() && (*it)[0] == t ? (*it)[1] : t;
+    };
+    for (const std::vector<std::uint32_t>* list : {&seam, &made}) {
+        for (std::uint32_t t : *list) {
+            if (!removed[t]) piece.seamTriangles.push_back(newIndex(t));
+        }
     }
 }
 
