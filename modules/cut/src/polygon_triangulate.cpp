@@ -28,15 +28,24 @@ double shapeQuality(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& 
 // leave a zero-area triangle for the end.
 constexpr double kOnEdgeRelative = 1e-12;
 
-bool insideOrOn(const glm::dvec2& p, const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
-    const double size = std::sqrt(std::max({squaredLength(a, b), squaredLength(b, c), squaredLength(c, a)}));
-    const double slack = kOnEdgeRelative * size;
-    return cross(a, b, p) >= -slack * std::sqrt(squaredLength(a, b)) &&
-           cross(b, c, p) >= -slack * std::sqrt(squaredLength(b, c)) &&
-           cross(c, a, p) >= -slack * std::sqrt(squaredLength(c, a));
-}
+// An ear a, b, c with its edges' lengths and the slack of insideOrOn, found
+// once per ear (not per point tested against it).
+struct Ear {
+    glm::dvec2 a, b, c;
+    double slackAB, slackBC, slackCA;
+    Ear(const glm::dvec2& a_, const glm::dvec2& b_, const glm::dvec2& c_) : a(a_), b(b_), c(c_) {
+        const double ab = squaredLength(a, b), bc = squaredLength(b, c), ca = squaredLength(c, a);
+        const double slack = kOnEdgeRelative * std::sqrt(std::max({ab, bc, ca}));
+        slackAB = -slack * std::sqrt(ab);
+        slackBC = -slack * std::sqrt(bc);
+        slackCA = -slack * std::sqrt(ca);
+    }
+    [[nodiscard]] bool insideOrOn(const glm::dvec2& p) const {
+        return cross(a, b, p) >= slackAB && cross(b, c, p) >= slackBC && cross(c, a, p) >= slackCA;
+    }
+};
 
-double signedArea(const std::vector<glm::dvec2>& points, const std::vector<int>& polygon) {
+double signedArea(const glm::dvec2* points, const std::vector<int>& polygon) {
     double area = 0.0;
     for (std::size_t i = 0; i < polygon.size(); ++i) {
         const glm::dvec2& a = points[polygon[i]];
@@ -57,9 +66,17 @@ constexpr double kAvoidedEarPenalty = 2.0;
 
 bool triangulatePolygon(const std::vector<glm::dvec2>& points, const std::vector<int>& polygon,
                         std::vector<std::array<int, 3>>& triangles, const std::vector<bool>& avoid) {
+    const std::vector<std::uint8_t> flags(avoid.begin(), avoid.end());
     std::vector<int> ring;
-    for (int index : polygon) {
-        if (ring.empty() || ring.back() != index) ring.push_back(index);
+    return triangulatePolygon(points.data(), polygon.data(), polygon.size(), triangles, ring,
+                              flags.empty() ? nullptr : flags.data());
+}
+
+bool triangulatePolygon(const glm::dvec2* points, const int* polygon, std::size_t count,
+                        std::vector<std::array<int, 3>>& triangles, std::vector<int>& ring, const std::uint8_t* avoid) {
+    ring.clear();
+    for (std::size_t i = 0; i < count; ++i) {
+        if (ring.empty() || ring.back() != polygon[i]) ring.push_back(polygon[i]);
     }
     while (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
     if (ring.size() < 3 || !(signedArea(points, ring) > 0.0)) return false;
@@ -79,18 +96,19 @@ bool triangulatePolygon(const std::vector<glm::dvec2>& points, const std::vector
                 fallback = i;
             }
             if (!(area > 0.0)) continue;
+            const Ear ear(a, b, c);
             bool blocked = false;
             for (std::size_t j = 0; j < n && !blocked; ++j) {
                 const int other = ring[j];
                 if (other == prev || other == cur || other == next) continue;
                 const glm::dvec2& p = points[other];
                 if (p == a || p == b || p == c) continue;
-                blocked = insideOrOn(p, a, b, c);
+                blocked = ear.insideOrOn(p);
             }
             if (blocked) continue;
             double quality = shapeQuality(a, b, c);
             if (quality < kMinEarQuality) continue;
-            if (!avoid.empty() && avoid[prev] && avoid[next]) quality -= kAvoidedEarPenalty;
+            if (avoid != nullptr && avoid[prev] && avoid[next]) quality -= kAvoidedEarPenalty;
             if (best == n || quality > bestQuality) {
                 best = i;
                 bestQuality = quality;

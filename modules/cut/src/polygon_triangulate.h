@@ -3,6 +3,7 @@
 // (used for the pieces of a crossed triangle, which are small polygons).
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -16,5 +17,13 @@ namespace freecut::detail {
 /// a clockwise polygon.
 bool triangulatePolygon(const std::vector<glm::dvec2>& points, const std::vector<int>& polygon,
                         std::vector<std::array<int, 3>>& triangles, const std::vector<bool>& avoid = {});
+
+/// The same for the `count` indices at `polygon`, with `avoid` one flag per
+/// point (nullptr: none) and `ring` as working memory (its contents are
+/// replaced): a caller that keeps `ring` from call to call allocates nothing
+/// once it has grown.
+bool triangulatePolygon(const glm::dvec2* points, const int* polygon, std::size_t count,
+                        std::vector<std::array<int, 3>>& triangles, std::vector<int>& ring,
+                        const std::uint8_t* avoid = nullptr);
 
 }  // namespace freecut::detail

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <unordered_map>
 
 #include <glm/geometric.hpp>
@@ -30,7 +29,8 @@ public:
         : input_(input),
           paths_(paths),
           inputVertices_(static_cast<std::uint32_t>(input.vertexCount())),
-          welded_(welding.canonical) {
+          welded_(welding.canonical),
+          firstCopy_(paths.crossings.size(), ~0u) {
         crossingWeldedBase_ = welding.weldedCount;
         interiorWeldedBase_ = crossingWeldedBase_ + static_cast<std::uint32_t>(paths.crossings.size());
         weldedCount = interiorWeldedBase_ + static_cast<std::uint32_t>(paths.interior.size());
@@ -63,15 +63,17 @@ public:
     /// (at the crossing's low and high welded ends). Seams get one vertex per
     /// attribute pair; all share the crossing's exact position.
     std::uint32_t crossingVertex(std::uint32_t crossing, std::uint32_t fromLow, std::uint32_t fromHigh) {
-        std::vector<SeamCopy>& copies = crossingVertices_[crossing];
-        for (const SeamCopy& copy : copies) {
+        std::uint32_t* link = &firstCopy_[crossing];
+        for (; *link != ~0u; link = &copies_[*link].next) {
+            const SeamCopy& copy = copies_[*link];
             if (copy.fromLow == fromLow && copy.fromHigh == fromHigh) return copy.vertex;
         }
         const EdgeCrossing& c = paths_.crossings[crossing];
         const double t = c.hit.t;
         const std::uint32_t v = addVertex(c.hit.point, weldedOf({PathNode::Kind::Edge, crossing}));
         interpolate(v, {fromLow, fromHigh}, {1.0 - t, t});
-        copies.push_back({fromLow, fromHigh, v});
+        *link = static_cast<std::uint32_t>(copies_.size());
+        copies_.push_back({fromLow, fromHigh, v, ~0u});
         return v;
     }
 
@@ -153,10 +155,14 @@ private:
     std::vector<std::uint32_t> welded_;
     std::uint32_t crossingWeldedBase_ = 0;
     std::uint32_t interiorWeldedBase_ = 0;
+    // A crossing's vertices, one per pair of stored vertices it is seen
+    // from (several only on a seam): a chain per crossing through copies_.
     struct SeamCopy {
         std::uint32_t fromLow, fromHigh, vertex;
+        std::uint32_t next;  // the crossing's next copy in copies_, ~0u: none
     };
-    std::unordered_map<std::uint32_t, std::vector<SeamCopy>> crossingVertices_;
+    std::vector<std::uint32_t> firstCopy_;  // per crossing: its first copy in copies_, ~0u: none yet
+    std::vector<SeamCopy> copies_;
 };
 
 // Crossings on each edge, found by their (low, high) pair: crossings of one
@@ -179,34 +185,67 @@ public:
                    paths.crossings[end].high == paths.crossings[c].high) {
                 ++end;
             }
-            ranges_.emplace(pairKey(paths.crossings[c].low, paths.crossings[c].high), std::pair{c, end});
+            ranges_.push_back({pairKey(paths.crossings[c].low, paths.crossings[c].high), c, end});
             c = end;
         }
+        // Keys are unique: the intersection stage crosses each edge once, into one range.
+        std::sort(ranges_.begin(), ranges_.end(), [](const Range& x, const Range& y) { return x.key < y.key; });
     }
     [[nodiscard]] std::pair<std::uint32_t, std::uint32_t> find(std::uint32_t a, std::uint32_t b) const {
-        const auto it = ranges_.find(pairKey(a, b));
-        return it == ranges_.end() ? std::pair{0u, 0u} : it->second;
+        const std::uint64_t key = pairKey(a, b);
+        const auto it = std::lower_bound(ranges_.begin(), ranges_.end(), key,
+                                         [](const Range& r, std::uint64_t k) { return r.key < k; });
+        return it == ranges_.end() || it->key != key ? std::pair{0u, 0u} : std::pair{it->begin, it->end};
     }
     [[nodiscard]] bool used(std::uint32_t crossing) const { return used_[crossing] != 0; }
 
 private:
-    std::unordered_map<std::uint64_t, std::pair<std::uint32_t, std::uint32_t>> ranges_;
+    struct Range {
+        std::uint64_t key;  // pairKey of the edge's welded ends
+        std::uint32_t begin, end;
+    };
+    std::vector<Range> ranges_;  // by key
     std::vector<std::uint8_t> used_;  // per crossing: a chord ends there
 };
 
-// One crossed triangle, subdivided along its chords.
-class TriangleSubdivision {
-public:
+struct HalfEdge {
+    int from, to;
+};
+
+// What the subdivision of one crossed triangle works in: owned by the split
+// and reused from triangle to triangle (cleared, never shrunk), so that once
+// the buffers have grown a crossed triangle allocates nothing.
+struct SubdivisionScratch {
     struct LocalNode {
         PathNode node;
-        glm::dvec2 planar{0.0};
-        glm::dvec3 position{0.0};
         int corner = -1;  // 0..2 for the triangle's corners
     };
+    std::vector<LocalNode> nodes;            // the ring (corners and edge crossings in order), then interior points
+    std::vector<glm::dvec2> planar;          // per node: its place in the triangle's plane
+    std::vector<std::uint8_t> onPath;        // per node: on a cut path
+    std::vector<int> chordNodes;             // the chords' nodes, chord after chord
+    std::vector<std::uint32_t> chordBegin;   // per chord, and one past the last: offsets into chordNodes
+    std::vector<std::uint32_t> walkChords;   // chords that subdivide (not along an edge)
+    std::vector<std::pair<double, std::uint32_t>> along;  // one edge's crossings by position along it
+    std::vector<HalfEdge> halfEdges;
+    std::vector<int> outgoingBegin;          // per node, and one past the last: offsets into outgoing
+    std::vector<int> outgoing;               // half-edges by their start node, increasing within each
+    std::vector<std::uint8_t> used;          // per half-edge: walked
+    std::vector<int> regionNodes;            // the regions' node cycles, region after region
+    std::vector<std::uint32_t> regionBegin;  // per region, and one past the last
+    std::vector<int> ring;                   // triangulatePolygon's working ring
+    std::vector<std::array<int, 3>> triangles;  // local node indices
+    std::vector<std::int64_t> vertexOf;      // per node: its output vertex, -1 until made
+};
+
+// One crossed triangle, subdivided along its chords (in `scratch`).
+class TriangleSubdivision {
+public:
+    using LocalNode = SubdivisionScratch::LocalNode;
 
     TriangleSubdivision(const Mesh& mesh, const Welding& welding, const CutPaths& paths,
-                        const CrossingsByEdge& byEdge, std::uint32_t triangle)
-        : paths_(paths) {
+                        const CrossingsByEdge& byEdge, std::uint32_t triangle, SubdivisionScratch& scratch)
+        : paths_(paths), s_(scratch) {
         for (int k = 0; k < 3; ++k) {
             stored_[k] = mesh.indices[3 * triangle + k];
             welded_[k] = welding.canonical[stored_[k]];
@@ -216,6 +255,11 @@ public:
         const glm::dvec3 normal = glm::cross(corner_[1] - corner_[0], corner_[2] - corner_[0]);
         axisX_ = glm::normalize(corner_[1] - corner_[0]);
         axisY_ = glm::normalize(glm::cross(normal, axisX_));
+        s_.nodes.clear();
+        s_.planar.clear();
+        s_.chordNodes.clear();
+        s_.chordBegin.assign(1, 0);
+        s_.walkChords.clear();
         buildRing(byEdge);
     }
 
@@ -225,53 +269,56 @@ public:
             const TriangleChord& chord = paths_.chords[c];
             const int from = ringIndexOf(chord.start), to = ringIndexOf(chord.end);
             if (from < 0 || to < 0) return false;
-            std::vector<int> sequence{from};
+            s_.chordNodes.push_back(from);
             for (std::uint32_t i = chord.interiorBegin; i < chord.interiorEnd; ++i) {
                 const InteriorPoint& p = paths_.interior[i];
-                sequence.push_back(addNode({PathNode::Kind::Interior, i}, p.position, -1));
+                s_.chordNodes.push_back(addNode({PathNode::Kind::Interior, i}, p.position, -1));
             }
-            sequence.push_back(to);
+            s_.chordNodes.push_back(to);
             // A cut along one of the triangle's own edges marks that edge but
             // does not subdivide the triangle.
-            const bool alongEdge = sequence.size() == 2 && (to == (from + 1) % ringSize_ || from == (to + 1) % ringSize_);
-            if (!alongEdge) walkChords_.push_back(chords_.size());
-            chords_.push_back(std::move(sequence));
+            const bool straight = chord.interiorBegin == chord.interiorEnd;
+            const bool alongEdge = straight && (to == (from + 1) % ringSize_ || from == (to + 1) % ringSize_);
+            if (!alongEdge) s_.walkChords.push_back(chordCount());
+            s_.chordBegin.push_back(static_cast<std::uint32_t>(s_.chordNodes.size()));
         }
         return true;
     }
 
     /// Two chords crossing each other (other than at shared nodes).
     [[nodiscard]] bool chordsCross() const {
-        for (std::size_t a = 0; a < chords_.size(); ++a) {
-            for (std::size_t b = a + 1; b < chords_.size(); ++b) {
-                if (polylinesCross(chords_[a], chords_[b])) return true;
+        for (std::uint32_t a = 0; a < chordCount(); ++a) {
+            for (std::uint32_t b = a + 1; b < chordCount(); ++b) {
+                if (polylinesCross(a, b)) return true;
             }
         }
         return false;
     }
 
-    /// Regions as node cycles (counter-clockwise), triangulated into `triangles` (local node indices).
-    bool triangulate(std::vector<std::array<int, 3>>& triangles) const {
-        std::vector<std::vector<int>> regions;
-        if (!traceRegions(regions)) return false;
-        std::vector<glm::dvec2> planar(nodes_.size());
-        for (std::size_t i = 0; i < nodes_.size(); ++i) planar[i] = nodes_[i].planar;
+    /// Regions as node cycles (counter-clockwise), triangulated into scratch.triangles (local node indices).
+    bool triangulate() const {
+        s_.triangles.clear();
+        if (!traceRegions()) return false;
         // An edge between two cut-path points may also be an edge of the cap
         // (and three such points a cap triangle): the piece's surface and its
         // cap would then touch along it. Avoid such diagonals when possible.
-        std::vector<bool> onPath(nodes_.size(), false);
-        for (std::size_t i = 0; i < nodes_.size(); ++i) onPath[i] = nodes_[i].corner < 0;
-        for (const std::vector<int>& chord : chords_) {
-            for (int node : chord) onPath[node] = true;
-        }
-        for (const std::vector<int>& region : regions) {
-            if (!detail::triangulatePolygon(planar, region, triangles, onPath)) return false;
+        s_.onPath.resize(s_.nodes.size());
+        for (std::size_t i = 0; i < s_.nodes.size(); ++i) s_.onPath[i] = s_.nodes[i].corner < 0;
+        for (int node : s_.chordNodes) s_.onPath[node] = 1;
+        for (std::size_t r = 0; r + 1 < s_.regionBegin.size(); ++r) {
+            if (!detail::triangulatePolygon(s_.planar.data(), s_.regionNodes.data() + s_.regionBegin[r],
+                                            s_.regionBegin[r + 1] - s_.regionBegin[r], s_.triangles, s_.ring,
+                                            s_.onPath.data())) {
+                return false;
+            }
         }
         return true;
     }
 
-    [[nodiscard]] const std::vector<LocalNode>& nodes() const { return nodes_; }
-    [[nodiscard]] const std::vector<std::vector<int>>& chords() const { return chords_; }
+    [[nodiscard]] const std::vector<LocalNode>& nodes() const { return s_.nodes; }
+    [[nodiscard]] std::uint32_t chordCount() const { return static_cast<std::uint32_t>(s_.chordBegin.size() - 1); }
+    /// Chord c's nodes: [chordNodes(c), chordNodes(c + 1)).
+    [[nodiscard]] const int* chordNodes(std::uint32_t c) const { return s_.chordNodes.data() + s_.chordBegin[c]; }
     [[nodiscard]] std::uint32_t storedCorner(int k) const { return stored_[k]; }
     [[nodiscard]] std::uint32_t weldedCorner(int k) const { return welded_[k]; }
     [[nodiscard]] const std::uint32_t* storedCorners() const { return stored_; }
@@ -289,8 +336,9 @@ public:
 private:
     int addNode(const PathNode& node, const glm::dvec3& position, int corner) {
         const glm::dvec3 r = position - origin_;
-        nodes_.push_back({node, {glm::dot(r, axisX_), glm::dot(r, axisY_)}, position, corner});
-        return static_cast<int>(nodes_.size()) - 1;
+        s_.nodes.push_back({node, corner});
+        s_.planar.emplace_back(glm::dot(r, axisX_), glm::dot(r, axisY_));
+        return static_cast<int>(s_.nodes.size()) - 1;
     }
 
     void buildRing(const CrossingsByEdge& byEdge) {
@@ -299,22 +347,22 @@ private:
             const std::uint32_t a = welded_[k], b = welded_[(k + 1) % 3];
             if (a == b) continue;
             const auto [begin, end] = byEdge.find(a, b);
-            std::vector<std::pair<double, std::uint32_t>> along;  // position along a -> b
+            s_.along.clear();
             for (std::uint32_t c = begin; c < end; ++c) {
                 const double t = paths_.crossings[c].hit.t;
                 if (t == 0.0 || t == 1.0) continue;  // snapped: that is the corner itself
                 if (!byEdge.used(c)) continue;
-                along.emplace_back(a < b ? t : 1.0 - t, c);
+                s_.along.emplace_back(a < b ? t : 1.0 - t, c);
             }
-            std::sort(along.begin(), along.end());
-            for (const auto& [s, c] : along) addNode({PathNode::Kind::Edge, c}, paths_.crossings[c].hit.point, -1);
+            std::sort(s_.along.begin(), s_.along.end());
+            for (const auto& [along, c] : s_.along) addNode({PathNode::Kind::Edge, c}, paths_.crossings[c].hit.point, -1);
         }
-        ringSize_ = static_cast<int>(nodes_.size());
+        ringSize_ = static_cast<int>(s_.nodes.size());
     }
 
     int ringIndexOf(const PathNode& node) const {
         for (int i = 0; i < ringSize_; ++i) {
-            if (nodes_[i].node == node) return i;
+            if (s_.nodes[i].node == node) return i;
         }
         return -1;
     }
@@ -323,85 +371,115 @@ private:
 
     bool segmentsCross(int a0, int a1, int b0, int b1) const {
         if (a0 == b0 || a0 == b1 || a1 == b0 || a1 == b1) return false;
-        const glm::dvec2 p = nodes_[a0].planar, q = nodes_[a1].planar, r = nodes_[b0].planar, s = nodes_[b1].planar;
+        const glm::dvec2 p = s_.planar[a0], q = s_.planar[a1], r = s_.planar[b0], s = s_.planar[b1];
         const double d1 = cross2(q - p, r - p), d2 = cross2(q - p, s - p);
         const double d3 = cross2(s - r, p - r), d4 = cross2(s - r, q - r);
         return ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0));
     }
 
-    bool polylinesCross(const std::vector<int>& a, const std::vector<int>& b) const {
-        for (std::size_t i = 0; i + 1 < a.size(); ++i) {
-            for (std::size_t j = 0; j + 1 < b.size(); ++j) {
-                if (segmentsCross(a[i], a[i + 1], b[j], b[j + 1])) return true;
+    bool polylinesCross(std::uint32_t a, std::uint32_t b) const {
+        const int *pa = chordNodes(a), *pb = chordNodes(b);
+        const std::ptrdiff_t na = chordNodes(a + 1) - pa, nb = chordNodes(b + 1) - pb;
+        for (std::ptrdiff_t i = 0; i + 1 < na; ++i) {
+            for (std::ptrdiff_t j = 0; j + 1 < nb; ++j) {
+                if (segmentsCross(pa[i], pa[i + 1], pb[j], pb[j + 1])) return true;
             }
         }
         return false;
     }
 
-    struct HalfEdge {
-        int from, to;
-    };
-
     // Face walk: with every face on the left of its boundary, the next
     // half-edge at a node is the first one clockwise from the way back.
-    bool traceRegions(std::vector<std::vector<int>>& regions) const {
-        std::vector<HalfEdge> halfEdges;
+    bool traceRegions() const {
+        std::vector<HalfEdge>& halfEdges = s_.halfEdges;
+        halfEdges.clear();
         for (int i = 0; i < ringSize_; ++i) halfEdges.push_back({i, (i + 1) % ringSize_});
-        for (std::size_t c : walkChords_) {
-            const std::vector<int>& chord = chords_[c];
-            for (std::size_t i = 0; i + 1 < chord.size(); ++i) {
+        for (std::uint32_t c : s_.walkChords) {
+            const int* chord = chordNodes(c);
+            const std::ptrdiff_t n = chordNodes(c + 1) - chord;
+            for (std::ptrdiff_t i = 0; i + 1 < n; ++i) {
                 halfEdges.push_back({chord[i], chord[i + 1]});
                 halfEdges.push_back({chord[i + 1], chord[i]});
             }
         }
-        std::vector<std::vector<int>> outgoing(nodes_.size());
-        for (int h = 0; h < static_cast<int>(halfEdges.size()); ++h) outgoing[halfEdges[h].from].push_back(h);
-        std::vector<bool> used(halfEdges.size(), false);
+        // Outgoing half-edges per node by a counting sort (increasing within each node).
+        const std::size_t nodeCount = s_.nodes.size();
+        s_.outgoingBegin.assign(nodeCount + 1, 0);
+        for (const HalfEdge& e : halfEdges) ++s_.outgoingBegin[e.from + 1];
+        for (std::size_t i = 0; i < nodeCount; ++i) s_.outgoingBegin[i + 1] += s_.outgoingBegin[i];
+        s_.outgoing.resize(halfEdges.size());
+        for (int h = 0; h < static_cast<int>(halfEdges.size()); ++h) s_.outgoing[s_.outgoingBegin[halfEdges[h].from]++] = h;
+        for (std::size_t i = nodeCount; i > 0; --i) s_.outgoingBegin[i] = s_.outgoingBegin[i - 1];
+        s_.outgoingBegin[0] = 0;
+        s_.used.assign(halfEdges.size(), 0);
+        s_.regionNodes.clear();
+        s_.regionBegin.assign(1, 0);
         for (int start = 0; start < static_cast<int>(halfEdges.size()); ++start) {
-            if (used[start]) continue;
-            std::vector<int> region;
+            if (s_.used[start]) continue;
+            const std::size_t regionStart = s_.regionNodes.size();
             int h = start;
-            for (std::size_t steps = 0; !used[h]; ++steps) {
+            for (std::size_t steps = 0; !s_.used[h]; ++steps) {
                 if (steps > halfEdges.size()) return false;
-                used[h] = true;
-                region.push_back(halfEdges[h].from);
-                h = nextHalfEdge(halfEdges, outgoing, h);
+                s_.used[h] = 1;
+                s_.regionNodes.push_back(halfEdges[h].from);
+                h = nextHalfEdge(h);
                 if (h < 0) return false;
             }
             if (h != start) return false;
-            if (region.size() >= 3) regions.push_back(std::move(region));
+            if (s_.regionNodes.size() - regionStart >= 3) {
+                s_.regionBegin.push_back(static_cast<std::uint32_t>(s_.regionNodes.size()));
+            } else {
+                s_.regionNodes.resize(regionStart);
+            }
         }
         return true;
     }
 
-    int nextHalfEdge(const std::vector<HalfEdge>& halfEdges, const std::vector<std::vector<int>>& outgoing,
-                     int h) const {
+    // How far clockwise a half-edge turns from the way back, ordered without
+    // an angle: the turn atan2(y, x) (x = dot(out, back), y = cross(out,
+    // back)) taken in (0, 2pi] is in the first half-turn (0, pi] when y > 0
+    // or y is a zero with x negative, in (pi, 2pi] otherwise; within a
+    // half-turn the cross product of the (x, y) pairs orders them. The way
+    // back itself comes last.
+    struct Turn {
+        int rank;  // 0: first half-turn, 1: second, 2: the way back
+        double x, y;
+        [[nodiscard]] bool before(const Turn& o) const {
+            if (rank != o.rank) return rank < o.rank;
+            return rank < 2 && x * o.y - y * o.x > 0.0;
+        }
+    };
+
+    int nextHalfEdge(int h) const {
+        const std::vector<HalfEdge>& halfEdges = s_.halfEdges;
         const int at = halfEdges[h].to;
-        const glm::dvec2 back = nodes_[halfEdges[h].from].planar - nodes_[at].planar;
+        const glm::dvec2 back = s_.planar[halfEdges[h].from] - s_.planar[at];
         int best = -1;
-        double bestAngle = 0.0;
-        for (int candidate : outgoing[at]) {
-            const glm::dvec2 out = nodes_[halfEdges[candidate].to].planar - nodes_[at].planar;
-            double clockwise = std::atan2(cross2(out, back), glm::dot(out, back));
-            if (halfEdges[candidate].to == halfEdges[h].from) clockwise = 4.0 * std::numbers::pi;  // the way back: last
-            if (clockwise <= 0.0) clockwise += 2.0 * std::numbers::pi;
-            if (best < 0 || clockwise < bestAngle) {
+        Turn bestTurn{};
+        for (int i = s_.outgoingBegin[at]; i < s_.outgoingBegin[at + 1]; ++i) {
+            const int candidate = s_.outgoing[i];
+            const glm::dvec2 out = s_.planar[halfEdges[candidate].to] - s_.planar[at];
+            Turn turn{0, glm::dot(out, back), cross2(out, back)};
+            if (halfEdges[candidate].to == halfEdges[h].from) {
+                turn.rank = 2;
+            } else if (!(turn.y > 0.0 || (turn.y == 0.0 && std::signbit(turn.x)))) {
+                turn.rank = 1;
+            }
+            if (best < 0 || turn.before(bestTurn)) {
                 best = candidate;
-                bestAngle = clockwise;
+                bestTurn = turn;
             }
         }
         return best;
     }
 
     const CutPaths& paths_;
+    SubdivisionScratch& s_;
     std::uint32_t stored_[3]{};
     std::uint32_t welded_[3]{};
     glm::dvec3 corner_[3];
     glm::dvec3 origin_{0.0}, axisX_{1.0, 0.0, 0.0}, axisY_{0.0, 1.0, 0.0};
-    std::vector<LocalNode> nodes_;
     int ringSize_ = 0;
-    std::vector<std::vector<int>> chords_;
-    std::vector<std::size_t> walkChords_;  // chords that subdivide (not along an edge)
 };
 
 }  // namespace
@@ -416,6 +494,7 @@ struct SplitContext {
     std::vector<std::uint32_t> newIndices;     // triangles from subdivisions
     std::vector<MaterialSlot> newMaterials;
     std::vector<std::uint64_t> markedEdges;    // welded pairs along the cut (sorted, unique at the end)
+    SubdivisionScratch scratch;
 };
 
 std::uint32_t outputVertex(SplitContext& ctx, const TriangleSubdivision& sub,
@@ -435,20 +514,20 @@ SplitStatus subdivideTriangle(SplitContext& ctx, const Welding& welding, const C
                               std::size_t chordBegin, std::size_t chordEnd, double degenerateArea,
                               SplitResult& result) {
     const std::uint32_t t = ctx.paths.chords[chordBegin].triangle;
-    TriangleSubdivision sub(ctx.input, welding, ctx.paths, byEdge, t);
+    TriangleSubdivision sub(ctx.input, welding, ctx.paths, byEdge, t, ctx.scratch);
     if (!sub.addChords(chordBegin, chordEnd)) return SplitStatus::TopologyFailure;
     if (sub.chordsCross()) return SplitStatus::SelfIntersecting;
-    std::vector<std::array<int, 3>> local;
-    if (!sub.triangulate(local)) return SplitStatus::TopologyFailure;
+    if (!sub.triangulate()) return SplitStatus::TopologyFailure;
 
-    std::vector<std::int64_t> vertexOf(sub.nodes().size(), -1);
+    std::vector<std::int64_t>& vertexOf = ctx.scratch.vertexOf;
+    vertexOf.assign(sub.nodes().size(), -1);
     auto vertexFor = [&](int n) {
         if (vertexOf[n] < 0) vertexOf[n] = outputVertex(ctx, sub, sub.nodes()[n]);
         return static_cast<std::uint32_t>(vertexOf[n]);
     };
     const MaterialSlot material = ctx.input.material(t);
     const RefinedMesh& refined = ctx.refined;
-    for (const auto& tri : local) {
+    for (const auto& tri : ctx.scratch.triangles) {
         const std::uint32_t a = vertexFor(tri[0]), b = vertexFor(tri[1]), c = vertexFor(tri[2]);
         ctx.newIndices.insert(ctx.newIndices.end(), {a, b, c});
         ctx.newMaterials.push_back(material);
@@ -456,16 +535,17 @@ SplitStatus subdivideTriangle(SplitContext& ctx, const Welding& welding, const C
         const double area = 0.5 * glm::length(glm::cross(refined.position(b) - pa, refined.position(c) - pa));
         if (area < degenerateArea) ++result.degenerateTriangles;
     }
-    for (const std::vector<int>& chord : sub.chords()) {
-        for (std::size_t i = 0; i + 1 < chord.size(); ++i) {
-            const std::uint32_t wa = ctx.refined.weldedOf(sub.nodes()[chord[i]].node);
-            const std::uint32_t wb = ctx.refined.weldedOf(sub.nodes()[chord[i + 1]].node);
+    for (std::uint32_t c = 0; c < sub.chordCount(); ++c) {
+        const int* chord = sub.chordNodes(c);
+        for (const int* node = chord; node + 1 < sub.chordNodes(c + 1); ++node) {
+            const std::uint32_t wa = ctx.refined.weldedOf(sub.nodes()[node[0]].node);
+            const std::uint32_t wb = ctx.refined.weldedOf(sub.nodes()[node[1]].node);
             ctx.markedEdges.push_back(pairKey(wa, wb));
         }
     }
     ctx.replaced[t] = 1;
     result.splitArea += triangleArea(ctx.input, t);
-    result.newTriangles += local.size();
+    result.newTriangles += ctx.scratch.triangles.size();
     ++result.splitTriangles;
     return SplitStatus::Ok;
 }
@@ -1075,7 +1155,7 @@ SplitResult splitMesh(const Mesh& mesh, const Welding& welding, const SplitTopol
     FREECUT_ASSERT(paths.status == CutPathStatus::Ok, "splitMesh needs closed cut paths");
     SplitResult result;
     SplitContext ctx{mesh, paths, RefinedMesh(mesh, welding, paths),
-                     std::vector<std::uint8_t>(mesh.triangleCount(), 0), {}, {}, {}};
+                     std::vector<std::uint8_t>(mesh.triangleCount(), 0), {}, {}, {}, {}};
     const CrossingsByEdge byEdge(paths);
     for (std::size_t begin = 0; begin < paths.chords.size();) {
         std::size_t end = begin + 1;
