@@ -87,6 +87,37 @@ TEST(Validate, SplitSeamVerticesWeldClosed) {
     EXPECT_EQ(r.storedVertices, soup.positions.size());
 }
 
+// prepareMesh's closedness test (each welded edge once in each direction)
+// on the meshes above whose answer is known, seams split and welded included.
+TEST(Validate, ClosedOrientedEdgesHoldOnlyForAClosedConsistentlyWoundMesh) {
+    const Mesh cube = test::makeBox(glm::dvec3(0.0), glm::dvec3(1.0), 2);
+    auto closedOriented = [](const Mesh& mesh) { return hasClosedOrientedEdges(mesh, weldByPosition(mesh.positions)); };
+    EXPECT_TRUE(closedOriented(cube));
+    Mesh inverted = cube;
+    for (std::size_t t = 0; t < inverted.triangleCount(); ++t) std::swap(inverted.indices[3 * t + 1], inverted.indices[3 * t + 2]);
+    EXPECT_TRUE(closedOriented(inverted)) << "inside out is still consistently wound (the volume tells)";
+    Mesh flipped = cube;
+    std::swap(flipped.indices[1], flipped.indices[2]);
+    EXPECT_FALSE(closedOriented(flipped)) << "one flipped triangle uses its edges twice in one direction";
+    Mesh open = cube;
+    open.indices.resize(open.indices.size() - 3);
+    EXPECT_FALSE(closedOriented(open));
+    Mesh doubled = cube;
+    doubled.indices.insert(doubled.indices.end(), {cube.indices[0], cube.indices[2], cube.indices[1]});
+    doubled.indices.insert(doubled.indices.end(), {cube.indices[0], cube.indices[1], cube.indices[2]});
+    EXPECT_FALSE(closedOriented(doubled));
+    Mesh collapsed = cube;
+    collapsed.indices[1] = collapsed.indices[0];
+    EXPECT_FALSE(closedOriented(collapsed));
+    Mesh soup;
+    for (std::uint32_t index : cube.indices) {
+        soup.positions.push_back(cube.positions[index]);
+        soup.indices.push_back(static_cast<std::uint32_t>(soup.positions.size() - 1));
+    }
+    EXPECT_TRUE(closedOriented(soup));
+    EXPECT_FALSE(closedOriented(Mesh{}));
+}
+
 TEST(Validate, TwoSeparateCubesAreTwoComponents) {
     Mesh two = test::makeBox(glm::dvec3(0.0), glm::dvec3(1.0), 1);
     appendMesh(two, test::makeBox(glm::dvec3(3.0), glm::dvec3(4.0), 1));

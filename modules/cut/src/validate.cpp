@@ -237,21 +237,39 @@ MeshReport analyzeMesh(const Mesh& mesh) {
 
 bool hasClosedOrientedEdges(const Mesh& mesh, const Welding& welding) {
     if (mesh.empty()) return false;
-    std::vector<std::uint64_t> directed;
-    directed.reserve(mesh.indices.size());
+    // Each welded vertex's outgoing edges by a counting sort (a fan has a
+    // handful): closed and oriented when no vertex has an outgoing edge
+    // twice and every edge a -> b is met by b -> a. Linear in the mesh, where
+    // sorting every half-edge costs a log factor (prepareMesh runs this per
+    // spawned piece).
+    const std::uint32_t vertices = welding.weldedCount;
+    std::vector<std::uint32_t> begin(std::size_t{vertices} + 1, 0);
     for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
         for (int k = 0; k < 3; ++k) {
-            const std::uint64_t a = welding.canonical[mesh.indices[3 * t + k]];
-            const std::uint64_t b = welding.canonical[mesh.indices[3 * t + (k + 1) % 3]];
-            if (a == b) return false;
-            directed.push_back((a << 32) | b);
+            const std::uint32_t a = welding.canonical[mesh.indices[3 * t + k]];
+            if (a == welding.canonical[mesh.indices[3 * t + (k + 1) % 3]]) return false;
+            ++begin[a + 1];
         }
     }
-    std::sort(directed.begin(), directed.end());
-    if (std::adjacent_find(directed.begin(), directed.end()) != directed.end()) return false;  // a directed edge twice
-    for (std::uint64_t key : directed) {
-        const std::uint64_t reverse = (key << 32) | (key >> 32);
-        if (!std::binary_search(directed.begin(), directed.end(), reverse)) return false;
+    for (std::uint32_t w = 0; w < vertices; ++w) begin[w + 1] += begin[w];
+    std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1), target(mesh.indices.size());
+    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = welding.canonical[mesh.indices[3 * t + k]];
+            target[fill[a]++] = welding.canonical[mesh.indices[3 * t + (k + 1) % 3]];
+        }
+    }
+    auto hasEdge = [&](std::uint32_t from, std::uint32_t to) {
+        return std::find(target.begin() + begin[from], target.begin() + begin[from + 1], to) != target.begin() + begin[from + 1];
+    };
+    for (std::uint32_t a = 0; a < vertices; ++a) {
+        for (std::uint32_t i = begin[a]; i < begin[a + 1]; ++i) {
+            const std::uint32_t b = target[i];
+            if (std::find(target.begin() + i + 1, target.begin() + begin[a + 1], b) != target.begin() + begin[a + 1]) {
+                return false;  // a directed edge twice
+            }
+            if (!hasEdge(b, a)) return false;
+        }
     }
     return true;
 }
