@@ -276,99 +276,62 @@ bool hasClosedOrientedEdges(const Mesh& mesh, const Welding& welding) {
 
 namespace {
 
-/// Open-addressing counter for a few keys (the seam of one cut runs on every
-/// cut, so no node-based map): a power-of-two table at most half full.
-class SmallCounter {
-public:
-    explicit SmallCounter(std::size_t keys) {
-        std::size_t size = 16;
-        while (size < 2 * keys) size *= 2;
-        keys_.assign(size, kEmpty);
-        counts_.assign(size, 0);
-    }
-    /// Adds one to `key`'s count; returns the new count.
-    std::uint32_t add(std::uint64_t key) {
-        std::size_t slot = mix(key) & (keys_.size() - 1);
-        while (keys_[slot] != kEmpty && keys_[slot] != key) slot = (slot + 1) & (keys_.size() - 1);
-        keys_[slot] = key;
-        return ++counts_[slot];
-    }
-
-private:
-    static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
-    static std::uint64_t mix(std::uint64_t x) {  // splitmix64's finaliser
-        x ^= x >> 30;
-        x *= 0xbf58476d1ce4e5b9ULL;
-        x ^= x >> 27;
-        x *= 0x94d049bb133111ebULL;
-        return x ^ (x >> 31);
-    }
-    std::vector<std::uint64_t> keys_;
-    std::vector<std::uint32_t> counts_;
+/// Welded ids of the triangles' corners, 3 per triangle in order, by exact
+/// position (-0 and +0 are one point); compact, in first-occurrence order.
+struct CornerIds {
+    std::vector<std::uint32_t> ids;
+    std::uint32_t pointCount = 0;
 };
 
-/// Welded ids for a few corners by exact position (-0 and +0 are one point).
-std::vector<std::uint32_t> weldCorners(const std::vector<glm::dvec3>& corners) {
+// An open-addressing table over the corners alone (the seam of one cut runs
+// on every cut: no node-based map, nothing sized by the mesh), probed by
+// vertex first: a corner at a vertex seen already needs no comparison of positions.
+CornerIds weldTriangleCorners(const Mesh& mesh, const std::vector<std::uint32_t>& triangles) {
+    const std::size_t cornerCount = 3 * triangles.size();
     std::size_t size = 16;
-    while (size < 2 * corners.size()) size *= 2;
+    while (size < 2 * cornerCount) size *= 2;
     constexpr std::uint32_t kFree = ~0u;
-    std::vector<std::uint32_t> first(size, kFree);  // slot -> first corner with that position
-    std::vector<std::uint32_t> ids(corners.size());
-    std::vector<std::uint32_t> idOfFirst(corners.size());
-    std::uint32_t next = 0;
-    for (std::uint32_t c = 0; c < corners.size(); ++c) {
-        const glm::dvec3 p = corners[c] + glm::dvec3(0.0);  // -0 + 0 = +0: one bit pattern for zero
+    std::vector<std::uint32_t> slotVertex(size, kFree);  // slot -> the first vertex met at its position
+    std::vector<std::uint32_t> slotId(size);
+    CornerIds welded;
+    welded.ids.resize(cornerCount);
+    for (std::size_t c = 0; c < cornerCount; ++c) {
+        const std::uint32_t vertex = mesh.indices[3 * std::size_t{triangles[c / 3]} + c % 3];
+        const glm::dvec3& p = mesh.positions[vertex];
         std::uint64_t h = 0;
         for (int k = 0; k < 3; ++k) {
+            const double coordinate = p[k] + 0.0;  // -0 + 0 = +0: one bit pattern for zero
             std::uint64_t bits = 0;
-            std::memcpy(&bits, &p[k], sizeof bits);
+            std::memcpy(&bits, &coordinate, sizeof bits);
             h = (h ^ bits) * 0x100000001b3ULL + static_cast<std::uint64_t>(k);
         }
         std::size_t slot = (h ^ (h >> 29)) & (size - 1);
-        while (first[slot] != kFree && corners[first[slot]] != corners[c]) slot = (slot + 1) & (size - 1);
-        if (first[slot] == kFree) {
-            first[slot] = c;
-            idOfFirst[c] = next++;
+        while (slotVertex[slot] != kFree && slotVertex[slot] != vertex && mesh.positions[slotVertex[slot]] != p) {
+            slot = (slot + 1) & (size - 1);
         }
-        ids[c] = idOfFirst[first[slot]];
+        if (slotVertex[slot] == kFree) {
+            slotVertex[slot] = vertex;
+            slotId[slot] = welded.pointCount++;
+        }
+        welded.ids[c] = slotId[slot];
     }
-    return ids;
+    return welded;
 }
 
-}  // namespace
-
-namespace {
-
-// Welded ids of the triangles' corners, 3 per triangle in order.
-std::vector<std::uint32_t> weldTriangleCorners(const Mesh& mesh, const std::vector<std::uint32_t>& triangles) {
-    std::vector<glm::dvec3> corners(3 * triangles.size());
-    for (std::size_t i = 0; i < triangles.size(); ++i) {
-        for (std::size_t k = 0; k < 3; ++k) corners[3 * i + k] = mesh.positions[mesh.indices[3 * triangles[i] + k]];
-    }
-    return weldCorners(corners);
-}
-
-std::size_t overusedEdges(const std::vector<std::uint32_t>& ids) {
-    SmallCounter directed(ids.size());
-    std::size_t overused = 0;
-    for (std::size_t c = 0; c < ids.size(); ++c) {
-        const std::uint64_t a = ids[c];
-        const std::uint64_t b = ids[c - c % 3 + (c + 1) % 3];
-        if (a == b) ++overused;  // a collapsed edge is no 2-manifold edge either
-        if (directed.add((a << 32) | b) == 2) ++overused;
-    }
-    return overused;
-}
-
-// Around a closed manifold point each triangle's next corner is exactly one
-// other triangle's previous one; following those links walks one fan.
-std::size_t pinchedPoints(const std::vector<std::uint32_t>& ids) {
-    std::uint32_t pointCount = 0;
-    for (std::uint32_t id : ids) pointCount = std::max(pointCount, id + 1);
+// Both checks from the corners grouped by point (a counting sort: the ids
+// are dense), each corner as the points after and before it in its triangle.
+// An over-used directed edge p -> q is two corners at p with the same next
+// point (counted once however many more); a collapsed edge is a corner
+// whose next point is its own. Around a closed manifold point each
+// triangle's next corner is exactly one other triangle's previous one;
+// following those links walks one fan, and a point whose links close into
+// more than one fan is pinched.
+SeamReport checkCorners(const CornerIds& welded, bool pinches) {
     struct Corner {
         std::uint32_t next, prev;
     };
-    // Corners grouped by point (a counting sort: the ids are dense).
+    const std::vector<std::uint32_t>& ids = welded.ids;
+    const std::uint32_t pointCount = welded.pointCount;
     std::vector<std::uint32_t> groupBegin(std::size_t{pointCount} + 1, 0);
     for (std::uint32_t id : ids) ++groupBegin[id + 1];
     for (std::size_t p = 0; p < pointCount; ++p) groupBegin[p + 1] += groupBegin[p];
@@ -378,41 +341,48 @@ std::size_t pinchedPoints(const std::vector<std::uint32_t>& ids) {
         const std::size_t first = c - c % 3;
         grouped[fill[ids[c]]++] = {ids[first + (c + 1) % 3], ids[first + (c + 2) % 3]};
     }
-    std::size_t pinched = 0;
+    SeamReport report;
     std::vector<std::uint32_t> link;
-    for (std::size_t p = 0; p < pointCount; ++p) {
+    for (std::uint32_t p = 0; p < pointCount; ++p) {
         const std::uint32_t begin = groupBegin[p], count = groupBegin[p + 1] - begin;
-        link.assign(count, ~0u);
+        const Corner* fan = grouped.data() + begin;
+        if (link.size() < count) link.resize(count);
         bool complete = true;
-        for (std::uint32_t i = 0; i < count && complete; ++i) {
-            for (std::uint32_t j = 0; j < count && complete; ++j) {
-                if (grouped[begin + j].prev != grouped[begin + i].next) continue;
-                complete = link[i] == ~0u;
-                link[i] = j;
+        // One look at every pair: earlier uses of i's edge, and the corners whose previous point is i's next.
+        for (std::uint32_t i = 0; i < count; ++i) {
+            const std::uint32_t next = fan[i].next;
+            std::uint32_t earlier = 0, links = 0;
+            for (std::uint32_t j = 0; j < count; ++j) {
+                earlier += j < i && fan[j].next == next;
+                if (fan[j].prev == next) {
+                    link[i] = j;
+                    ++links;
+                }
             }
-            complete = complete && link[i] != ~0u;
+            if (next == p) ++report.overusedEdges;
+            if (earlier == 1) ++report.overusedEdges;  // its second use
+            complete = complete && links == 1;
         }
-        if (!complete) continue;
+        if (!pinches || !complete) continue;
         std::uint32_t walked = 0;
         std::uint32_t at = 0;
         do {
             at = link[at];
             ++walked;
         } while (at != 0 && walked <= count);
-        if (walked < count) ++pinched;
+        if (walked < count) ++report.pinchedVertices;
     }
-    return pinched;
+    return report;
 }
 
 }  // namespace
 
 std::size_t countOverusedEdges(const Mesh& mesh, const std::vector<std::uint32_t>& triangles) {
-    return overusedEdges(weldTriangleCorners(mesh, triangles));
+    return checkCorners(weldTriangleCorners(mesh, triangles), false).overusedEdges;
 }
 
 SeamReport checkSeam(const Mesh& mesh, const std::vector<std::uint32_t>& triangles) {
-    const std::vector<std::uint32_t> ids = weldTriangleCorners(mesh, triangles);
-    return {overusedEdges(ids), pinchedPoints(ids)};
+    return checkCorners(weldTriangleCorners(mesh, triangles), true);
 }
 
 bool isClosed(const Mesh& mesh) { return analyzeMesh(mesh).closed; }
