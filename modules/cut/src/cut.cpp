@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <unordered_map>
 
 #include <glm/geometric.hpp>
 
@@ -55,23 +54,66 @@ double typicalEdgeLength(const SplitResult& split) {
     return std::sqrt(4.0 * meanArea / std::sqrt(3.0));
 }
 
+// Piece vertex -> cap vertex for a piece's loop vertices: open addressing
+// over those alone (a piece has tens of thousands of vertices, its loops a
+// few hundred), Fibonacci hashing into a power-of-two table at most half full.
+class LoopVertexTable {
+public:
+    static constexpr std::uint32_t kNone = ~0u;
+
+    LoopVertexTable(const SplitPiece& piece, const std::vector<std::uint32_t>& loopOffset) {
+        std::size_t count = 0;
+        for (const PieceLoop& loop : piece.loops) count += loop.vertices.size();
+        int bits = 4;
+        while ((std::size_t{1} << bits) < 2 * count) ++bits;
+        shift_ = 64 - bits;
+        keys_.assign(std::size_t{1} << bits, kNone);
+        values_.resize(keys_.size());
+        for (const PieceLoop& loop : piece.loops) {
+            for (std::uint32_t i = 0; i < loop.vertices.size(); ++i) {
+                const std::size_t slot = slotOf(loop.vertices[i]);
+                if (keys_[slot] != kNone) continue;  // a vertex on two nodes keeps its first
+                keys_[slot] = loop.vertices[i];
+                values_[slot] = loopOffset[loop.loop] + i;
+            }
+        }
+    }
+
+    /// The cap vertex of a loop vertex, kNone for any other vertex.
+    [[nodiscard]] std::uint32_t find(std::uint32_t vertex) const {
+        const std::size_t slot = slotOf(vertex);
+        return keys_[slot] == kNone ? kNone : values_[slot];
+    }
+
+private:
+    // The key's slot, or the empty slot where it would go.
+    [[nodiscard]] std::size_t slotOf(std::uint32_t vertex) const {
+        const std::size_t mask = keys_.size() - 1;
+        std::size_t slot = static_cast<std::size_t>((vertex * 0x9e3779b97f4a7c15ULL) >> shift_);
+        while (keys_[slot] != kNone && keys_[slot] != vertex) slot = (slot + 1) & mask;
+        return slot;
+    }
+
+    int shift_ = 60;
+    std::vector<std::uint32_t> keys_;
+    std::vector<std::uint32_t> values_;
+};
+
 // Edges of the pieces' re-triangulated triangles that join two loop points
 // which are not neighbours on a loop, as cap vertex indices (loop by loop).
 std::vector<std::array<std::uint32_t, 2>> edgesBetweenLoopPoints(const SplitResult& split, const LoopGeometry& loops) {
     const std::vector<std::uint32_t> loopOffset = loops.offsets();
     std::vector<std::array<std::uint32_t, 2>> edges;
     for (const SplitPiece& piece : split.pieces) {
-        std::unordered_map<std::uint32_t, std::uint32_t> capIndex;  // piece vertex -> cap vertex
-        for (const PieceLoop& loop : piece.loops) {
-            for (std::uint32_t i = 0; i < loop.vertices.size(); ++i) capIndex.emplace(loop.vertices[i], loopOffset[loop.loop] + i);
-        }
+        const LoopVertexTable capIndex(piece, loopOffset);
         for (std::uint32_t t : piece.cutTriangles) {
+            const std::array<std::uint32_t, 3> cap{capIndex.find(piece.mesh.indices[3 * t]),
+                                                   capIndex.find(piece.mesh.indices[3 * t + 1]),
+                                                   capIndex.find(piece.mesh.indices[3 * t + 2])};
             for (int k = 0; k < 3; ++k) {
-                const auto a = capIndex.find(piece.mesh.indices[3 * t + k]);
-                const auto b = capIndex.find(piece.mesh.indices[3 * t + (k + 1) % 3]);
-                if (a == capIndex.end() || b == capIndex.end()) continue;
-                const std::uint32_t lo = std::min(a->second, b->second), hi = std::max(a->second, b->second);
-                edges.push_back({lo, hi});
+                const std::uint32_t a = cap[k], b = cap[(k + 1) % 3];
+                if (a == LoopVertexTable::kNone || b == LoopVertexTable::kNone) continue;
+                edges.push_back({std::min(a, b), std::max(a, b)});
             }
         }
     }
@@ -125,37 +167,41 @@ constexpr double kMinPieceThicknessRelative = 1e-12;
 
 enum class SeamOutcome { Closed, Open, Failed };
 
-/// Caps and merge for one try; fills result.pieces (with volumes) and the cap
-/// statistics. Open: a piece has an over-used seam edge or no volume (try a
-/// finer grid). Failed: result holds the failure status already.
-SeamOutcome capAndMerge(const RuledSurface& surface, const LoopGeometry& loops, SplitResult& split,
-                        std::size_t loopCount, const BoundingBox& box, const CutOptions& options, int attempt,
-                        bool subtractCoplanar, CutResult& result) {
-    Clock::time_point stage = Clock::now();
+/// The caps at grid level `level` (each level's grid twice as fine as the
+/// last) and their statistics; the merge tries of one level share them.
+CapResult capsAtLevel(const RuledSurface& surface, const LoopGeometry& loops, const SplitResult& split,
+                      const BoundingBox& box, const CutOptions& options, int level, CutResult& result) {
+    const Clock::time_point stage = Clock::now();
     CapOptions capOptions;
-    const double finer = std::ldexp(1.0, -attempt);
-    capOptions.resolution = options.capResolution > 0 ? (options.capResolution << attempt) : 0;
+    const double finer = std::ldexp(1.0, -level);
+    capOptions.resolution = options.capResolution > 0 ? (options.capResolution << level) : 0;
     capOptions.uvScale = options.capUvScale;
     capOptions.automaticSpacing = typicalEdgeLength(split) * finer;
     // The bending spacing grows as the square root of the tolerance: a
     // quarter of it halves the spacing on a retry, as for automaticSpacing.
     capOptions.chordTolerance = options.chordTolerance * box.diagonal() * finer * finer;
-    const CapResult caps =
-        buildCaps(surface, loops, split.loopSegmentNormals, edgesBetweenLoopPoints(split, loops), capOptions);
+    CapResult caps = buildCaps(surface, loops, split.loopSegmentNormals, edgesBetweenLoopPoints(split, loops), capOptions);
     result.stats.ms.caps += millisecondsSince(stage);
-    if (caps.status != CapStatus::Ok) {
-        result = failure(std::move(result), CutStatus::CapFailure, caps.message);
-        return SeamOutcome::Failed;
+    if (caps.status == CapStatus::Ok) {
+        result.stats.capVertices = caps.cap.gridVertices;
+        result.capPositions = caps.cap.positions;
+        result.capParameters = caps.cap.parameters;
+        result.stats.degenerateFaces =
+            split.degenerateTriangles + countDegenerateCapTriangles(caps.cap, degenerateAreaThreshold(box));
     }
-    result.stats.capVertices = caps.cap.gridVertices;
-    result.capPositions = caps.cap.positions;
-    result.capParameters = caps.cap.parameters;
-    result.stats.degenerateFaces = split.degenerateTriangles + countDegenerateCapTriangles(caps.cap, degenerateAreaThreshold(box));
+    return caps;
+}
+
+/// The merge of one try; fills result.pieces (with volumes). Open: a piece
+/// has an over-used seam edge or no volume (try again: subtracting coplanar
+/// caps, or a finer grid). Failed: result holds the failure status already.
+SeamOutcome mergeAndCheck(const Cap& cap, SplitResult& split, std::size_t loopCount, const BoundingBox& box,
+                          bool subtractCoplanar, CutResult& result) {
     MergeOptions mergeOptions;
     if (subtractCoplanar) mergeOptions.planeTolerance = kCoplanarRelative * box.diagonal();
     mergeOptions.degenerateArea = degenerateAreaThreshold(box);
-    stage = Clock::now();
-    MergeResult merged = mergeCaps(std::move(split.pieces), caps.cap, loopCount, mergeOptions);
+    const Clock::time_point stage = Clock::now();
+    MergeResult merged = mergeCaps(std::move(split.pieces), cap, loopCount, mergeOptions);
     result.stats.ms.merge += millisecondsSince(stage);
     if (merged.status == MergeStatus::SamePieceOnBothSides) {
         result = failure(std::move(result), CutStatus::GeometryFailure,
@@ -263,11 +309,17 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
     if (options.caps) {
         // A cap grid can fold onto a face where the loop runs along it; a
         // finer grid separates them. The split is redone for each try (the
-        // merge consumes its pieces); only a failed try costs anything.
+        // merge consumes its pieces), the caps once per grid (both merge
+        // tries use them); only a failed try costs anything.
+        CapResult caps;
         for (int attempt = 0;; ++attempt) {
             if (attempt > 0) split = splitMesh(mesh, welding, prepared.topology, paths, degenerateAreaThreshold(box));
-            const SeamOutcome outcome = capAndMerge(surface, loops, split, paths.loops.size(), box, options,
-                                                    attempt / kMergeTries, attempt % kMergeTries == 1, result);
+            if (attempt % kMergeTries == 0) {
+                caps = capsAtLevel(surface, loops, split, box, options, attempt / kMergeTries, result);
+                if (caps.status != CapStatus::Ok) return failure(std::move(result), CutStatus::CapFailure, caps.message);
+            }
+            const SeamOutcome outcome =
+                mergeAndCheck(caps.cap, split, paths.loops.size(), box, attempt % kMergeTries == 1, result);
             if (outcome == SeamOutcome::Closed) break;
             if (outcome == SeamOutcome::Failed) return result;
             if (attempt + 1 == kCapAttempts * kMergeTries) {
