@@ -22,7 +22,7 @@ namespace {
 using namespace freecut::engine;
 
 struct Sample {
-    double total = 0.0, cut = 0.0, spawn = 0.0, bodies = 0.0;
+    double total = 0.0, prepare = 0.0, cut = 0.0, spawn = 0.0, bodies = 0.0;
     std::size_t pieces = 0, hullPoints = 0, maxHullPoints = 0, hulls = 0;
 };
 
@@ -53,6 +53,7 @@ freecut::Stroke line(int k) {
 
 void add(Sample& sample, const SliceCut& cut) {
     sample.total += cut.totalMs;
+    sample.prepare += cut.prepareMs;
     sample.cut += cut.cutMs;
     sample.spawn += cut.spawnMs;
     sample.bodies += cut.bodyMs;
@@ -103,8 +104,8 @@ void print(const std::string& name, const std::vector<Sample>& samples) {
         maxHull = std::max(maxHull, s.maxHullPoints);
     }
     const double perPiece = pieces ? 1.0 / double(pieces) : 0.0;
-    std::printf("%-22s %6zu %9.2f %9.2f %9.2f %9.2f %7.1f %9.1f %6zu\n", name.c_str(), samples.size(),
-                column(&Sample::total), column(&Sample::cut), column(&Sample::spawn), column(&Sample::bodies),
+    std::printf("%-22s %6zu %9.2f %9.2f %9.2f %9.2f %9.2f %7.1f %9.1f %6zu\n", name.c_str(), samples.size(),
+                column(&Sample::total), column(&Sample::prepare), column(&Sample::cut), column(&Sample::spawn), column(&Sample::bodies),
                 double(hulls) * perPiece, double(hull) * perPiece, maxHull);
 }
 
@@ -124,7 +125,7 @@ int main(int argc, char** argv) {
     std::printf(
         "slice system step per entity cut, ms (median over cuts); hulls and hull points per piece (mean; max points of "
         "a piece)\n");
-    std::printf("%-22s %6s %9s %9s %9s %9s %7s %9s %6s\n", "scene", "cuts", "total", "cut", "spawn", "bodies", "hulls",
+    std::printf("%-22s %6s %9s %9s %9s %9s %9s %7s %9s %6s\n", "scene", "cuts", "total", "prepare", "cut", "spawn", "bodies", "hulls",
                 "points", "max");
     struct Scene {
         const char* name;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "freecut/cut/validate.h"
 #include "freecut/engine/collider.h"
 
 namespace freecut::engine {
@@ -81,7 +82,7 @@ const char* toString(PhysicalMeshStatus status) {
     return "unknown";
 }
 
-PhysicalMesh makePhysicalMesh(Mesh mesh, const glm::vec3& scale, double density) {
+PhysicalMesh makePhysicalMesh(Mesh mesh, const glm::vec3& scale, double density, Preparation preparation) {
     if (!validScale(scale) || !(density > 0.0) || !std::isfinite(density)) {
         return failure(PhysicalMeshStatus::InvalidScale, toString(PhysicalMeshStatus::InvalidScale));
     }
@@ -96,8 +97,13 @@ PhysicalMesh makePhysicalMesh(Mesh mesh, const glm::vec3& scale, double density)
     result.localCentroid = mass.centroid / s;
     for (glm::dvec3& p : mesh.positions) p -= result.localCentroid;
     // Topology after recentring (a translation, so the same as before unless rounding merged two positions).
-    PreparedMesh prepared = prepareMesh(mesh);
-    if (!prepared.closed) return failure(PhysicalMeshStatus::NotClosed, toString(PhysicalMeshStatus::NotClosed));
+    std::shared_ptr<const PreparedMesh> prepared;
+    if (preparation == Preparation::Now) {
+        prepared = std::make_shared<const PreparedMesh>(prepareMesh(mesh));
+        if (!prepared->closed) return failure(PhysicalMeshStatus::NotClosed, toString(PhysicalMeshStatus::NotClosed));
+    } else if (!hasClosedOrientedEdges(mesh, weldByPosition(mesh.positions))) {
+        return failure(PhysicalMeshStatus::NotClosed, toString(PhysicalMeshStatus::NotClosed));
+    }
     if (!(mass.volume > 0.0) || !std::isfinite(mass.volume)) {
         return failure(PhysicalMeshStatus::NonPositiveVolume, toString(PhysicalMeshStatus::NonPositiveVolume));
     }
@@ -123,7 +129,7 @@ PhysicalMesh makePhysicalMesh(Mesh mesh, const glm::vec3& scale, double density)
     result.meshData.volume = mass.volume / std::abs(s.x * s.y * s.z);
     result.meshData.version = nextMeshVersion();
     result.meshData.mesh = std::make_shared<const Mesh>(std::move(mesh));
-    result.meshData.prepared = std::make_shared<const PreparedMesh>(std::move(prepared));
+    result.meshData.prepared = std::move(prepared);
     return result;
 }
 

@@ -208,7 +208,8 @@ EntityCut cutEntity(const RuledSurface& worldSurface, const Transform& transform
     if (cut.result.status != CutStatus::Cut) return cut;
     for (std::size_t i = 0; i < cut.result.pieces.size(); ++i) {
         PhysicalMesh physical =
-            makePhysicalMesh(std::move(cut.result.pieces[i].mesh), transform.scale, sliceable.density);
+            makePhysicalMesh(std::move(cut.result.pieces[i].mesh), transform.scale, sliceable.density,
+                             Preparation::OnFirstCut);
         if (physical.status != PhysicalMeshStatus::Ok) {
             cut.report.pieceStatus = physical.status;
             cut.report.message = "piece " + std::to_string(i) + ": " + physical.message;
@@ -287,14 +288,21 @@ SliceReport sliceSurface(Registry& registry, const RuledSurface& worldSurface, c
     SliceRecord record;
     for (Entity entity : registry.entitiesWith<Sliceable, Transform, MeshData>()) {
         ++report.sliceables;
-        const MeshData& data = registry.get<MeshData>(entity);
-        if (!data.mesh || !data.prepared) continue;
+        MeshData& data = registry.get<MeshData>(entity);
+        if (!data.mesh) continue;
         if (!worldBoundsMayTouch(worldSurface, registry.get<Transform>(entity), data)) {
             ++report.outsideBounds;
             continue;
         }
         const Clock::time_point entityStart = Clock::now();
+        // A piece is prepared when a stroke first reaches it (Preparation::OnFirstCut).
+        double prepareMs = 0.0;
+        if (!data.prepared) {
+            data.prepared = std::make_shared<const PreparedMesh>(prepareMesh(*data.mesh));
+            prepareMs = millisecondsSince(entityStart);
+        }
         EntityCut cut = cutEntity(worldSurface, registry.get<Transform>(entity), data, registry.get<Sliceable>(entity));
+        cut.report.prepareMs = prepareMs;
         cut.report.original = entity;
         if (cut.report.cutStatus == CutStatus::MissesMesh) {
             ++report.missed;
@@ -304,7 +312,7 @@ SliceReport sliceSurface(Registry& registry, const RuledSurface& worldSurface, c
             if (history) record.replaced.push_back({entity, registry.snapshot(entity)});
             spawnPieces(registry, entity, worldSurface, options, cut);
             record.spawned.insert(record.spawned.end(), cut.report.pieces.begin(), cut.report.pieces.end());
-            cut.report.spawnMs = millisecondsSince(entityStart) - cut.report.cutMs;
+            cut.report.spawnMs = millisecondsSince(entityStart) - prepareMs - cut.report.cutMs;
             if (physics) {
                 const Clock::time_point bodiesStart = Clock::now();
                 syncBodies(registry, *physics);

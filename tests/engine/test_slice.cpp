@@ -302,6 +302,29 @@ TEST(Slice, PiecesOfPiecesCountGenerationsAndUndoGoesBackStepByStep) {
     EXPECT_FALSE(registry.valid(box));
 }
 
+// A scene's mesh is prepared for cutting when spawned; a cut's pieces only
+// when a stroke first reaches them (their spawn skips the cutting topology).
+TEST(Slice, PiecesArePreparedWhenAStrokeFirstReachesThem) {
+    Registry registry;
+    const Entity box = spawnMovingBox(registry);
+    EXPECT_NE(registry.get<MeshData>(box).prepared, nullptr);
+    const CameraView camera = frontCamera(glm::dvec3(kBoxPosition));
+    const SliceReport first = sliceSystem(registry, verticalStroke(camera, 650.0), {});
+    registry.flush();
+    ASSERT_EQ(first.cutCount(), 1u);
+    ASSERT_EQ(first.cuts[0].pieces.size(), 2u);
+    for (Entity piece : first.cuts[0].pieces) EXPECT_EQ(registry.get<MeshData>(piece).prepared, nullptr);
+    EXPECT_EQ(first.cuts[0].prepareMs, 0.0) << "the box was prepared at spawn";
+    // Across both halves: each is prepared, then cut into valid pieces.
+    const SliceReport second = sliceSystem(registry, lineStroke(camera, {300, 350}, {980, 352}), {});
+    registry.flush();
+    ASSERT_EQ(second.cutCount(), 2u);
+    for (const SliceCut& cut : second.cuts) {
+        EXPECT_GT(cut.prepareMs, 0.0);
+        for (Entity piece : cut.pieces) expectValidPieceEntity(registry, piece, "second-generation piece");
+    }
+}
+
 TEST(Slice, TheBoundsTestSkipsFarEntitiesAndNeverMissesATouchingOne) {
     Registry registry;
     spawnMovingBox(registry);

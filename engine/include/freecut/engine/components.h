@@ -43,7 +43,10 @@ inline std::uint64_t nextMeshVersion() {
 /// The CPU mesh the cutter reads, shared (by pointer) between entities until cut.
 struct MeshData {
     std::shared_ptr<const freecut::Mesh> mesh;
-    std::shared_ptr<const freecut::PreparedMesh> prepared;  ///< prepareMesh(*mesh)
+    /// prepareMesh(*mesh), or null until the mesh is first cut: the slice
+    /// system prepares it then (a piece that is never cut again never pays
+    /// for its cutting topology, the largest part of a spawn).
+    std::shared_ptr<const freecut::PreparedMesh> prepared;
     std::uint64_t version = 0;  ///< a new unique value whenever mesh changes (nextMeshVersion())
     glm::dvec3 boundsMin{0.0};  ///< local axis-aligned bounds of mesh, model units
     glm::dvec3 boundsMax{0.0};

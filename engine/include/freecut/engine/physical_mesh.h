@@ -23,10 +23,16 @@ enum class PhysicalMeshStatus {
 };
 [[nodiscard]] const char* toString(PhysicalMeshStatus status);
 
+/// When makePhysicalMesh runs prepareMesh for the cutter.
+enum class Preparation {
+    Now,         ///< at once (a mesh loaded into a scene: the first cut pays nothing)
+    OnFirstCut,  ///< leave MeshData::prepared null for the slice system (cut pieces, most never cut again)
+};
+
 struct PhysicalMesh {
     PhysicalMeshStatus status = PhysicalMeshStatus::InvalidMesh;
     std::string message;            ///< why, when status != Ok
-    MeshData meshData;              ///< the recentred mesh (shared), prepared, with a new version and bounds
+    MeshData meshData;              ///< the recentred mesh (shared), prepared (see Preparation), with a new version and bounds
     glm::dvec3 localCentroid{0.0};  ///< where the centroid was in the input mesh's frame (unscaled)
     RigidBody body;                 ///< mass, principal inertia and rotation filled; other fields default
     Collider collider;              ///< hull in the body frame (scale applied), at most kMaxHullPoints points
@@ -37,6 +43,8 @@ struct PhysicalMesh {
 /// mesh is the input translated by -localCentroid, so an entity showing it
 /// must move its Transform::position by rotation * (scale * localCentroid) to
 /// keep the world geometry where it was. The input is never kept on failure.
-[[nodiscard]] PhysicalMesh makePhysicalMesh(Mesh mesh, const glm::vec3& scale, double density);
+/// Either way the mesh must be closed and consistently wound (NotClosed).
+[[nodiscard]] PhysicalMesh makePhysicalMesh(Mesh mesh, const glm::vec3& scale, double density,
+                                            Preparation preparation = Preparation::Now);
 
 }  // namespace freecut::engine

@@ -35,8 +35,9 @@ struct SliceCut {
     std::vector<std::size_t> hullPoints;                      ///< collider points per piece (all its hulls)
     std::vector<std::size_t> hulls;  ///< convex hulls per piece (more than 1: a compound collider)
     CutStats stats;                  ///< the cutter's counts and stage timings
+    double prepareMs = 0.0;          ///< prepareMesh of a piece cut for the first time (0 when prepared before)
     double cutMs = 0.0;              ///< surface transform + cutMesh
-    double spawnMs = 0.0;            ///< pieces' recentring, preparation, mass properties, hulls, entities
+    double spawnMs = 0.0;            ///< pieces' recentring, closedness check, mass properties, hulls, entities
     double bodyMs = 0.0;             ///< Bullet bodies (when sliceSystem got a PhysicsWorld)
     double totalMs = 0.0;            ///< the whole step for this entity
 };
