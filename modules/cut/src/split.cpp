@@ -813,21 +813,33 @@ private:
         // One piece per set; its triangles: clean patches whole, local and dirty-patch triangles one each.
         pieceOfNode_.assign(slotBase + slots, ~0u);
         std::vector<std::uint32_t> pieceOfRoot(slotBase + slots, ~0u);
-        auto pieceFor = [&](std::uint32_t n, std::uint32_t triangles) {
+        // Each piece's volume moments too: a clean patch's were summed once
+        // (splitTopology), the other triangles add their own.
+        const glm::dvec3& reference = topology_.momentReference;
+        auto pieceFor = [&](std::uint32_t n, std::uint32_t triangles, const VolumeMoments& moments) {
             std::uint32_t& piece = pieceOfRoot[nodes.find(n)];
             if (piece == ~0u) {
                 piece = static_cast<std::uint32_t>(pieceCount_++);
                 trianglesOfPiece_.push_back(0);
+                momentsOfPiece_.push_back({0.0, glm::dvec3(0.0), reference});
             }
             pieceOfNode_[n] = piece;
             trianglesOfPiece_[piece] += triangles;
+            momentsOfPiece_[piece] += moments;
+        };
+        auto momentsOf = [&](std::uint32_t t) {
+            const std::uint32_t a = madeCorner(t, 0), b = madeCorner(t, 1), c = madeCorner(t, 2);
+            return triangleMoments(refined_.position(a), refined_.position(b), refined_.position(c), reference);
         };
         for (std::uint32_t p = 0; p < patches; ++p) {
-            if (slotOffset_[p] == ~0u) pieceFor(p, topology_.patchBegin[p + 1] - topology_.patchBegin[p]);
+            if (slotOffset_[p] == ~0u) pieceFor(p, topology_.patchBegin[p + 1] - topology_.patchBegin[p], topology_.patchMoments[p]);
         }
-        for (std::uint32_t l = 0; l < localCount_; ++l) pieceFor(patches + l, 1);
-        for (std::uint32_t s = 0; s < slots; ++s) {
-            if (slotNode_[s] != ~0u && slotNode_[s] >= slotBase) pieceFor(slotNode_[s], 1);
+        for (std::uint32_t l = 0; l < localCount_; ++l) pieceFor(patches + l, 1, momentsOf(localTriangle(l)));
+        for (std::uint32_t p : dirty) {
+            for (std::uint32_t i = topology_.patchBegin[p]; i < topology_.patchBegin[p + 1]; ++i) {
+                const std::uint32_t node = slotNode_[slotOffset_[p] + (i - topology_.patchBegin[p])];
+                if (node != ~0u && node >= slotBase) pieceFor(node, 1, momentsOf(topology_.patchTriangles[i]));
+            }
         }
         std::vector<std::uint64_t>().swap(localCorners_);
     }
@@ -854,6 +866,7 @@ private:
         }
         std::vector<std::uint32_t*> indices(pieceCount_);
         for (std::size_t p = 0; p < pieceCount_; ++p) {
+            result.pieces[p].moments = momentsOfPiece_[p];
             result.pieces[p].mesh.indices.resize(3 * std::size_t{trianglesOfPiece_[p]});
             indices[p] = result.pieces[p].mesh.indices.data();
             if (anyInterior) result.pieces[p].mesh.materials.resize(trianglesOfPiece_[p]);
@@ -1000,6 +1013,7 @@ private:
     std::vector<std::uint32_t> localVertex_;
     std::vector<std::uint32_t> pieceOfVertex_;
     std::vector<std::uint32_t> trianglesOfPiece_;
+    std::vector<VolumeMoments> momentsOfPiece_;
 };
 
 }  // namespace
@@ -1120,8 +1134,19 @@ SplitTopology splitTopology(const Mesh& mesh, const Welding& welding) {
         }
         topology.patchBegin.push_back(static_cast<std::uint32_t>(topology.patchTriangles.size()));
     }
-    // Patch neighbours: across edges, and all the patches around a pinch.
     const auto patches = static_cast<std::uint32_t>(topology.patchBegin.size() - 1);
+    // Patch moments about the bounding-box centre: near every triangle, so the sums stay well conditioned.
+    const BoundingBox box = boundingBox(mesh);
+    topology.momentReference = box.valid ? 0.5 * (box.min + box.max) : glm::dvec3(0.0);
+    topology.patchMoments.assign(patches, {0.0, glm::dvec3(0.0), topology.momentReference});
+    for (std::uint32_t p = 0; p < patches; ++p) {
+        for (std::uint32_t i = topology.patchBegin[p]; i < topology.patchBegin[p + 1]; ++i) {
+            const std::size_t t = topology.patchTriangles[i];
+            topology.patchMoments[p] += triangleMoments(mesh.positions[mesh.indices[3 * t]], mesh.positions[mesh.indices[3 * t + 1]],
+                                                        mesh.positions[mesh.indices[3 * t + 2]], topology.momentReference);
+        }
+    }
+    // Patch neighbours: across edges, and all the patches around a pinch.
     std::vector<std::uint64_t> pairs;
     for (std::uint32_t t = 0; t < triangles; ++t) {
         for (int k = 0; k < 3; ++k) {

@@ -49,13 +49,18 @@ double surfaceArea(const Mesh& mesh) {
 
 namespace {
 
-// Volume and first moments about a reference point near the mesh, which keeps
-// the sums well conditioned for meshes far from the origin.
-struct VolumeMoments {
-    double volume = 0.0;
-    glm::dvec3 firstMoment{0.0};
-    glm::dvec3 reference{0.0};
-};
+// Six times the signed volume of the tetrahedron (reference, a, b, c), for
+// points taken about the reference; its first moment is that times the sum
+// of the points, over 24.
+double sixVolume(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) { return glm::dot(a, glm::cross(b, c)); }
+
+VolumeMoments volumeMoments(const Mesh& mesh) {
+    const BoundingBox box = boundingBox(mesh);
+    if (!box.valid) return {};
+    return volumeMoments(mesh, 0.5 * (box.min + box.max));
+}
+
+}  // namespace
 
 VolumeMoments volumeMoments(const Mesh& mesh, const glm::dvec3& reference) {
     VolumeMoments m;
@@ -64,35 +69,34 @@ VolumeMoments volumeMoments(const Mesh& mesh, const glm::dvec3& reference) {
         const glm::dvec3 a = mesh.positions[mesh.indices[3 * t]] - m.reference;
         const glm::dvec3 b = mesh.positions[mesh.indices[3 * t + 1]] - m.reference;
         const glm::dvec3 c = mesh.positions[mesh.indices[3 * t + 2]] - m.reference;
-        const double sixVolume = glm::dot(a, glm::cross(b, c));
-        m.volume += sixVolume;
-        m.firstMoment += sixVolume * (a + b + c);
+        const double six = sixVolume(a, b, c);
+        m.volume += six;
+        m.firstMoment += six * (a + b + c);
     }
     m.firstMoment /= 24.0;
     m.volume /= 6.0;
     return m;
 }
 
-VolumeMoments volumeMoments(const Mesh& mesh) {
-    const BoundingBox box = boundingBox(mesh);
-    if (!box.valid) return {};
-    return volumeMoments(mesh, 0.5 * (box.min + box.max));
+VolumeMoments triangleMoments(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                              const glm::dvec3& reference) {
+    const glm::dvec3 ra = a - reference, rb = b - reference, rc = c - reference;
+    const double six = sixVolume(ra, rb, rc);
+    return {six / 6.0, six * (ra + rb + rc) / 24.0, reference};
 }
 
-VolumeProperties propertiesOf(const VolumeMoments& m) {
+VolumeProperties volumeProperties(const VolumeMoments& m) {
     return {m.volume, m.volume == 0.0 ? m.reference : m.reference + m.firstMoment / m.volume};
 }
-
-}  // namespace
 
 double signedVolume(const Mesh& mesh) { return volumeMoments(mesh).volume; }
 
 VolumeProperties volumeProperties(const Mesh& mesh) {
-    return propertiesOf(volumeMoments(mesh));
+    return volumeProperties(volumeMoments(mesh));
 }
 
 VolumeProperties volumeProperties(const Mesh& mesh, const glm::dvec3& reference) {
-    return propertiesOf(volumeMoments(mesh, reference));
+    return volumeProperties(volumeMoments(mesh, reference));
 }
 
 glm::dvec3 volumeCentroid(const Mesh& mesh) { return volumeProperties(mesh).centroid; }

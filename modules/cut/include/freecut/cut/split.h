@@ -12,6 +12,7 @@
 
 #include "freecut/cut/cut_paths.h"
 #include "freecut/cut/mesh.h"
+#include "freecut/cut/validate.h"
 
 namespace freecut {
 
@@ -35,6 +36,13 @@ struct SplitPiece {
     Mesh mesh;
     std::vector<PieceLoop> loops;  ///< the cut loops this piece is bounded by (one entry per side it touches)
     std::vector<std::uint32_t> cutTriangles;  ///< this piece's triangles made by re-triangulating crossed ones
+    /// The volume moments of `mesh`'s triangles (open: no caps yet) about
+    /// SplitTopology::momentReference, the input's bounding-box centre (set
+    /// as moments.reference): the sum of its clean patches' moments and its
+    /// other triangles', so that no pass over the piece is needed. Adding
+    /// the caps' triangles (and subtracting any removed) gives the closed
+    /// piece's volume and centroid (volumeProperties(moments)).
+    VolumeMoments moments;
 };
 
 struct SplitResult {
@@ -52,7 +60,7 @@ struct SplitResult {
 /// What the split reuses from cut to cut of one mesh, so that a cut labels
 /// its pieces with a union-find over patches and the triangles near the cut
 /// instead of over every vertex: built once per mesh (prepareMesh). About 4
-/// bytes per welded vertex + 37 per triangle (+1 with pinches).
+/// bytes per welded vertex + 38 per triangle (+1 with pinches).
 struct SplitTopology {
     std::vector<std::uint32_t> aroundBegin;   ///< per welded vertex, and one past the last: offsets into `around`
     std::vector<std::uint32_t> around;        ///< the triangles using each welded vertex, increasing
@@ -73,6 +81,10 @@ struct SplitTopology {
     /// Per patch: the patches it shares an edge or a pinch with (CSR, like aroundBegin/around).
     std::vector<std::uint32_t> patchNeighbourBegin;
     std::vector<std::uint32_t> patchNeighbours;
+    /// Per patch: its triangles' volume moments about momentReference (the
+    /// mesh's bounding-box centre), from which the split sums each piece's.
+    glm::dvec3 momentReference{0.0};
+    std::vector<VolumeMoments> patchMoments;
 };
 /// Precondition: welding = weldByPosition(mesh.positions).
 [[nodiscard]] SplitTopology splitTopology(const Mesh& mesh, const Welding& welding);

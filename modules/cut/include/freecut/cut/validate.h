@@ -63,6 +63,30 @@ struct VolumeProperties {
     double volume = 0.0;          ///< signed
     glm::dvec3 centroid{0.0};     ///< bbox centre if volume is 0
 };
+/// Signed volume and first moment of a set of triangles about `reference`,
+/// by the divergence theorem (each triangle's tetrahedron with the reference
+/// point): for a closed mesh, centroid = reference + firstMoment / volume.
+/// Moments about one reference add up, so a mesh's are the sum of its
+/// parts' (the split gives each piece its moments this way, split.h). A
+/// reference near the triangles keeps the sums well conditioned.
+struct VolumeMoments {
+    double volume = 0.0;          ///< signed (units^3)
+    glm::dvec3 firstMoment{0.0};  ///< integral of (x - reference) over the volume (units^4)
+    glm::dvec3 reference{0.0};
+    /// Adds the moments of other triangles about the same reference.
+    VolumeMoments& operator+=(const VolumeMoments& other) {
+        volume += other.volume;
+        firstMoment += other.firstMoment;
+        return *this;
+    }
+};
+[[nodiscard]] VolumeMoments volumeMoments(const Mesh& mesh, const glm::dvec3& reference);
+/// One triangle a, b, c (counter-clockwise seen from outside).
+[[nodiscard]] VolumeMoments triangleMoments(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                                            const glm::dvec3& reference);
+/// Volume and centroid from moments (centroid = reference if the volume is 0).
+[[nodiscard]] VolumeProperties volumeProperties(const VolumeMoments& moments);
+
 /// Volume and centroid in one pass (both of the above).
 [[nodiscard]] VolumeProperties volumeProperties(const Mesh& mesh);
 /// The same, summed about `reference` instead of the bbox centre (saves the
