@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
@@ -642,7 +641,8 @@ private:
     // Corners around a path vertex stay together across every unmarked
     // manifold edge; each resulting group is one side of the cut there.
     void splitFans() {
-        detail::UnionFind corners(3 * loopTriangles_.size());
+        detail::UnionFind& corners = unionFind_;
+        corners.reset(3 * loopTriangles_.size());
         for (std::size_t i = 0; i + 1 < fanEdges_.size(); ++i) {
             const FanEdge& e1 = fanEdges_[i];
             const FanEdge& e2 = fanEdges_[i + 1];
@@ -657,26 +657,35 @@ private:
                 corners.unite(3 * e1.localTriangle + (e1.corner + end) % 3, 3 * e2.localTriangle + k2);
             }
         }
-        // One topological id per group; a stored vertex used by several groups is cloned.
-        std::unordered_map<std::uint32_t, std::uint32_t> groupId;
-        std::unordered_map<std::uint64_t, std::uint32_t> cloneOf;
-        std::unordered_map<std::uint32_t, std::uint32_t> ownerGroup;
-        cornerTopology_.assign(3 * loopTriangles_.size(), ~0u);
+        // One topological id per group, numbered in corner order.
+        const auto cornerCount = static_cast<std::uint32_t>(3 * loopTriangles_.size());
+        std::vector<std::uint32_t> groupOfRoot(cornerCount, ~0u);
+        std::vector<std::uint64_t> vertexCorners;  // (stored vertex << 32 | corner) of every corner on a loop
+        cornerTopology_.assign(cornerCount, ~0u);
         std::uint32_t nextId = refined_.weldedCount;
-        for (std::uint32_t local = 0; local < loopTriangles_.size(); ++local) {
-            for (int k = 0; k < 3; ++k) {
-                const std::uint32_t vertex = loopCorners_[3 * local + k];
-                if (!onLoop_[refined_.welded(vertex)]) continue;
-                const std::uint32_t root = corners.find(3 * local + k);
-                const auto [group, fresh] = groupId.try_emplace(root, nextId);
-                if (fresh) ++nextId;
-                cornerTopology_[3 * local + k] = group->second;
-                const auto [owner, first] = ownerGroup.try_emplace(vertex, group->second);
-                if (first || owner->second == group->second) continue;
-                const std::uint64_t cloneKey = (static_cast<std::uint64_t>(vertex) << 32) | group->second;
-                auto [clone, made] = cloneOf.try_emplace(cloneKey, 0u);
-                if (made) clone->second = refined_.cloneVertex(vertex, group->second);
-                loopCorners_[3 * local + k] = clone->second;
+        for (std::uint32_t c = 0; c < cornerCount; ++c) {
+            const std::uint32_t vertex = loopCorners_[c];
+            if (!onLoop_[refined_.welded(vertex)]) continue;
+            std::uint32_t& group = groupOfRoot[corners.find(c)];
+            if (group == ~0u) group = nextId++;
+            cornerTopology_[c] = group;
+            vertexCorners.push_back((static_cast<std::uint64_t>(vertex) << 32) | c);
+        }
+        // A stored vertex used by several groups stays with the group of its
+        // first corner and is cloned once for each other group.
+        std::sort(vertexCorners.begin(), vertexCorners.end());
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> clones;  // one vertex's (group, clone)
+        for (std::size_t i = 0; i < vertexCorners.size();) {
+            const auto vertex = static_cast<std::uint32_t>(vertexCorners[i] >> 32);
+            const std::uint32_t owner = cornerTopology_[static_cast<std::uint32_t>(vertexCorners[i])];
+            clones.clear();
+            for (++i; i < vertexCorners.size() && (vertexCorners[i] >> 32) == vertex; ++i) {
+                const auto c = static_cast<std::uint32_t>(vertexCorners[i]);
+                const std::uint32_t group = cornerTopology_[c];
+                if (group == owner) continue;
+                auto clone = std::find_if(clones.begin(), clones.end(), [&](const auto& g) { return g.first == group; });
+                if (clone == clones.end()) clone = clones.insert(clones.end(), {group, refined_.cloneVertex(vertex, group)});
+                loopCorners_[c] = clone->second;
             }
         }
         topologyCount_ = nextId;
@@ -764,7 +773,8 @@ private:
             const std::uint32_t t = loopTriangles_[l];
             slotNode_[slotOffset_[topology_.patchOf[t]] + topology_.patchSlot[t]] = patches + l;
         }
-        detail::UnionFind nodes(slotBase + slots);
+        detail::UnionFind& nodes = unionFind_;
+        nodes.reset(slotBase + slots);
         auto uniteAround = [&](std::uint32_t w, std::uint32_t node) {
             for (std::uint32_t k = topology_.aroundBegin[w]; k < topology_.aroundBegin[w + 1]; ++k) {
                 const std::uint32_t n = nodeOf(topology_.around[k]);
@@ -1014,6 +1024,7 @@ private:
     std::vector<std::uint32_t> pieceOfVertex_;
     std::vector<std::uint32_t> trianglesOfPiece_;
     std::vector<VolumeMoments> momentsOfPiece_;
+    detail::UnionFind unionFind_;  // the fans' corners, then the pieces' nodes
 };
 
 }  // namespace

@@ -10,8 +10,13 @@ namespace freecut::detail {
 
 class UnionFind {
 public:
-    explicit UnionFind(std::size_t count) : parent_(count), size_(count, 1) {
+    explicit UnionFind(std::size_t count = 0) { reset(count); }
+
+    /// `count` singletons again, reusing the storage.
+    void reset(std::size_t count) {
+        parent_.resize(count);
         std::iota(parent_.begin(), parent_.end(), std::uint32_t{0});
+        size_.assign(count, 1);
     }
 
     std::uint32_t find(std::uint32_t x) {
