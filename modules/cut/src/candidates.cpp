@@ -169,6 +169,18 @@ void SurfaceImage::spansOverlapping(const ImageBox& query, std::vector<std::uint
     });
 }
 
+void SurfaceImage::leavesOverlapping(const ImageBox& query, std::vector<std::uint32_t>& leaves) const {
+    leaves.clear();
+    forEachOverlappingLeaf(query, [&](std::uint32_t leaf) {
+        leaves.push_back(leaf);
+        return true;
+    });
+}
+
+bool SurfaceImage::overlapsAnyOf(const ImageBox& query, const std::vector<std::uint32_t>& leaves) const {
+    return std::any_of(leaves.begin(), leaves.end(), [&](std::uint32_t leaf) { return leafBoxes_[leaf].overlaps(query); });
+}
+
 namespace {
 
 /// Triangles per leaf of a TriangleTree.
@@ -193,7 +205,9 @@ CornerImage cornerImage(const SurfaceImage& image, const glm::dvec3& p) {
     return c;
 }
 
-bool isCandidate(const SurfaceImage& image, const CornerImage& a, const CornerImage& b, const CornerImage& c) {
+// `leaves`: null, or the image's pieces near the triangle (overlapping a box that holds its image).
+bool isCandidate(const SurfaceImage& image, const CornerImage& a, const CornerImage& b, const CornerImage& c,
+                 const std::vector<std::uint32_t>* leaves = nullptr) {
     const int front = a.inFront + b.inFront + c.inFront;
     if (front == 0) return false;
     if (front < 3) return true;
@@ -203,7 +217,7 @@ bool isCandidate(const SurfaceImage& image, const CornerImage& a, const CornerIm
     box.expand(a.point);
     box.expand(b.point);
     box.expand(c.point);
-    return image.overlapsAny(box);
+    return leaves != nullptr ? image.overlapsAnyOf(box, *leaves) : image.overlapsAny(box);
 }
 
 bool allCandidates(const Mesh& mesh, const SurfaceImage& image, CandidateResult& result) {
@@ -215,9 +229,16 @@ bool allCandidates(const Mesh& mesh, const SurfaceImage& image, CandidateResult&
     return true;
 }
 
-// Can a triangle in the box be a candidate? False only when the box lies
+enum class BoxVerdict { None, Some, Unknown };
+
+// Can a triangle in the box be a candidate? None only when the box lies
 // wholly behind the apex or its image overlaps no part of the curve's.
-bool boxMayHoldCandidates(const SurfaceImage& image, const glm::dvec3& lo, const glm::dvec3& hi) {
+// Some: its image (padded, holding every image of a point in the box)
+// overlaps part of the curve's, and then, if `leaves` is given, the image
+// pieces it overlaps are left there. Unknown: the box reaches behind a
+// cone's apex, where a point's image is unbounded.
+BoxVerdict boxMayHoldCandidates(const SurfaceImage& image, const glm::dvec3& lo, const glm::dvec3& hi,
+                                std::vector<std::uint32_t>* leaves) {
     ImageBox box;
     int front = 0;
     for (int corner = 0; corner < 8; ++corner) {
@@ -227,12 +248,14 @@ bool boxMayHoldCandidates(const SurfaceImage& image, const glm::dvec3& lo, const
         ++front;
         box.expand(q);
     }
-    if (front == 0) return false;
-    if (front < 8) return true;  // partly behind a cone's apex: the triangles decide
+    if (front == 0) return BoxVerdict::None;
+    if (front < 8) return BoxVerdict::Unknown;  // partly behind a cone's apex: the triangles decide
     const glm::dvec2 pad = kNodePaddingRelative * (box.max - box.min + glm::abs(box.max) + glm::abs(box.min));
     box.min -= pad;
     box.max += pad;
-    return image.overlapsAny(box);
+    if (leaves == nullptr) return image.overlapsAny(box) ? BoxVerdict::Some : BoxVerdict::None;
+    image.leavesOverlapping(box, *leaves);
+    return leaves->empty() ? BoxVerdict::None : BoxVerdict::Some;
 }
 
 // A tree over groups of triangles (each leaf: up to `perLeaf` whole groups).
@@ -352,20 +375,25 @@ CandidateResult findCandidates(const Mesh& mesh, const SurfaceImage& image, cons
     std::uint32_t stack[64];
     std::size_t top = 0;
     stack[top++] = 0;
+    std::vector<std::uint32_t> leaves;  // the image pieces near the node being tested
+    leaves.reserve(image.spanCount() * kPiecesPerSpan);
     while (top > 0) {
         const std::uint32_t index = stack[--top];
         const TriangleTree::Node& node = tree.nodes[index];
-        if (!boxMayHoldCandidates(image, node.min, node.max)) continue;
+        const BoxVerdict verdict = boxMayHoldCandidates(image, node.min, node.max, node.count > 0 ? &leaves : nullptr);
+        if (verdict == BoxVerdict::None) continue;
         if (node.count == 0) {
             stack[top++] = node.first;
             stack[top++] = index + 1;
             continue;
         }
+        // A leaf's triangles are tested against the few image pieces near it, not the whole image tree.
+        const std::vector<std::uint32_t>* near = verdict == BoxVerdict::Some ? &leaves : nullptr;
         for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
             const std::uint32_t t = tree.order[i];
             const std::uint32_t* c = &mesh.indices[3 * std::size_t{t}];
             if (isCandidate(image, cornerImage(image, mesh.positions[c[0]]), cornerImage(image, mesh.positions[c[1]]),
-                            cornerImage(image, mesh.positions[c[2]]))) {
+                            cornerImage(image, mesh.positions[c[2]]), near)) {
                 result.triangles.push_back(t);
             }
         }

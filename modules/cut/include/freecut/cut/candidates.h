@@ -52,6 +52,13 @@ public:
     [[nodiscard]] std::uint8_t outcode(const glm::dvec2& p) const;
     /// Indices of the spans whose image may overlap `box`, increasing, appended to `spans`.
     void spansOverlapping(const ImageBox& box, std::vector<std::uint32_t>& spans) const;
+    /// The pieces of the image (leaves) that overlap `box`, in curve order,
+    /// in place of `leaves`' contents. A caller testing many boxes that lie
+    /// inside `box` scans these with overlapsAnyOf instead of walking the
+    /// tree for each. Precondition: !unbounded().
+    void leavesOverlapping(const ImageBox& box, std::vector<std::uint32_t>& leaves) const;
+    /// overlapsAny(box) for a box inside the one `leaves` was found for.
+    [[nodiscard]] bool overlapsAnyOf(const ImageBox& box, const std::vector<std::uint32_t>& leaves) const;
     [[nodiscard]] std::size_t spanCount() const { return spanCount_; }
 
 private:
