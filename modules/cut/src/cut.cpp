@@ -141,8 +141,11 @@ PreparedMesh prepareMesh(const Mesh& mesh) {
     prepared.welding = weldByPosition(mesh.positions);
     prepared.bbox = boundingBox(mesh);
     prepared.closed = hasClosedOrientedEdges(mesh, prepared.welding);
-    prepared.volume = signedVolume(mesh);
     prepared.topology = splitTopology(mesh, prepared.welding);
+    // The patches' moments cover every triangle once: their sum is the mesh's (no second pass).
+    VolumeMoments moments{0.0, glm::dvec3(0.0), prepared.topology.momentReference};
+    for (const VolumeMoments& patch : prepared.topology.patchMoments) moments += patch;
+    prepared.volume = moments.volume;
     prepared.tree = buildTriangleTree(mesh, prepared.topology.patchBegin, prepared.topology.patchTriangles);
     return prepared;
 }

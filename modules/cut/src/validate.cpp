@@ -25,7 +25,21 @@ void BoundingBox::expand(const glm::dvec3& p) {
 
 BoundingBox boundingBox(const Mesh& mesh) {
     BoundingBox box;
-    for (std::uint32_t index : mesh.indices) box.expand(mesh.positions[index]);
+    if (mesh.indices.empty()) return box;
+    // Per axis in plain doubles: prepareMesh runs this over every corner.
+    const glm::dvec3& first = mesh.positions[mesh.indices[0]];
+    double lo[3] = {first.x, first.y, first.z}, hi[3] = {first.x, first.y, first.z};
+    for (std::uint32_t index : mesh.indices) {
+        const glm::dvec3& p = mesh.positions[index];
+        const double q[3] = {p.x, p.y, p.z};
+        for (int axis = 0; axis < 3; ++axis) {
+            lo[axis] = std::min(lo[axis], q[axis]);
+            hi[axis] = std::max(hi[axis], q[axis]);
+        }
+    }
+    box.min = {lo[0], lo[1], lo[2]};
+    box.max = {hi[0], hi[1], hi[2]};
+    box.valid = true;
     return box;
 }
 
