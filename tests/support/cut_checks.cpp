@@ -67,6 +67,12 @@ void expectValidSolidCut(const Mesh& input, const RuledSurface& surface, const C
         EXPECT_GT(report.volume, 0.0) << "piece " << p;
         EXPECT_EQ(report.degenerateTriangles, 0u) << "piece " << p;
         EXPECT_GT(piece.capTriangles, 0u) << "piece " << p;
+        EXPECT_NEAR(piece.volume, report.volume, 1e-9 * std::abs(inputReport.volume)) << "piece " << p << ": carried volume";
+        if (report.volume > 0.0) {
+            EXPECT_LE(glm::length(piece.centroid - volumeCentroid(piece.mesh)) * report.volume,
+                      1e-9 * std::abs(inputReport.volume) * diagonal)
+                << "piece " << p << ": carried centroid";
+        }
         volume += report.volume;
         area += nonCapArea(piece) + piece.cancelledArea;
         for (std::size_t t = firstNewCapTriangle(piece); t < piece.mesh.triangleCount(); ++t) {

@@ -14,6 +14,11 @@ namespace {
 /// Volumes of the pieces sum to the input's to this fraction: exact cuts
 /// move no volume, so only the rounding of the volume sums themselves remains.
 constexpr double kVolumeConservationRelative = 1e-9;
+/// A piece's volume and centroid are carried through the split and the merge
+/// as moments (merge.h): they must match a pass over its mesh to this
+/// fraction of the input's volume (times its diagonal for the first moment),
+/// the two sums differing only in the order of their terms.
+constexpr double kCarriedMomentsRelative = 1e-9;
 /// Crossings are computed on the surface; their distance from R(u, v) is rounding.
 constexpr double kCrossingOnSurfaceRelative = 1e-9;
 /// Snapped vertices and cap vertices may sit up to the snap distance off R(u, v) (1% for rounding).
@@ -44,6 +49,18 @@ double maxCapDistanceToSurface(const RuledSurface& surface, const CutResult& res
 
 }  // namespace
 
+std::string carriedMomentsFailure(const CutInput& input, const Piece& piece) {
+    const VolumeProperties direct = volumeProperties(piece.mesh);
+    const double tolerance = kCarriedMomentsRelative * std::abs(input.volume);
+    if (std::abs(piece.volume - direct.volume) > tolerance) {
+        return "carried volume " + std::to_string(piece.volume) + ", its mesh's " + std::to_string(direct.volume);
+    }
+    if (glm::length(piece.centroid - direct.centroid) * std::abs(direct.volume) > tolerance * input.diagonal) {
+        return "carried centroid off its mesh's by " + std::to_string(glm::length(piece.centroid - direct.centroid));
+    }
+    return {};
+}
+
 CutInput cutInput(const Mesh& mesh) {
     CutInput input;
     input.mesh = &mesh;
@@ -73,6 +90,9 @@ std::string solidCutFailure(const CutInput& input, const RuledSurface& surface, 
     for (std::size_t p = 0; p < result.pieces.size(); ++p) {
         const MeshReport report = analyzeMesh(result.pieces[p].mesh);
         if (std::string failure = pieceFailure(p, report); !failure.empty()) return failure;
+        if (std::string failure = carriedMomentsFailure(input, result.pieces[p]); !failure.empty()) {
+            return "piece " + std::to_string(p) + ": " + failure;
+        }
         volume += report.volume;
     }
     if (std::abs(volume - input.volume) > kVolumeConservationRelative * std::abs(input.volume)) {

@@ -19,11 +19,18 @@ struct CutInput {
 [[nodiscard]] CutInput cutInput(const Mesh& mesh);
 
 /// Every piece closed, 2-manifold, oriented, positive volume and without
-/// degenerate triangles; volumes summing to the input's (1e-9 relative);
+/// degenerate triangles; volumes summing to the input's (1e-9 relative) and
+/// each piece's carried volume and centroid its mesh's (carriedMomentsFailure);
 /// crossings on R(u, v) (1e-9 of the diagonal) and snapped vertices and cap
 /// vertices within the snap tolerance of it. Empty when all hold; otherwise
 /// the first that fails. A status other than Cut is a failure here.
 [[nodiscard]] std::string solidCutFailure(const CutInput& input, const RuledSurface& surface, const CutResult& result);
+
+/// Piece::volume and Piece::centroid (carried as moments through the split
+/// and the merge, never summed over the piece) against volumeProperties of
+/// the piece's mesh: 1e-9 of the input's volume (x its diagonal for the
+/// centroid). Empty when they match. solidCutFailure includes it.
+[[nodiscard]] std::string carriedMomentsFailure(const CutInput& input, const Piece& piece);
 
 /// Largest distance between a loop point and R(u, v) at its parameters, over
 /// the crossings (snapped = false) or over the vertices they snapped to.

@@ -225,9 +225,8 @@ SeamOutcome mergeAndCheck(const Cap& cap, SplitResult& split, std::size_t loopCo
         piece.mesh = std::move(mergedPiece.mesh);
         piece.capTriangles = mergedPiece.capTriangles;
         piece.cancelledArea = mergedPiece.cancelledArea;
-        // A closed piece's volume does not depend on the reference point, and
-        // the input box's centre (every piece lies in that box) saves a pass.
-        const VolumeProperties properties = volumeProperties(piece.mesh, 0.5 * (box.min + box.max));
+        // Carried through the split and the merge: no pass over the piece.
+        const VolumeProperties properties = volumeProperties(mergedPiece.moments);
         piece.volume = properties.volume;
         piece.centroid = properties.centroid;
         const bool solid = piece.volume > minVolume ||

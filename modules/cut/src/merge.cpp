@@ -68,11 +68,12 @@ std::vector<std::size_t> regionVertexCounts(const Cap& cap, const std::vector<st
 }
 
 // Appends the region's triangles (`triangles`, indices into cap.triangles)
-// and the cap vertices they use to `mesh`; the mesh triangles made of three
+// and the cap vertices they use to `mesh`, and their moments to `moments`; the mesh triangles made of three
 // loop points go to `loopOnly` too, those with one or more to `seam`. `local` (one entry per cap vertex, all
 // ~0u) is scratch and is left all ~0u again.
-void appendCap(Mesh& mesh, const Cap& cap, const std::vector<std::uint32_t>& triangles, const CapUse& use,
-               std::vector<std::uint32_t>& local, std::vector<std::uint32_t>& loopOnly, std::vector<std::uint32_t>& seam) {
+void appendCap(Mesh& mesh, VolumeMoments& moments, const Cap& cap, const std::vector<std::uint32_t>& triangles,
+               const CapUse& use, std::vector<std::uint32_t>& local, std::vector<std::uint32_t>& loopOnly,
+               std::vector<std::uint32_t>& seam) {
     // Loop points come first in the cap's vertex pool, grid points after them.
     const std::size_t loopPoints = cap.positions.size() - cap.gridVertices;
     if (mesh.materials.empty()) mesh.materials.assign(mesh.triangleCount(), MaterialSlot::Surface);
@@ -93,10 +94,13 @@ void appendCap(Mesh& mesh, const Cap& cap, const std::vector<std::uint32_t>& tri
         const int loopCorners = (tri[0] < loopPoints) + (tri[1] < loopPoints) + (tri[2] < loopPoints);
         if (loopCorners == 3) loopOnly.push_back(static_cast<std::uint32_t>(mesh.triangleCount()));
         if (loopCorners >= 1) seam.push_back(static_cast<std::uint32_t>(mesh.triangleCount()));
+        const glm::dvec3 &pa = cap.positions[tri[0]], &pb = cap.positions[tri[1]], &pc = cap.positions[tri[2]];
         if (use.flipped) {
             mesh.indices.insert(mesh.indices.end(), {a, c, b});
+            moments += triangleMoments(pa, pc, pb, moments.reference);
         } else {
             mesh.indices.insert(mesh.indices.end(), {a, b, c});
+            moments += triangleMoments(pa, pb, pc, moments.reference);
         }
         mesh.materials.push_back(MaterialSlot::Interior);
     }
@@ -424,6 +428,7 @@ std::vector<std::array<std::uint32_t, 2>> removeTriangles(Mesh& mesh, const std:
     // What follows the piece's own triangles, gathered first: it may overlap where it goes.
     const std::size_t capEnd = mesh.triangleCount() - made.size();
     std::vector<std::uint32_t> tail(made.begin() + static_cast<std::ptrdiff_t>(nextMade), made.end());
+    for (std::uint32_t t : tail) FREECUT_ASSERT(!removed[t], "a triangle made by the subtraction is removed");
     for (std::size_t t = firstCap; t < capEnd; ++t) {
         if (!removed[t]) tail.push_back(static_cast<std::uint32_t>(t));
     }
@@ -489,6 +494,20 @@ void cancelCoincidentTriangles(MergedPiece& piece, std::size_t cutCount, const s
         piece.seamTriangles = std::move(seam);
         return;
     }
+    // Removed: a few of the piece's own triangles and loop-only caps (both kinds of cancellation); made: all kept.
+    auto addMoments = [&](std::uint32_t t, bool reversed) {
+        const glm::dvec3& a = mesh.positions[mesh.indices[3 * t]];
+        const glm::dvec3& b = mesh.positions[mesh.indices[3 * t + 1]];
+        const glm::dvec3& c = mesh.positions[mesh.indices[3 * t + 2]];
+        piece.moments += reversed ? triangleMoments(a, c, b, piece.moments.reference)
+                                  : triangleMoments(a, b, c, piece.moments.reference);
+    };
+    for (const std::vector<std::uint32_t>* list : {&cut, &loopOnlyCaps}) {
+        for (std::uint32_t t : *list) {
+            if (removed[t]) addMoments(t, true);
+        }
+    }
+    for (std::uint32_t t : made) addMoments(t, false);
     const std::vector<std::array<std::uint32_t, 2>> moved = removeTriangles(mesh, removed, firstCap, cut, made);
     piece.capTriangles -= cancelledCaps;
     auto newIndex = [&](std::uint32_t t) {
@@ -545,10 +564,12 @@ MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::siz
         MergedPiece& merged = result.pieces[it->second];
         const auto offset = static_cast<std::uint32_t>(merged.mesh.triangleCount());
         for (std::uint32_t t : pieces[p].cutTriangles) cutTriangles[it->second].push_back(offset + t);
-        if (merged.mesh.positions.empty()) {
+        if (fresh) {
             merged.mesh = std::move(pieces[p].mesh);
+            merged.moments = pieces[p].moments;
         } else {
             appendMesh(merged.mesh, pieces[p].mesh);
+            merged.moments += pieces[p].moments;
         }
     }
     std::vector<std::vector<std::uint32_t>> regionTriangles(cap.regions.size());
@@ -576,7 +597,7 @@ MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::siz
         MergedPiece& merged = result.pieces[m];
         for (const CapUse& use : uses[p]) {
             const std::size_t before = merged.mesh.triangleCount();
-            appendCap(merged.mesh, cap, regionTriangles[use.region], use, local, loopOnlyCaps[m], seams[m]);
+            appendCap(merged.mesh, merged.moments, cap, regionTriangles[use.region], use, local, loopOnlyCaps[m], seams[m]);
             merged.capTriangles += merged.mesh.triangleCount() - before;
         }
     }

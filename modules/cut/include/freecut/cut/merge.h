@@ -32,6 +32,13 @@ struct MergedPiece {
     /// edge the cut made non-manifold and every point where the piece touches
     /// itself; cut.cpp checks it.
     std::vector<std::uint32_t> seamTriangles;
+    /// The volume moments of `mesh` about SplitPiece::moments.reference,
+    /// carried through the merge without a pass over the piece: its split
+    /// pieces' moments, plus its cap triangles', minus those of the
+    /// triangles cancelled or subtracted, plus those of the triangles the
+    /// subtraction made. Closed: volumeProperties(moments) is the piece's
+    /// volume and centroid.
+    VolumeMoments moments;
 };
 
 enum class MergeStatus {
