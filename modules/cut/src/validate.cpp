@@ -307,31 +307,34 @@ struct CornerIds {
 CornerIds weldTriangleCorners(const Mesh& mesh, const std::vector<std::uint32_t>& triangles) {
     const std::size_t cornerCount = 3 * triangles.size();
     std::size_t size = 16;
-    while (size < 2 * cornerCount) size *= 2;
+    while (size <= cornerCount) size *= 2;  // never full, and points are far fewer than corners
     constexpr std::uint32_t kFree = ~0u;
     std::vector<std::uint32_t> slotVertex(size, kFree);  // slot -> the first vertex met at its position
     std::vector<std::uint32_t> slotId(size);
     CornerIds welded;
     welded.ids.resize(cornerCount);
-    for (std::size_t c = 0; c < cornerCount; ++c) {
-        const std::uint32_t vertex = mesh.indices[3 * std::size_t{triangles[c / 3]} + c % 3];
-        const glm::dvec3& p = mesh.positions[vertex];
-        std::uint64_t h = 0;
-        for (int k = 0; k < 3; ++k) {
-            const double coordinate = p[k] + 0.0;  // -0 + 0 = +0: one bit pattern for zero
-            std::uint64_t bits = 0;
-            std::memcpy(&bits, &coordinate, sizeof bits);
-            h = (h ^ bits) * 0x100000001b3ULL + static_cast<std::uint64_t>(k);
+    for (std::size_t i = 0; i < triangles.size(); ++i) {
+        const std::uint32_t* corners = &mesh.indices[3 * std::size_t{triangles[i]}];
+        for (std::size_t k = 0; k < 3; ++k) {
+            const std::uint32_t vertex = corners[k];
+            const glm::dvec3& p = mesh.positions[vertex];
+            const glm::dvec3 zeroed = p + 0.0;  // -0 + 0 = +0: one bit pattern for zero
+            std::uint64_t x = 0, y = 0, z = 0;
+            std::memcpy(&x, &zeroed.x, sizeof x);
+            std::memcpy(&y, &zeroed.y, sizeof y);
+            std::memcpy(&z, &zeroed.z, sizeof z);
+            std::uint64_t h = x * 0x9e3779b97f4a7c15ULL ^ y * 0xc2b2ae3d27d4eb4fULL ^ z * 0x165667b19e3779f9ULL;
+            h ^= h >> 32;
+            std::size_t slot = h & (size - 1);
+            while (slotVertex[slot] != kFree && slotVertex[slot] != vertex && mesh.positions[slotVertex[slot]] != p) {
+                slot = (slot + 1) & (size - 1);
+            }
+            if (slotVertex[slot] == kFree) {
+                slotVertex[slot] = vertex;
+                slotId[slot] = welded.pointCount++;
+            }
+            welded.ids[3 * i + k] = slotId[slot];
         }
-        std::size_t slot = (h ^ (h >> 29)) & (size - 1);
-        while (slotVertex[slot] != kFree && slotVertex[slot] != vertex && mesh.positions[slotVertex[slot]] != p) {
-            slot = (slot + 1) & (size - 1);
-        }
-        if (slotVertex[slot] == kFree) {
-            slotVertex[slot] = vertex;
-            slotId[slot] = welded.pointCount++;
-        }
-        welded.ids[c] = slotId[slot];
     }
     return welded;
 }
@@ -355,9 +358,11 @@ SeamReport checkCorners(const CornerIds& welded, bool pinches) {
     for (std::size_t p = 0; p < pointCount; ++p) groupBegin[p + 1] += groupBegin[p];
     std::vector<Corner> grouped(ids.size());
     std::vector<std::uint32_t> fill(groupBegin.begin(), groupBegin.end() - 1);
-    for (std::size_t c = 0; c < ids.size(); ++c) {
-        const std::size_t first = c - c % 3;
-        grouped[fill[ids[c]]++] = {ids[first + (c + 1) % 3], ids[first + (c + 2) % 3]};
+    for (std::size_t t = 0; t < ids.size(); t += 3) {
+        const std::uint32_t a = ids[t], b = ids[t + 1], c = ids[t + 2];
+        grouped[fill[a]++] = {b, c};
+        grouped[fill[b]++] = {c, a};
+        grouped[fill[c]++] = {a, b};
     }
     SeamReport report;
     std::vector<std::uint32_t> link;
