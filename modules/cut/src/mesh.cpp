@@ -2,7 +2,6 @@
 
 #include <bit>
 #include <cmath>
-#include <unordered_map>
 
 namespace freecut {
 
@@ -74,31 +73,41 @@ struct PositionKey {
     bool operator==(const PositionKey&) const = default;
 };
 
-struct PositionKeyHash {
-    std::size_t operator()(const PositionKey& k) const {
-        std::uint64_t h = k.x * 0x9E3779B97F4A7C15ull;
-        h ^= (k.y + 0x632BE59BD9B4E019ull + (h << 6) + (h >> 2));
-        h ^= (k.z + 0x85EBCA77C2B2AE63ull + (h << 6) + (h >> 2));
-        return static_cast<std::size_t>(h ^ (h >> 29));
-    }
-};
-
 // +0.0 and -0.0 compare equal, so they must weld: adding 0.0 turns -0.0 into +0.0.
 std::uint64_t bitsOf(double value) { return std::bit_cast<std::uint64_t>(value + 0.0); }
+
+PositionKey keyOf(const glm::dvec3& p) { return {bitsOf(p.x), bitsOf(p.y), bitsOf(p.z)}; }
+
+std::uint64_t hashOf(const PositionKey& k) {
+    std::uint64_t h = k.x * 0x9E3779B97F4A7C15ull;
+    h ^= (k.y + 0x632BE59BD9B4E019ull + (h << 6) + (h >> 2));
+    h ^= (k.z + 0x85EBCA77C2B2AE63ull + (h << 6) + (h >> 2));
+    return (h ^ (h >> 29)) * 0xBF58476D1CE4E5B9ull;
+}
 
 }  // namespace
 
 Welding weldByPosition(const std::vector<glm::dvec3>& positions) {
     Welding welding;
     welding.canonical.resize(positions.size());
-    std::unordered_map<PositionKey, std::uint32_t, PositionKeyHash> firstId;
-    firstId.reserve(positions.size());
+    // Open addressing, at most half full: each slot holds the first vertex
+    // with a position (its key compared from `positions`), so there is no
+    // node per vertex as in a node-based map.
+    std::size_t slots = 16;
+    while (slots < 2 * positions.size()) slots *= 2;
+    constexpr std::uint32_t kEmpty = ~0u;
+    std::vector<std::uint32_t> first(slots, kEmpty);
+    const std::size_t mask = slots - 1;
     for (std::size_t i = 0; i < positions.size(); ++i) {
-        const glm::dvec3& p = positions[i];
-        auto [it, inserted] = firstId.try_emplace(PositionKey{bitsOf(p.x), bitsOf(p.y), bitsOf(p.z)},
-                                                  welding.weldedCount);
-        if (inserted) ++welding.weldedCount;
-        welding.canonical[i] = it->second;
+        const PositionKey key = keyOf(positions[i]);
+        std::size_t slot = static_cast<std::size_t>(hashOf(key) >> 20) & mask;
+        while (first[slot] != kEmpty && !(keyOf(positions[first[slot]]) == key)) slot = (slot + 1) & mask;
+        if (first[slot] == kEmpty) {
+            first[slot] = static_cast<std::uint32_t>(i);
+            welding.canonical[i] = welding.weldedCount++;
+        } else {
+            welding.canonical[i] = welding.canonical[first[slot]];
+        }
     }
     return welding;
 }
