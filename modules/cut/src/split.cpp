@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
@@ -583,7 +584,6 @@ private:
     };
 
     [[nodiscard]] bool isMarked(std::uint64_t key) const { return std::binary_search(marked_.begin(), marked_.end(), key); }
-    [[nodiscard]] bool alive(std::uint32_t t) const { return t >= inputTriangles_ || !replaced_[t]; }
     /// Corner k of triangle t as made (before the separator clones any vertex).
     [[nodiscard]] std::uint32_t madeCorner(std::uint32_t t, int k) const {
         return t < inputTriangles_ ? input_.indices[3 * t + k] : newIndices_[3 * (t - inputTriangles_) + k];
@@ -826,31 +826,41 @@ private:
         // Each piece's volume moments too: a clean patch's were summed once
         // (splitTopology), the other triangles add their own.
         const glm::dvec3& reference = topology_.momentReference;
-        auto pieceFor = [&](std::uint32_t n, std::uint32_t triangles, const VolumeMoments& moments) {
+        // And its first triangle (a patch's is its seed, the smallest), by which the pieces are numbered.
+        auto pieceFor = [&](std::uint32_t n, std::uint32_t first, std::uint32_t triangles, const VolumeMoments& moments) {
             std::uint32_t& piece = pieceOfRoot[nodes.find(n)];
             if (piece == ~0u) {
                 piece = static_cast<std::uint32_t>(pieceCount_++);
                 trianglesOfPiece_.push_back(0);
                 momentsOfPiece_.push_back({0.0, glm::dvec3(0.0), reference});
+                firstOfPiece_.push_back(first);
             }
             pieceOfNode_[n] = piece;
             trianglesOfPiece_[piece] += triangles;
             momentsOfPiece_[piece] += moments;
+            firstOfPiece_[piece] = std::min(firstOfPiece_[piece], first);
         };
         auto momentsOf = [&](std::uint32_t t) {
             const std::uint32_t a = madeCorner(t, 0), b = madeCorner(t, 1), c = madeCorner(t, 2);
             return triangleMoments(refined_.position(a), refined_.position(b), refined_.position(c), reference);
         };
         for (std::uint32_t p = 0; p < patches; ++p) {
-            if (slotOffset_[p] == ~0u) pieceFor(p, topology_.patchBegin[p + 1] - topology_.patchBegin[p], topology_.patchMoments[p]);
+            if (slotOffset_[p] != ~0u) continue;
+            const std::uint32_t begin = topology_.patchBegin[p];
+            pieceFor(p, topology_.patchTriangles[begin], topology_.patchBegin[p + 1] - begin, topology_.patchMoments[p]);
         }
-        for (std::uint32_t l = 0; l < localCount_; ++l) pieceFor(patches + l, 1, momentsOf(localTriangle(l)));
+        for (std::uint32_t l = 0; l < localCount_; ++l) {
+            const std::uint32_t t = localTriangle(l);
+            pieceFor(patches + l, t, 1, momentsOf(t));
+        }
         for (std::uint32_t p : dirty) {
             for (std::uint32_t i = topology_.patchBegin[p]; i < topology_.patchBegin[p + 1]; ++i) {
                 const std::uint32_t node = slotNode_[slotOffset_[p] + (i - topology_.patchBegin[p])];
-                if (node != ~0u && node >= slotBase) pieceFor(node, 1, momentsOf(topology_.patchTriangles[i]));
+                const std::uint32_t t = topology_.patchTriangles[i];
+                if (node != ~0u && node >= slotBase) pieceFor(node, t, 1, momentsOf(t));
             }
         }
+        dirty_ = std::move(dirty);
         std::vector<std::uint64_t>().swap(localCorners_);
     }
 
@@ -865,8 +875,10 @@ private:
 
     // Every vertex belongs to exactly one piece (vertices on a cut were given
     // one copy per side), so one local index per vertex serves all pieces.
-    // Local vertices are numbered in order of first use; every array is
-    // sized once and filled in place.
+    // A piece's triangles: its clean patches whole (one piece lookup each),
+    // then its triangles of dirty patches, then its local ones (the input's
+    // on a loop, then the new ones in order). Local vertices are numbered in
+    // order of first use; every array is sized once and filled in place.
     void buildPieces(SplitResult& result) {
         result.pieces.resize(pieceCount_);
         bool anyInterior = std::any_of(newMaterials_.begin(), newMaterials_.end(),
@@ -883,20 +895,10 @@ private:
         }
         const std::size_t vertexCount = refined_.vertexCount();
         localVertex_.assign(vertexCount, ~0u);
-        pieceOfVertex_.assign(vertexCount, ~0u);
+        pieceOfVertex_.resize(vertexCount);  // read only where localVertex_ is set
         std::vector<std::uint32_t> vertices(pieceCount_, 0), triangles(pieceCount_, 0);
-        std::vector<std::uint32_t> met;  // pieces in order of their first triangle
-        std::size_t next = 0;
-        for (std::uint32_t t = 0; t < triangleCount_; ++t) {
-            if (!alive(t)) continue;
-            const std::int64_t onLoop = loopIndexOf(t, next);
-            const std::uint32_t p = pieceOf(t, onLoop);
-            const std::uint32_t* made = t < inputTriangles_ ? &input_.indices[3 * std::size_t{t}]
-                                                            : &newIndices_[3 * std::size_t{t - inputTriangles_}];
-            const std::uint32_t* corners = onLoop >= 0 ? &loopCorners_[3 * onLoop] : made;
+        auto add = [&](std::uint32_t p, std::uint32_t t, const std::uint32_t* corners) {
             const std::uint32_t local = triangles[p]++;
-            if (local == 0) met.push_back(p);
-            if (t >= inputTriangles_) result.pieces[p].cutTriangles.push_back(local);
             std::uint32_t* out = indices[p] + 3 * std::size_t{local};
             for (int k = 0; k < 3; ++k) {
                 const std::uint32_t v = corners[k];
@@ -908,8 +910,39 @@ private:
                 out[k] = lv;
             }
             if (anyInterior) result.pieces[p].mesh.materials[local] = materialOf(t);
+            return local;
+        };
+        const auto patches = static_cast<std::uint32_t>(slotOffset_.size());
+        for (std::uint32_t patch = 0; patch < patches; ++patch) {
+            if (slotOffset_[patch] != ~0u) continue;
+            const std::uint32_t p = pieceOfNode_[patch];
+            for (std::uint32_t i = topology_.patchBegin[patch]; i < topology_.patchBegin[patch + 1]; ++i) {
+                const std::uint32_t t = topology_.patchTriangles[i];
+                add(p, t, &input_.indices[3 * std::size_t{t}]);
+            }
+        }
+        const std::uint32_t slotBase = patches + localCount_;
+        for (std::uint32_t patch : dirty_) {
+            for (std::uint32_t i = topology_.patchBegin[patch]; i < topology_.patchBegin[patch + 1]; ++i) {
+                const std::uint32_t node = slotNode_[slotOffset_[patch] + (i - topology_.patchBegin[patch])];
+                if (node == ~0u || node < slotBase) continue;  // replaced or local
+                const std::uint32_t t = topology_.patchTriangles[i];
+                add(pieceOfNode_[node], t, &input_.indices[3 * std::size_t{t}]);
+            }
+        }
+        for (std::uint32_t l = 0; l < inputLoopTriangles_; ++l) {
+            add(pieceOfNode_[patches + l], loopTriangles_[l], &loopCorners_[3 * std::size_t{l}]);
+        }
+        std::size_t next = inputLoopTriangles_;
+        for (std::uint32_t t = inputTriangles_; t < triangleCount_; ++t) {
+            const std::int64_t onLoop = loopIndexOf(t, next);
+            const std::uint32_t p = pieceOf(t, onLoop);
+            const std::uint32_t* corners =
+                onLoop >= 0 ? &loopCorners_[3 * onLoop] : &newIndices_[3 * std::size_t{t - inputTriangles_}];
+            result.pieces[p].cutTriangles.push_back(add(p, t, corners));
         }
         for (std::size_t p = 0; p < pieceCount_; ++p) {
+            FREECUT_ASSERT(triangles[p] == trianglesOfPiece_[p], "every triangle of a piece is written once");
             Mesh& mesh = result.pieces[p].mesh;
             mesh.positions.resize(vertices[p]);
             if (input_.hasNormals()) mesh.normals.resize(vertices[p]);
@@ -919,13 +952,15 @@ private:
         }
         fillVertices(result, input_, 0, refined_.inputVertexCount());
         fillVertices(result, refined_.added, refined_.inputVertexCount(), static_cast<std::uint32_t>(vertexCount));
-        // Pieces numbered by their first triangle.
-        FREECUT_ASSERT(met.size() == pieceCount_, "every piece has a triangle");
+        // Pieces numbered by their first triangle (in the input's order, then the new ones').
+        std::vector<std::uint32_t> order(pieceCount_);
+        std::iota(order.begin(), order.end(), 0u);
+        std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return firstOfPiece_[a] < firstOfPiece_[b]; });
         rank_.assign(pieceCount_, 0);
         std::vector<SplitPiece> ordered(pieceCount_);
-        for (std::uint32_t i = 0; i < met.size(); ++i) {
-            rank_[met[i]] = i;
-            ordered[i] = std::move(result.pieces[met[i]]);
+        for (std::uint32_t i = 0; i < pieceCount_; ++i) {
+            rank_[order[i]] = i;
+            ordered[i] = std::move(result.pieces[order[i]]);
         }
         result.pieces = std::move(ordered);
     }
@@ -936,8 +971,8 @@ private:
         const bool normals = input_.hasNormals(), uvs = input_.hasUVs(), tangents = input_.hasTangents(),
                    colors = input_.hasColors();
         for (std::uint32_t v = begin; v < end; ++v) {
+            if (localVertex_[v] == ~0u) continue;  // unused
             const std::uint32_t p = pieceOfVertex_[v];
-            if (p == ~0u) continue;
             Mesh& mesh = result.pieces[p].mesh;
             const std::uint32_t local = localVertex_[v], from = v - begin;
             mesh.positions[local] = source.positions[from];
@@ -1024,6 +1059,8 @@ private:
     std::vector<std::uint32_t> pieceOfVertex_;
     std::vector<std::uint32_t> trianglesOfPiece_;
     std::vector<VolumeMoments> momentsOfPiece_;
+    std::vector<std::uint32_t> firstOfPiece_;     // per piece as labelled: its first triangle
+    std::vector<std::uint32_t> dirty_;            // the dirty patches, increasing
     detail::UnionFind unionFind_;  // the fans' corners, then the pieces' nodes
 };
 
