@@ -8,7 +8,9 @@
 // a freeform and a straight stroke from tools/bench/. Medians of N runs after
 // one warm-up; a progress line on stderr; Markdown on stdout. Peak memory
 // of a cut: heap bytes in use at its peak beyond those before it (the pieces
-// it returns included), counted by memory_meter.
+// it returns included), counted by memory_meter. The last column times the
+// mesh's one prepareMesh (welding, split topology, candidates' tree), which
+// a cut's total leaves out.
 //
 // --sweep FILE instead cuts UV spheres of 1k to 1M triangles (the generator
 // of assets/sphere-hi.glb) with the sphere-hi freeform stroke and writes the
@@ -20,6 +22,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <chrono>
 #include <ctime>
 #include <cstdio>
 #include <filesystem>
@@ -83,6 +86,7 @@ struct Row {
     std::string scene, stroke, status;
     std::size_t triangles = 0, candidates = 0, points = 0, degenerate = 0, pieces = 0;
     std::size_t meshBytes = 0, peakBytes = 0;
+    double prepareMs = 0.0;  ///< prepareMesh, once per mesh (not in the cut's total)
     StageSpreads ms;
     std::size_t points30 = 0, points100 = 0, degenerate30 = 0, degenerate100 = 0;
     double newtonIntersectionMs = 0.0;
@@ -134,7 +138,9 @@ Row benchScene(const std::string& scene, const std::string& strokeName, const fr
     row.scene = scene;
     row.stroke = strokeName;
     row.triangles = mesh.triangleCount();
+    const auto prepareStart = std::chrono::steady_clock::now();
     const freecut::PreparedMesh prepared = freecut::prepareMesh(mesh);
+    row.prepareMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - prepareStart).count();
     const CutOptions options;
     const CutResult first = freecut::cutMesh(mesh, prepared, stroke, options);
     row.status = freecut::toString(first.status);
@@ -169,22 +175,23 @@ std::string fixed(double value, int digits = 2) {
 
 void printTables(const std::vector<Row>& rows, int runs, bool timingOnly) {
     std::printf("## Table 2: milliseconds per stage (median of %d, [min-max] for the total)\n\n", runs);
-    std::printf("| scene | stroke | triangles | candidate faces | ruled surface | candidates | intersection | split | caps | merge | total | CPU total | tris/ms | pieces | peak MiB | peak / mesh |\n");
-    std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    std::printf("| scene | stroke | triangles | candidate faces | ruled surface | candidates | intersection | split | caps | merge | total | CPU total | tris/ms | pieces | peak MiB | peak / mesh | prepareMesh ms |\n");
+    std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     for (const Row& r : rows) {
         if (r.status != "cut") {
-            std::printf("| %s | %s | %zu | %zu | %s | | | | | | | | | | | |\n", r.scene.c_str(), r.stroke.c_str(), r.triangles, r.candidates, r.status.c_str());
+            std::printf("| %s | %s | %zu | %zu | %s | | | | | | | | | | | | |\n", r.scene.c_str(), r.stroke.c_str(), r.triangles, r.candidates, r.status.c_str());
             continue;
         }
         const StageSpreads& m = r.ms;
-        std::printf("| %s | %s | %zu | %zu | %s | %s | %s | %s | %s | %s | %s [%s-%s] | %s | %s | %zu | %s | %s |\n", r.scene.c_str(),
+        std::printf("| %s | %s | %zu | %zu | %s | %s | %s | %s | %s | %s | %s [%s-%s] | %s | %s | %zu | %s | %s | %s |\n", r.scene.c_str(),
                     r.stroke.c_str(), r.triangles, r.candidates, fixed(m.ruledSurface.median).c_str(),
                     fixed(m.candidates.median).c_str(), fixed(m.intersection.median).c_str(), fixed(m.split.median).c_str(),
                     fixed(m.caps.median).c_str(), fixed(m.merge.median).c_str(), fixed(m.total.median).c_str(),
                     fixed(m.total.min).c_str(), fixed(m.total.max).c_str(), fixed(m.cpu.median).c_str(),
                     fixed(double(r.triangles) / m.total.median, 0).c_str(), r.pieces,
                     fixed(double(r.peakBytes) / double(1 << 20)).c_str(),
-                    fixed(double(r.peakBytes) / double(std::max<std::size_t>(r.meshBytes, 1))).c_str());
+                    fixed(double(r.peakBytes) / double(std::max<std::size_t>(r.meshBytes, 1))).c_str(),
+                    fixed(r.prepareMs, 1).c_str());
     }
     if (timingOnly) return;
     std::printf("\n## Table 3: boundary quality on the same curve, and Figure 17: intersection stage, PCI+LLI vs Newton\n\n");
@@ -203,7 +210,7 @@ bool writeCsv(const std::string& path, const std::vector<Row>& rows) {
     std::ofstream out(path);
     out << "scene,stroke,status,triangles,candidates,points,degenerate,pieces,ruled_surface_ms,candidates_ms,"
            "intersection_ms,split_ms,caps_ms,merge_ms,total_ms,total_min_ms,total_max_ms,points_30,points_100,"
-           "degenerate_30,degenerate_100,newton_intersection_ms,mesh_bytes,peak_bytes,cpu_total_ms\n";
+           "degenerate_30,degenerate_100,newton_intersection_ms,mesh_bytes,peak_bytes,cpu_total_ms,prepare_ms\n";
     for (const Row& r : rows) {
         const StageSpreads& m = r.ms;
         out << r.scene << ',' << r.stroke << ',' << r.status << ',' << r.triangles << ',' << r.candidates << ',' << r.points << ','
@@ -211,7 +218,7 @@ bool writeCsv(const std::string& path, const std::vector<Row>& rows) {
             << m.intersection.median << ',' << m.split.median << ',' << m.caps.median << ',' << m.merge.median << ','
             << m.total.median << ',' << m.total.min << ',' << m.total.max << ',' << r.points30 << ',' << r.points100 << ','
             << r.degenerate30 << ',' << r.degenerate100 << ',' << r.newtonIntersectionMs << ',' << r.meshBytes << ','
-            << r.peakBytes << ',' << m.cpu.median << '\n';
+            << r.peakBytes << ',' << m.cpu.median << ',' << r.prepareMs << '\n';
     }
     return static_cast<bool>(out);
 }
