@@ -40,6 +40,7 @@ std::vector<std::array<std::uint32_t, 2>> piecesBySide(const std::vector<SplitPi
 // Room for `vertices` and `triangles` more, so that appending the caps
 // moves the piece's arrays at most once. Materials become explicit.
 void reserveExtra(Mesh& mesh, std::size_t vertices, std::size_t triangles) {
+    mesh.materials.reserve(mesh.triangleCount() + triangles);  // before filling: one allocation
     if (mesh.materials.empty()) mesh.materials.assign(mesh.triangleCount(), MaterialSlot::Surface);
     const std::size_t v = mesh.positions.size() + vertices;
     mesh.positions.reserve(v);
@@ -48,7 +49,6 @@ void reserveExtra(Mesh& mesh, std::size_t vertices, std::size_t triangles) {
     if (mesh.hasTangents()) mesh.tangents.reserve(v);
     if (mesh.hasColors()) mesh.colors.reserve(v);
     mesh.indices.reserve(mesh.indices.size() + 3 * triangles);
-    mesh.materials.reserve(mesh.materials.size() + triangles);
 }
 
 // Distinct cap vertices of each region.
@@ -135,12 +135,6 @@ std::size_t positionHash(const glm::dvec3& p) {
         h ^= h >> 29;
     }
     return static_cast<std::size_t>(h);
-}
-
-// Of the three corners in any order: a sum, so no sort is needed to look a triangle up.
-std::size_t triangleHash(const Mesh& mesh, std::size_t t) {
-    return positionHash(mesh.positions[mesh.indices[3 * t]]) + positionHash(mesh.positions[mesh.indices[3 * t + 1]]) +
-           positionHash(mesh.positions[mesh.indices[3 * t + 2]]);
 }
 
 glm::dvec3 faceNormal(const Mesh& mesh, std::size_t t) {
@@ -355,33 +349,53 @@ public:
     CapTriangleTable(const Mesh& mesh, const std::vector<std::uint32_t>& caps) : mesh_(mesh) {
         std::size_t size = 16;
         while (size < 2 * caps.size()) size *= 2;
-        slots_.assign(size, kEmpty);
+        slots_.assign(size, {0, kEmpty});
+        std::size_t words = 16;
+        while (words * 64 < 8 * 3 * caps.size()) words *= 2;  // at most an eighth of the bits set
+        corners_.assign(words, 0);
         for (std::uint32_t c : caps) {
-            std::size_t slot = triangleHash(mesh, c) & (size - 1);
-            while (slots_[slot] != kEmpty) slot = (slot + 1) & (size - 1);
-            slots_[slot] = c;
+            std::size_t hash = 0;
+            for (int k = 0; k < 3; ++k) {
+                const std::size_t h = positionHash(corner(c, k));
+                corners_[(h / 64) & (corners_.size() - 1)] |= std::uint64_t{1} << (h % 64);
+                hash += h;
+            }
+            std::size_t slot = hash & (size - 1);
+            while (slots_[slot].triangle != kEmpty) slot = (slot + 1) & (size - 1);
+            slots_[slot] = {hash, c};
         }
     }
 
     /// The first listed cap triangle with the same three points as t, ~0u if none.
     [[nodiscard]] std::uint32_t find(std::uint32_t t) const {
+        // Most of the piece's triangles have a corner that is no loop point: one bit test rules them out.
+        std::size_t hash = 0;
+        for (int k = 0; k < 3; ++k) {
+            const std::size_t h = positionHash(corner(t, k));
+            if (!((corners_[(h / 64) & (corners_.size() - 1)] >> (h % 64)) & 1u)) return kEmpty;
+            hash += h;
+        }
         const std::size_t mask = slots_.size() - 1;
-        const std::size_t hash = triangleHash(mesh_, t);
         std::optional<TriangleKey> key;
         // Linear probing keeps the caps of one hash in the order they were listed.
-        for (std::size_t slot = hash & mask; slots_[slot] != kEmpty; slot = (slot + 1) & mask) {
-            const std::uint32_t c = slots_[slot];
-            if (triangleHash(mesh_, c) != hash) continue;
+        for (std::size_t slot = hash & mask; slots_[slot].triangle != kEmpty; slot = (slot + 1) & mask) {
+            if (slots_[slot].hash != hash) continue;
             if (!key) key = keyOf(mesh_, t);
-            if (keyOf(mesh_, c) == *key) return c;
+            if (keyOf(mesh_, slots_[slot].triangle) == *key) return slots_[slot].triangle;
         }
         return kEmpty;
     }
 
 private:
     static constexpr std::uint32_t kEmpty = ~0u;
+    struct Slot {
+        std::size_t hash;  ///< the sum of its corners' positionHash: the same in any order
+        std::uint32_t triangle;
+    };
+    [[nodiscard]] const glm::dvec3& corner(std::uint32_t t, int k) const { return mesh_.positions[mesh_.indices[3 * t + k]]; }
     const Mesh& mesh_;
-    std::vector<std::uint32_t> slots_;
+    std::vector<Slot> slots_;
+    std::vector<std::uint64_t> corners_;  ///< a bit per corner hash (mod the bit count) of the caps' corners
 };
 
 // Takes the `removed` triangles out of the piece without a pass over it: the
