@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "freecut/cut/cut.h"
 #include "freecut/cut/validate.h"
 #include "primitives.h"
 
@@ -91,7 +92,12 @@ TEST(Validate, SplitSeamVerticesWeldClosed) {
 // on the meshes above whose answer is known, seams split and welded included.
 TEST(Validate, ClosedOrientedEdgesHoldOnlyForAClosedConsistentlyWoundMesh) {
     const Mesh cube = test::makeBox(glm::dvec3(0.0), glm::dvec3(1.0), 2);
-    auto closedOriented = [](const Mesh& mesh) { return hasClosedOrientedEdges(mesh, weldByPosition(mesh.positions)); };
+    // prepareMesh reads the same answer off its split topology.
+    auto closedOriented = [](const Mesh& mesh) {
+        const bool closed = hasClosedOrientedEdges(mesh, weldByPosition(mesh.positions));
+        EXPECT_EQ(prepareMesh(mesh).closed, closed);
+        return closed;
+    };
     EXPECT_TRUE(closedOriented(cube));
     Mesh inverted = cube;
     for (std::size_t t = 0; t < inverted.triangleCount(); ++t) std::swap(inverted.indices[3 * t + 1], inverted.indices[3 * t + 2]);
@@ -116,6 +122,12 @@ TEST(Validate, ClosedOrientedEdgesHoldOnlyForAClosedConsistentlyWoundMesh) {
     }
     EXPECT_TRUE(closedOriented(soup));
     EXPECT_FALSE(closedOriented(Mesh{}));
+    Mesh twins;  // one triangle twice: the same way round, then opposite (a closed flat double layer)
+    twins.positions = {glm::dvec3(0.0), glm::dvec3(1.0, 0.0, 0.0), glm::dvec3(0.0, 1.0, 0.0)};
+    twins.indices = {0, 1, 2, 0, 1, 2};
+    EXPECT_FALSE(closedOriented(twins));
+    twins.indices = {0, 1, 2, 0, 2, 1};
+    EXPECT_TRUE(closedOriented(twins));
 }
 
 TEST(Validate, TwoSeparateCubesAreTwoComponents) {

@@ -134,14 +134,37 @@ std::size_t countDegenerateCapTriangles(const Cap& cap, double threshold) {
 
 }  // namespace
 
+namespace {
+
+// hasClosedOrientedEdges read off the split topology: every edge has exactly
+// one other triangle (a neighbour; none on a boundary, a collapsed or a
+// non-manifold edge) and that triangle runs along it the other way.
+bool closedAndOriented(const Mesh& mesh, const Welding& welding, const SplitTopology& topology) {
+    if (mesh.empty()) return false;
+    auto corner = [&](std::size_t t, int k) { return welding.canonical[mesh.indices[3 * t + k]]; };
+    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t n = topology.neighbours[3 * t + k];
+            if (n == ~0u) return false;
+            const std::uint32_t a = corner(t, k), b = corner(t, (k + 1) % 3);
+            bool reversed = false;
+            for (int j = 0; j < 3; ++j) reversed = reversed || (corner(n, j) == b && corner(n, (j + 1) % 3) == a);
+            if (!reversed) return false;
+        }
+    }
+    return true;
+}
+
+}  // namespace
+
 PreparedMesh prepareMesh(const Mesh& mesh) {
     PreparedMesh prepared;
     prepared.dataError = checkMeshData(mesh);
     if (prepared.dataError != MeshDataError::None) return prepared;
     prepared.welding = weldByPosition(mesh.positions);
     prepared.bbox = boundingBox(mesh);
-    prepared.closed = hasClosedOrientedEdges(mesh, prepared.welding);
     prepared.topology = splitTopology(mesh, prepared.welding);
+    prepared.closed = closedAndOriented(mesh, prepared.welding, prepared.topology);
     // The patches' moments cover every triangle once: their sum is the mesh's (no second pass).
     VolumeMoments moments{0.0, glm::dvec3(0.0), prepared.topology.momentReference};
     for (const VolumeMoments& patch : prepared.topology.patchMoments) moments += patch;
