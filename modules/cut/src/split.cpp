@@ -897,29 +897,40 @@ private:
         localVertex_.assign(vertexCount, ~0u);
         pieceOfVertex_.resize(vertexCount);  // read only where localVertex_ is set
         std::vector<std::uint32_t> vertices(pieceCount_, 0), triangles(pieceCount_, 0);
-        auto add = [&](std::uint32_t p, std::uint32_t t, const std::uint32_t* corners) {
-            const std::uint32_t local = triangles[p]++;
-            std::uint32_t* out = indices[p] + 3 * std::size_t{local};
+        // A triangle's corners as piece p's local vertices; `count` is the piece's vertex count.
+        auto remap = [this](std::uint32_t p, std::uint32_t& count, const std::uint32_t* corners, std::uint32_t* out) {
             for (int k = 0; k < 3; ++k) {
                 const std::uint32_t v = corners[k];
                 std::uint32_t& lv = localVertex_[v];
                 if (lv == ~0u) {
-                    lv = vertices[p]++;
+                    lv = count++;
                     pieceOfVertex_[v] = p;
                 }
                 out[k] = lv;
             }
+        };
+        auto add = [&](std::uint32_t p, std::uint32_t t, const std::uint32_t* corners) {
+            const std::uint32_t local = triangles[p]++;
+            remap(p, vertices[p], corners, indices[p] + 3 * std::size_t{local});
             if (anyInterior) result.pieces[p].mesh.materials[local] = materialOf(t);
             return local;
         };
+        // Clean patches: the piece's counters held in locals over the patch.
         const auto patches = static_cast<std::uint32_t>(slotOffset_.size());
         for (std::uint32_t patch = 0; patch < patches; ++patch) {
             if (slotOffset_[patch] != ~0u) continue;
             const std::uint32_t p = pieceOfNode_[patch];
-            for (std::uint32_t i = topology_.patchBegin[patch]; i < topology_.patchBegin[patch + 1]; ++i) {
-                const std::uint32_t t = topology_.patchTriangles[i];
-                add(p, t, &input_.indices[3 * std::size_t{t}]);
-            }
+            const std::uint32_t* first = topology_.patchTriangles.data() + topology_.patchBegin[patch];
+            const std::uint32_t* last = topology_.patchTriangles.data() + topology_.patchBegin[patch + 1];
+            const std::uint32_t local = triangles[p];
+            std::uint32_t* out = indices[p] + 3 * std::size_t{local};
+            std::uint32_t count = vertices[p];
+            for (const std::uint32_t* t = first; t != last; ++t, out += 3) remap(p, count, &input_.indices[3 * std::size_t{*t}], out);
+            vertices[p] = count;
+            triangles[p] = local + static_cast<std::uint32_t>(last - first);
+            if (!anyInterior) continue;
+            MaterialSlot* materials = result.pieces[p].mesh.materials.data() + local;
+            for (const std::uint32_t* t = first; t != last; ++t) *materials++ = input_.material(*t);
         }
         const std::uint32_t slotBase = patches + localCount_;
         for (std::uint32_t patch : dirty_) {
@@ -1071,7 +1082,7 @@ private:
 /// small against the mesh (a slot index fits a byte).
 constexpr std::size_t kPatchTriangles = 64;
 
-SplitTopology splitTopology(const Mesh& mesh, const Welding& welding) {
+SplitTopology splitTopology(const Mesh& mesh, const Welding& welding, const BoundingBox& box) {
     SplitTopology topology;
     const auto triangles = static_cast<std::uint32_t>(mesh.triangleCount());
     // Triangles around each welded vertex by a counting sort: increasing within each vertex.
@@ -1184,7 +1195,6 @@ SplitTopology splitTopology(const Mesh& mesh, const Welding& welding) {
     }
     const auto patches = static_cast<std::uint32_t>(topology.patchBegin.size() - 1);
     // Patch moments about the bounding-box centre: near every triangle, so the sums stay well conditioned.
-    const BoundingBox box = boundingBox(mesh);
     topology.momentReference = box.valid ? 0.5 * (box.min + box.max) : glm::dvec3(0.0);
     topology.patchMoments.assign(patches, {0.0, glm::dvec3(0.0), topology.momentReference});
     for (std::uint32_t p = 0; p < patches; ++p) {
