@@ -37,7 +37,7 @@ void expectTreeFindsTheSameCandidates(const Mesh& mesh, const TriangleTree& tree
 // Both trees: over single triangles, and over the split's patches (as prepareMesh builds it).
 void expectTreesFindTheSameCandidates(const Mesh& mesh, std::uint64_t seed) {
     expectTreeFindsTheSameCandidates(mesh, buildTriangleTree(mesh), seed);
-    const SplitTopology topology = splitTopology(mesh, weldByPosition(mesh.positions));
+    const SplitTopology topology = splitTopology(mesh, weldByPosition(mesh.positions), boundingBox(mesh));
     expectTreeFindsTheSameCandidates(mesh, buildTriangleTree(mesh, topology.patchBegin, topology.patchTriangles), seed);
 }
 

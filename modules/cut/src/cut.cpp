@@ -163,7 +163,7 @@ PreparedMesh prepareMesh(const Mesh& mesh) {
     if (prepared.dataError != MeshDataError::None) return prepared;
     prepared.welding = weldByPosition(mesh.positions);
     prepared.bbox = boundingBox(mesh);
-    prepared.topology = splitTopology(mesh, prepared.welding);
+    prepared.topology = splitTopology(mesh, prepared.welding, prepared.bbox);
     prepared.closed = closedAndOriented(mesh, prepared.welding, prepared.topology);
     // The patches' moments cover every triangle once: their sum is the mesh's (no second pass).
     VolumeMoments moments{0.0, glm::dvec3(0.0), prepared.topology.momentReference};

@@ -86,11 +86,12 @@ struct SplitTopology {
     glm::dvec3 momentReference{0.0};
     std::vector<VolumeMoments> patchMoments;
 };
-/// Precondition: welding = weldByPosition(mesh.positions).
-[[nodiscard]] SplitTopology splitTopology(const Mesh& mesh, const Welding& welding);
+/// Preconditions: welding = weldByPosition(mesh.positions), box = boundingBox(mesh)
+/// (its centre is the patches' moment reference).
+[[nodiscard]] SplitTopology splitTopology(const Mesh& mesh, const Welding& welding, const BoundingBox& box);
 
 /// Preconditions: paths.status == Ok (loops closed), welding = weldByPosition(mesh.positions),
-/// topology = splitTopology(mesh, welding).
+/// topology = splitTopology(mesh, welding, boundingBox(mesh)).
 /// `degenerateArea` is the absolute area threshold (degenerateAreaThreshold()).
 /// The input mesh is never modified; on failure the result holds no pieces.
 [[nodiscard]] SplitResult splitMesh(const Mesh& mesh, const Welding& welding, const SplitTopology& topology,
