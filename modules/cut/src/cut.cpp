@@ -191,6 +191,14 @@ constexpr double kMinPieceVolumeRelative = 1e-14;
 /// seed 67511 on the UV sphere cuts off a chip 2e-5 of the diagonal across).
 constexpr double kMinPieceThicknessRelative = 1e-12;
 
+/// Vertices the split leaves room for in each piece, per re-triangulated
+/// triangle of the piece, for its caps (the merge appends them, so they move
+/// no array): a piece's caps of n loop points and g grid points have n + g
+/// vertices, at most 2n on the bench meshes (1.0-1.96 n), and the piece has
+/// n to 2n re-triangulated triangles along them. A larger cap costs the one
+/// copy of the piece's vertex arrays every cap cost before.
+constexpr std::size_t kCapVerticesPerCutTriangle = 2;
+
 enum class SeamOutcome { Closed, Open, Failed };
 
 /// The caps at grid level `level` (each level's grid twice as fine as the
@@ -320,7 +328,9 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
     result.loops = paths.loops;
 
     stage = Clock::now();
-    SplitResult split = splitMesh(mesh, welding, prepared.topology, paths, degenerateAreaThreshold(box));
+    PieceRoom room;
+    if (options.caps) room.verticesPerCutTriangle = kCapVerticesPerCutTriangle;
+    SplitResult split = splitMesh(mesh, welding, prepared.topology, paths, degenerateAreaThreshold(box), room);
     result.stats.ms.split = millisecondsSince(stage);
     if (split.status == SplitStatus::SelfIntersecting) {
         return failure(std::move(result), CutStatus::SelfIntersectingStroke,
@@ -338,7 +348,7 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
         // tries use them); only a failed try costs anything.
         CapResult caps;
         for (int attempt = 0;; ++attempt) {
-            if (attempt > 0) split = splitMesh(mesh, welding, prepared.topology, paths, degenerateAreaThreshold(box));
+            if (attempt > 0) split = splitMesh(mesh, welding, prepared.topology, paths, degenerateAreaThreshold(box), room);
             if (attempt % kMergeTries == 0) {
                 caps = capsAtLevel(surface, loops, split, box, options, attempt / kMergeTries, result);
                 if (caps.status != CapStatus::Ok) return failure(std::move(result), CutStatus::CapFailure, caps.message);

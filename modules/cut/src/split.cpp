@@ -565,12 +565,12 @@ public:
           inputWelded_(static_cast<std::uint32_t>(topology.aroundBegin.size() - 1)),
           triangleCount_(inputTriangles_ + static_cast<std::uint32_t>(newIndices.size() / 3)) {}
 
-    void run(const CutPaths& paths, SplitResult& result) {
+    void run(const CutPaths& paths, const PieceRoom& room, SplitResult& result) {
         findLoopTriangles();
         collectFanEdges();
         splitFans();
         labelPieces();
-        buildPieces(result);
+        buildPieces(room, result);
         attachLoops(paths, result);
     }
 
@@ -879,7 +879,7 @@ private:
     // then its triangles of dirty patches, then its local ones (the input's
     // on a loop, then the new ones in order). Local vertices are numbered in
     // order of first use; every array is sized once and filled in place.
-    void buildPieces(SplitResult& result) {
+    void buildPieces(const PieceRoom& room, SplitResult& result) {
         result.pieces.resize(pieceCount_);
         bool anyInterior = std::any_of(newMaterials_.begin(), newMaterials_.end(),
                                        [](MaterialSlot m) { return m != MaterialSlot::Surface; });
@@ -955,11 +955,16 @@ private:
         for (std::size_t p = 0; p < pieceCount_; ++p) {
             FREECUT_ASSERT(triangles[p] == trianglesOfPiece_[p], "every triangle of a piece is written once");
             Mesh& mesh = result.pieces[p].mesh;
-            mesh.positions.resize(vertices[p]);
-            if (input_.hasNormals()) mesh.normals.resize(vertices[p]);
-            if (input_.hasUVs()) mesh.uvs.resize(vertices[p]);
-            if (input_.hasTangents()) mesh.tangents.resize(vertices[p]);
-            if (input_.hasColors()) mesh.colors.resize(vertices[p]);
+            const std::size_t capacity = vertices[p] + room.verticesPerCutTriangle * result.pieces[p].cutTriangles.size();
+            auto size = [&](auto& array) {
+                array.reserve(capacity);
+                array.resize(vertices[p]);
+            };
+            size(mesh.positions);
+            if (input_.hasNormals()) size(mesh.normals);
+            if (input_.hasUVs()) size(mesh.uvs);
+            if (input_.hasTangents()) size(mesh.tangents);
+            if (input_.hasColors()) size(mesh.colors);
         }
         fillVertices(result, input_, 0, refined_.inputVertexCount());
         fillVertices(result, refined_.added, refined_.inputVertexCount(), static_cast<std::uint32_t>(vertexCount));
@@ -1234,7 +1239,7 @@ SplitTopology splitTopology(const Mesh& mesh, const Welding& welding, const Boun
 }
 
 SplitResult splitMesh(const Mesh& mesh, const Welding& welding, const SplitTopology& topology, const CutPaths& paths,
-                      double degenerateArea) {
+                      double degenerateArea, const PieceRoom& room) {
     FREECUT_ASSERT(paths.status == CutPathStatus::Ok, "splitMesh needs closed cut paths");
     SplitResult result;
     SplitContext ctx{mesh, paths, RefinedMesh(mesh, welding, paths),
@@ -1261,7 +1266,7 @@ SplitResult splitMesh(const Mesh& mesh, const Welding& welding, const SplitTopol
     }
     PieceSeparator separator(ctx.refined, topology, ctx.replaced, ctx.newIndices, ctx.newMaterials, ctx.markedEdges,
                              std::move(replacedList));
-    separator.run(paths, result);
+    separator.run(paths, room, result);
     return result;
 }
 

@@ -90,11 +90,19 @@ struct SplitTopology {
 /// (its centre is the patches' moment reference).
 [[nodiscard]] SplitTopology splitTopology(const Mesh& mesh, const Welding& welding, const BoundingBox& box);
 
+/// Capacity reserved in each piece's vertex arrays beyond what the split
+/// fills, so that the vertices the caller appends (cut.cpp: the caps, which
+/// run along the piece's loop segments, each an edge of one or two of its
+/// re-triangulated triangles) move no array. Zero: exactly sized.
+struct PieceRoom {
+    std::size_t verticesPerCutTriangle = 0;  ///< extra vertices (positions and each attribute the input has)
+};
+
 /// Preconditions: paths.status == Ok (loops closed), welding = weldByPosition(mesh.positions),
 /// topology = splitTopology(mesh, welding, boundingBox(mesh)).
 /// `degenerateArea` is the absolute area threshold (degenerateAreaThreshold()).
 /// The input mesh is never modified; on failure the result holds no pieces.
 [[nodiscard]] SplitResult splitMesh(const Mesh& mesh, const Welding& welding, const SplitTopology& topology,
-                                    const CutPaths& paths, double degenerateArea);
+                                    const CutPaths& paths, double degenerateArea, const PieceRoom& room = {});
 
 }  // namespace freecut
