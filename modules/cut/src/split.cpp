@@ -1114,35 +1114,70 @@ SplitTopology splitTopology(const Mesh& mesh, const Welding& welding, const Boun
     }
     topology.aroundBegin[welding.weldedCount] = write;
     topology.around.resize(write);
-    // Neighbours: the triangles around an edge's first end that also use its other end.
+    // Neighbours: the triangles around an edge's first end that also use its
+    // other end. Per welded vertex a, each other corner b of a's triangles
+    // counts the triangles using both (once per triangle) and keeps the first
+    // two; an edge (a, b) has a neighbour when exactly two triangles use it.
     topology.neighbours.assign(3 * std::size_t{triangles}, ~0u);
     // The triangles' welded corners side by side: the neighbour search reads a fan's triangles, not the mesh.
     std::vector<std::uint32_t> corners(mesh.indices.size());
     for (std::size_t i = 0; i < mesh.indices.size(); ++i) corners[i] = welding.canonical[mesh.indices[i]];
     auto weldedCorner = [&](std::uint32_t t, int k) { return corners[3 * std::size_t{t} + k]; };
-    auto uses = [&](std::uint32_t t, std::uint32_t w) {
-        return weldedCorner(t, 0) == w || weldedCorner(t, 1) == w || weldedCorner(t, 2) == w;
-    };
-    for (std::uint32_t t = 0; t < triangles; ++t) {
-        for (int k = 0; k < 3; ++k) {
-            const std::uint32_t a = weldedCorner(t, k), b = weldedCorner(t, (k + 1) % 3);
-            if (a == b) continue;
-            std::uint32_t other = ~0u, count = 0;
-            for (std::uint32_t i = topology.aroundBegin[a]; i < topology.aroundBegin[a + 1]; ++i) {
-                const std::uint32_t s = topology.around[i];
-                if (s == t || !uses(s, b)) continue;
-                other = s;
-                ++count;
+    {
+        struct Users {
+            std::uint32_t around = ~0u;  // the vertex a whose fan counted these
+            std::uint32_t count = 0;
+            std::uint32_t first = 0, second = 0;
+        };
+        std::vector<Users> users(welding.weldedCount);
+        for (std::uint32_t a = 0; a < welding.weldedCount; ++a) {
+            const std::uint32_t* fan = topology.around.data() + topology.aroundBegin[a];
+            const std::uint32_t n = topology.aroundBegin[a + 1] - topology.aroundBegin[a];
+            for (std::uint32_t i = 0; i < n; ++i) {
+                const std::uint32_t s = fan[i];
+                for (int k = 0; k < 3; ++k) {
+                    const std::uint32_t b = weldedCorner(s, k);
+                    if (b == a || (k > 0 && b == weldedCorner(s, 0)) || (k == 2 && b == weldedCorner(s, 1))) continue;
+                    Users& u = users[b];
+                    if (u.around != a) {
+                        u = {a, 1, s, 0};
+                    } else if (++u.count == 2) {
+                        u.second = s;
+                    }
+                }
             }
-            if (count == 1) topology.neighbours[3 * std::size_t{t} + k] = other;
+            for (std::uint32_t i = 0; i < n; ++i) {
+                const std::uint32_t t = fan[i];
+                for (int k = 0; k < 3; ++k) {
+                    const std::uint32_t b = weldedCorner(t, (k + 1) % 3);
+                    if (weldedCorner(t, k) != a || b == a || users[b].count != 2) continue;
+                    topology.neighbours[3 * std::size_t{t} + k] = users[b].first == t ? users[b].second : users[b].first;
+                }
+            }
         }
     }
     // Pinched: a vertex's triangles in more than one set joined across its edges.
+    // Walking from a fan's first triangle across the edge that leaves w
+    // (corner w to the next) visits triangles of the fan only; coming back
+    // to the first after n steps and not before means it met all n, so the
+    // fan is one set: the usual closed, oriented fan, found in n steps. Any
+    // other fan gets the label propagation.
+    auto fanIsOneWalk = [&](std::uint32_t w, const std::uint32_t* fan, std::uint32_t n) {
+        std::uint32_t t = fan[0];
+        for (std::uint32_t step = 1; step <= n; ++step) {
+            int k = 0;
+            while (weldedCorner(t, k) != w) ++k;
+            t = topology.neighbours[3 * std::size_t{t} + k];
+            if (t == ~0u) return false;
+            if (t == fan[0]) return step == n;
+        }
+        return false;
+    };
     std::vector<std::uint32_t> fanSet, pending, pinched;
     for (std::uint32_t w = 0; w < welding.weldedCount; ++w) {
         const std::uint32_t* fan = topology.around.data() + topology.aroundBegin[w];
         const std::uint32_t n = topology.aroundBegin[w + 1] - topology.aroundBegin[w];
-        if (n < 2) continue;
+        if (n < 2 || fanIsOneWalk(w, fan, n)) continue;
         // Label propagation over the fan (fans are small; sorted, so positions are found by bisection).
         fanSet.assign(n, ~0u);
         std::uint32_t sets = 0;
