@@ -52,6 +52,7 @@ struct StatRow {
 };
 
 const StatRow kStatRows[] = {
+    {"prepare ms (first cut of a piece)", [](const engine::SliceCut& c) { return c.prepareMs; }, false},
     {"ruled surface ms", [](const engine::SliceCut& c) { return c.stats.ms.ruledSurface; }, false},
     {"candidates ms", [](const engine::SliceCut& c) { return c.stats.ms.candidates; }, false},
     {"intersection ms", [](const engine::SliceCut& c) { return c.stats.ms.intersection; }, false},
