@@ -10,6 +10,7 @@
 #include "freecut/cut/assert.h"
 #include "freecut/cut/validate.h"
 #include "polygon_triangulate.h"
+#include "radix_sort.h"
 #include "union_find.h"
 
 namespace freecut {
@@ -580,7 +581,6 @@ private:
         std::uint32_t localTriangle;
         std::uint8_t corner;  // the edge runs from this corner to the next
         std::uint32_t from;   // welded id at that corner (before any vertex is cloned)
-        bool operator<(const FanEdge& o) const { return key != o.key ? key < o.key : localTriangle < o.localTriangle; }
     };
 
     [[nodiscard]] bool isMarked(std::uint64_t key) const { return std::binary_search(marked_.begin(), marked_.end(), key); }
@@ -635,7 +635,9 @@ private:
                 if (onLoop_[a] || onLoop_[b]) fanEdges_.push_back({pairKey(a, b), local, static_cast<std::uint8_t>(k), a});
             }
         }
-        std::sort(fanEdges_.begin(), fanEdges_.end());
+        // Stable by key over edges made in (local triangle, corner) order: sorted by key, then triangle.
+        std::vector<FanEdge> scratch;
+        detail::radixSort(fanEdges_, scratch, [](const FanEdge& e) { return e.key; });
     }
 
     // Corners around a path vertex stay together across every unmarked
@@ -673,7 +675,7 @@ private:
         }
         // A stored vertex used by several groups stays with the group of its
         // first corner and is cloned once for each other group.
-        std::sort(vertexCorners.begin(), vertexCorners.end());
+        detail::radixSort(vertexCorners, sortScratch_);
         std::vector<std::pair<std::uint32_t, std::uint32_t>> clones;  // one vertex's (group, clone)
         for (std::size_t i = 0; i < vertexCorners.size();) {
             const auto vertex = static_cast<std::uint32_t>(vertexCorners[i] >> 32);
@@ -722,7 +724,7 @@ private:
                 localCorners_.push_back((static_cast<std::uint64_t>(topologyOf(t, k, onLoop)) << 32) | local);
             }
         }
-        std::sort(localCorners_.begin(), localCorners_.end());
+        detail::radixSort(localCorners_, sortScratch_);
     }
 
     // Node of an input triangle in the union-find: its patch while the patch
@@ -1077,7 +1079,8 @@ private:
     std::vector<VolumeMoments> momentsOfPiece_;
     std::vector<std::uint32_t> firstOfPiece_;     // per piece as labelled: its first triangle
     std::vector<std::uint32_t> dirty_;            // the dirty patches, increasing
-    detail::UnionFind unionFind_;  // the fans' corners, then the pieces' nodes
+    detail::UnionFind unionFind_;
+    std::vector<std::uint64_t> sortScratch_;      // radixSort's  // the fans' corners, then the pieces' nodes
 };
 
 }  // namespace
@@ -1291,7 +1294,8 @@ SplitResult splitMesh(const Mesh& mesh, const Welding& welding, const SplitTopol
         }
         begin = end;
     }
-    std::sort(ctx.markedEdges.begin(), ctx.markedEdges.end());
+    std::vector<std::uint64_t> scratch;
+    detail::radixSort(ctx.markedEdges, scratch);
     ctx.markedEdges.erase(std::unique(ctx.markedEdges.begin(), ctx.markedEdges.end()), ctx.markedEdges.end());
 
     // Untouched triangles first, in input order, then the subdivisions.
