@@ -191,13 +191,16 @@ constexpr double kMinPieceVolumeRelative = 1e-14;
 /// seed 67511 on the UV sphere cuts off a chip 2e-5 of the diagonal across).
 constexpr double kMinPieceThicknessRelative = 1e-12;
 
-/// Vertices the split leaves room for in each piece, per re-triangulated
-/// triangle of the piece, for its caps (the merge appends them, so they move
-/// no array): a piece's caps of n loop points and g grid points have n + g
-/// vertices, at most 2n on the bench meshes (1.0-1.96 n), and the piece has
-/// n to 2n re-triangulated triangles along them. A larger cap costs the one
-/// copy of the piece's vertex arrays every cap cost before.
-constexpr std::size_t kCapVerticesPerCutTriangle = 2;
+/// Room the split leaves in each piece for its caps, per re-triangulated
+/// triangle of the piece (the merge appends the caps, so they move no
+/// array). On the bench meshes a piece's caps need 0.77-1.31 vertices and
+/// 0.9-1.94 triangles per re-triangulated triangle (caps of n loop points
+/// and g grid points: n + g vertices, about n + 2g triangles). A larger cap
+/// costs the one copy of the piece's arrays every cap cost before; more room
+/// would raise every cut's peak memory (knot: 2.45x the mesh before, 2.81x
+/// with 2 and 3).
+constexpr double kCapVerticesPerCutTriangle = 1.5;
+constexpr double kCapTrianglesPerCutTriangle = 2.0;
 
 enum class SeamOutcome { Closed, Open, Failed };
 
@@ -329,7 +332,7 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
 
     stage = Clock::now();
     PieceRoom room;
-    if (options.caps) room.verticesPerCutTriangle = kCapVerticesPerCutTriangle;
+    if (options.caps) room = {kCapVerticesPerCutTriangle, kCapTrianglesPerCutTriangle};
     SplitResult split = splitMesh(mesh, welding, prepared.topology, paths, degenerateAreaThreshold(box), room);
     result.stats.ms.split = millisecondsSince(stage);
     if (split.status == SplitStatus::SelfIntersecting) {

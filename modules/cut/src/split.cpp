@@ -888,12 +888,20 @@ private:
         for (std::uint32_t t = 0; t < input_.materials.size() && !anyInterior; ++t) {
             anyInterior = !replaced_[t] && input_.materials[t] != MaterialSlot::Surface;
         }
+        // The room a piece gets is counted in its re-triangulated triangles.
+        std::vector<std::size_t> cutTriangles(pieceCount_, 0);
+        for (std::uint32_t t = inputTriangles_; t < triangleCount_; ++t) ++cutTriangles[pieceOf(t, -1)];
         std::vector<std::uint32_t*> indices(pieceCount_);
         for (std::size_t p = 0; p < pieceCount_; ++p) {
             result.pieces[p].moments = momentsOfPiece_[p];
-            result.pieces[p].mesh.indices.resize(3 * std::size_t{trianglesOfPiece_[p]});
-            indices[p] = result.pieces[p].mesh.indices.data();
-            if (anyInterior) result.pieces[p].mesh.materials.resize(trianglesOfPiece_[p]);
+            Mesh& mesh = result.pieces[p].mesh;
+            const std::size_t capacity =
+                trianglesOfPiece_[p] + static_cast<std::size_t>(room.trianglesPerCutTriangle * double(cutTriangles[p]));
+            mesh.indices.reserve(3 * capacity);
+            mesh.indices.resize(3 * std::size_t{trianglesOfPiece_[p]});
+            indices[p] = mesh.indices.data();
+            if (anyInterior || capacity > trianglesOfPiece_[p]) mesh.materials.reserve(capacity);
+            if (anyInterior) mesh.materials.resize(trianglesOfPiece_[p]);
         }
         const std::size_t vertexCount = refined_.vertexCount();
         localVertex_.assign(vertexCount, ~0u);
@@ -957,7 +965,8 @@ private:
         for (std::size_t p = 0; p < pieceCount_; ++p) {
             FREECUT_ASSERT(triangles[p] == trianglesOfPiece_[p], "every triangle of a piece is written once");
             Mesh& mesh = result.pieces[p].mesh;
-            const std::size_t capacity = vertices[p] + room.verticesPerCutTriangle * result.pieces[p].cutTriangles.size();
+            const std::size_t capacity =
+                vertices[p] + static_cast<std::size_t>(room.verticesPerCutTriangle * double(cutTriangles[p]));
             auto size = [&](auto& array) {
                 array.reserve(capacity);
                 array.resize(vertices[p]);

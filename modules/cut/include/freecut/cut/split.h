@@ -90,12 +90,14 @@ struct SplitTopology {
 /// (its centre is the patches' moment reference).
 [[nodiscard]] SplitTopology splitTopology(const Mesh& mesh, const Welding& welding, const BoundingBox& box);
 
-/// Capacity reserved in each piece's vertex arrays beyond what the split
-/// fills, so that the vertices the caller appends (cut.cpp: the caps, which
-/// run along the piece's loop segments, each an edge of one or two of its
-/// re-triangulated triangles) move no array. Zero: exactly sized.
+/// Capacity reserved in each piece's arrays beyond what the split fills, so
+/// that what the caller appends (cut.cpp: the caps, which run along the
+/// piece's loop segments, each an edge of one or two of its re-triangulated
+/// triangles) moves no array; counted per re-triangulated triangle of the
+/// piece. Zero: exactly sized.
 struct PieceRoom {
-    std::size_t verticesPerCutTriangle = 0;  ///< extra vertices (positions and each attribute the input has)
+    double verticesPerCutTriangle = 0.0;   ///< extra vertices (positions and each attribute the input has)
+    double trianglesPerCutTriangle = 0.0;  ///< extra triangles (indices and materials)
 };
 
 /// Preconditions: paths.status == Ok (loops closed), welding = weldByPosition(mesh.positions),
