@@ -12,6 +12,8 @@
 #include "freecut/cut/repair.h"
 #include "freecut/cut/split.h"
 
+#include "radix_sort.h"
+
 namespace freecut {
 
 const char* toString(CutStatus status) {
@@ -117,7 +119,11 @@ std::vector<std::array<std::uint32_t, 2>> edgesBetweenLoopPoints(const SplitResu
             }
         }
     }
-    std::sort(edges.begin(), edges.end());
+    // By (lower, higher) cap vertex: a radix sort, the keys sharing their upper bytes.
+    std::vector<std::array<std::uint32_t, 2>> scratch;
+    detail::radixSort(edges, scratch, [](const std::array<std::uint32_t, 2>& e) {
+        return (std::uint64_t{e[0]} << 32) | e[1];
+    });
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
     return edges;
 }
