@@ -1275,7 +1275,8 @@ SplitTopology splitTopology(const Mesh& mesh, const Welding& welding, const Boun
             pairs.push_back((static_cast<std::uint64_t>(b) << 32) | a);
         }
     }
-    std::sort(pairs.begin(), pairs.end());
+    std::vector<std::uint64_t> scratch;
+    detail::radixSort(pairs, scratch);
     pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
     topology.patchNeighbourBegin.assign(std::size_t{patches} + 1, 0);
     for (std::uint64_t pair : pairs) ++topology.patchNeighbourBegin[(pair >> 32) + 1];
