@@ -18,6 +18,12 @@ std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) {
     return (static_cast<std::uint64_t>(low) << 32) | high;
 }
 
+/// A chord whose deviation bound is below this fraction of the chord
+/// tolerance is left straight unsampled (straightWithinTolerance): the bound
+/// is exact, and the other half keeps rounding in the sampled test from ever
+/// deciding otherwise.
+constexpr double kStraightBoundMargin = 0.5;
+
 /// Scratch capacity that covers the hits on an edge and the events of
 /// almost every triangle (two for a triangle a loop crosses once): the
 /// buffers rarely grow.
@@ -247,6 +253,14 @@ public:
         : mesh_(mesh), welding_(welding), surface_(surface), options_(options), paths_(paths) {
         events_.reserve(kTypicalEvents);
         unique_.reserve(kTypicalEvents);
+        if (surface.kind == SurfaceKind::Cylinder) {
+            // |C''| is linear in s on a span, so its largest norm is at an end; per unit u squared.
+            for (const PolynomialSpan& span : surface.spans) {
+                const auto& a = span.coefficients;
+                const double h = span.u1 - span.u0;
+                spanBending_.push_back(std::max(glm::length(2.0 * a[2]), glm::length(2.0 * a[2] + 6.0 * a[3])) / (h * h));
+            }
+        }
     }
 
     void traceTriangle(std::uint32_t t, const EdgeCrossingTable& table) {
@@ -333,9 +347,34 @@ private:
         // Only a plane (a cylinder over a line) meets every triangle in a
         // straight segment that is also straight in (u, v).
         const bool affine = surface_.kind == SurfaceKind::Cylinder && surface_.curve.degree == 1;
-        if (!affine) refine(tri, t, {a.u, a.v, a.point}, {b.u, b.v, b.point}, 0);
+        if (!affine && !straightWithinTolerance(tri, a.u, b.u)) refine(tri, t, {a.u, a.v, a.point}, {b.u, b.v, b.point}, 0);
         chord.interiorEnd = static_cast<std::uint32_t>(paths_.interior.size());
         paths_.chords.push_back(chord);
+    }
+
+    // On a cylinder, the cut in a triangle's plane is the directrix C moved
+    // along r onto the plane, an affine image P(u) = C(u) - (n.(C - x0) /
+    // n.r) r: |P''| <= |C''| (1 + 1 / |n^.r^|), and v(u) has |v'' r| <=
+    // |C''| / |n^.r^|. A straight piece over du is then off both by at most
+    // du^2 / 8 times that (linear interpolation), so where this bound is
+    // well inside the tolerance, refine() would sample, find nothing to
+    // split, and add no point: the chord stays straight without a sample.
+    [[nodiscard]] bool straightWithinTolerance(const TriangleFrame& tri, double ua, double ub) const {
+        if (spanBending_.empty() || !options_.boundStraightChords) return false;  // a cone: no such bound here
+        const double low = std::min(ua, ub), high = std::max(ua, ub);
+        const auto spanOf = [&](double u) {
+            const auto it = std::upper_bound(surface_.spans.begin(), surface_.spans.end(), u,
+                                             [](double value, const PolynomialSpan& span) { return value < span.u0; });
+            return it == surface_.spans.begin() ? std::size_t{0} : static_cast<std::size_t>(it - surface_.spans.begin() - 1);
+        };
+        double bending = 0.0;
+        for (std::size_t i = spanOf(low); i <= spanOf(high); ++i) bending = std::max(bending, spanBending_[i]);
+        const double normalLength = glm::length(tri.normal), directionLength = glm::length(surface_.direction);
+        const double facing = std::abs(glm::dot(tri.normal, surface_.direction));
+        if (!(facing > 0.0)) return false;
+        const double du = high - low;
+        const double bound = du * du / 8.0 * bending * (1.0 + normalLength * directionLength / facing);
+        return bound <= kStraightBoundMargin * options_.chordTolerance;
     }
 
     struct ChordEnd {
@@ -400,6 +439,7 @@ private:
     std::vector<Event> unique_;  // scratch of collectEvents, kept between triangles
     std::size_t chordInteriorBegin_ = 0;
     std::unordered_map<std::uint32_t, std::size_t> snappedIndex_;
+    std::vector<double> spanBending_;  // cylinder only: per span, the largest |C''| (per unit u squared)
 };
 
 std::uint64_t nodeKey(const PathNode& node) {

@@ -102,6 +102,11 @@ struct CutPathOptions {
     double snapDistance = 0.0;     ///< world units; crossings this close to a vertex become the vertex
     double chordTolerance = 0.0;   ///< world units; max distance of the in-triangle cut from the true curve
     bool newtonReference = false;  ///< benchmark only: intersect edges by the general Newton solve, not PCI+LLI
+    /// On a cylinder, leave a chord straight without sampling it when a
+    /// bound on the cut's bending there (from the directrix's second
+    /// derivative) says no sample could be off by the tolerance. The same
+    /// points either way; false samples every chord (a reference for tests).
+    bool boundStraightChords = true;
 };
 
 /// The cut loops as geometry: per loop, per node, the world point (bit-identical
