@@ -331,7 +331,7 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
             return failure(std::move(result), CutStatus::EndsInsideMesh,
                            "the stroke ends inside the mesh's silhouette, so its cut is not closed");
     }
-    LoopGeometry loops = loopGeometry(mesh, welding, paths);
+    LoopGeometry loops = loopGeometry(paths);
     result.stats.intersectionPoints = loops.pointCount();
     result.stats.loops = paths.loops.size();
     result.loops = paths.loops;

@@ -618,14 +618,10 @@ std::vector<std::uint32_t> LoopGeometry::offsets() const {
     return result;
 }
 
-LoopGeometry loopGeometry(const Mesh& mesh, const Welding& welding, const CutPaths& paths) {
+LoopGeometry loopGeometry(const CutPaths& paths) {
     LoopGeometry geometry;
     std::unordered_map<std::uint32_t, std::size_t> snapped;
     for (std::size_t i = 0; i < paths.snappedVertices.size(); ++i) snapped.emplace(paths.snappedVertices[i], i);
-    std::unordered_map<std::uint32_t, std::uint32_t> representative;  // welded id -> a stored vertex
-    for (std::uint32_t v = 0; v < mesh.positions.size() && representative.size() < snapped.size(); ++v) {
-        if (snapped.count(welding.canonical[v]) != 0) representative.emplace(welding.canonical[v], v);
-    }
     for (const CutLoopNodes& loop : paths.loops) {
         std::vector<glm::dvec3>& world = geometry.points.emplace_back();
         std::vector<glm::dvec2>& uv = geometry.parameters.emplace_back();
@@ -639,8 +635,9 @@ LoopGeometry loopGeometry(const Mesh& mesh, const Welding& welding, const CutPat
                 world.push_back(p.position);
                 uv.emplace_back(p.u, p.v);
             } else {
+                // A snapped hit's point is its vertex's position (no search of the mesh for the vertex).
                 const LineHit& hit = paths.snappedHits[snapped.at(node.id)];
-                world.push_back(mesh.positions[representative.at(node.id)]);
+                world.push_back(hit.point);
                 uv.emplace_back(hit.u, hit.v);
             }
         }

@@ -120,7 +120,7 @@ struct LoopGeometry {
     /// order, loop by loop (how the caps number their boundary vertices).
     [[nodiscard]] std::vector<std::uint32_t> offsets() const;
 };
-[[nodiscard]] LoopGeometry loopGeometry(const Mesh& mesh, const Welding& welding, const CutPaths& paths);
+[[nodiscard]] LoopGeometry loopGeometry(const CutPaths& paths);
 
 /// Preconditions: welding = weldByPosition(mesh.positions); surface.spans
 /// filled; image = SurfaceImage(surface). Empty candidates give NoCrossing.
