@@ -6,6 +6,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <limits>
+#include <thread>
 
 #include "freecut/engine/components.h"
 #include "freecut/engine/physics.h"
@@ -27,6 +28,10 @@ double millisecondsSince(Clock::time_point start) {
 constexpr double kMinProjectionDepthRelative = 1e-9;
 /// Box and curve rectangles are compared with this relative slack: projections round differently.
 constexpr double kOverlapSlackRelative = 1e-9;
+/// Pieces with more triangles than this in all get their physical meshes on
+/// two threads: a piece's hulls and mass properties cost about 0.1 ms per
+/// 1,000 triangles, starting a thread about 0.05 ms.
+constexpr std::size_t kParallelPieceTriangles = 10000;
 
 std::array<glm::dvec3, 8> boxCorners(const glm::dvec3& low, const glm::dvec3& high) {
     std::array<glm::dvec3, 8> corners;
@@ -194,6 +199,41 @@ struct EntityCut {
     CutResult result;
 };
 
+/// Every piece's physical mesh (its mesh moved in), in order. Large cuts
+/// share the pieces between this thread and one more, each taking the
+/// largest piece left to the one with less work: the pieces are independent
+/// and makePhysicalMesh touches no shared state.
+std::vector<PhysicalMesh> makePiecePhysicalMeshes(std::vector<freecut::Piece>& pieces, const glm::vec3& scale, double density) {
+    std::vector<PhysicalMesh> physical(pieces.size());
+    auto make = [&](std::size_t i) {
+        physical[i] = makePhysicalMesh(std::move(pieces[i].mesh), scale, density, Preparation::OnFirstCut);
+    };
+    std::size_t triangles = 0;
+    for (const freecut::Piece& piece : pieces) triangles += piece.mesh.triangleCount();
+    if (pieces.size() < 2 || triangles <= kParallelPieceTriangles) {
+        for (std::size_t i = 0; i < pieces.size(); ++i) make(i);
+        return physical;
+    }
+    std::vector<std::size_t> order(pieces.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return pieces[a].mesh.triangleCount() > pieces[b].mesh.triangleCount();
+    });
+    std::array<std::vector<std::size_t>, 2> share;
+    std::array<std::size_t, 2> load{0, 0};
+    for (std::size_t i : order) {
+        const int lighter = load[1] < load[0] ? 1 : 0;
+        share[lighter].push_back(i);
+        load[lighter] += pieces[i].mesh.triangleCount();
+    }
+    std::thread worker([&] {
+        for (std::size_t i : share[1]) make(i);
+    });
+    for (std::size_t i : share[0]) make(i);
+    worker.join();
+    return physical;
+}
+
 /// Cuts one entity's mesh and makes every piece's physical mesh; touches nothing in the registry.
 EntityCut cutEntity(const RuledSurface& worldSurface, const Transform& transform, const MeshData& data,
                     const Sliceable& sliceable) {
@@ -206,17 +246,13 @@ EntityCut cutEntity(const RuledSurface& worldSurface, const Transform& transform
     cut.report.message = cut.result.message;
     cut.report.cutMs = millisecondsSince(start);
     if (cut.result.status != CutStatus::Cut) return cut;
-    for (std::size_t i = 0; i < cut.result.pieces.size(); ++i) {
-        PhysicalMesh physical =
-            makePhysicalMesh(std::move(cut.result.pieces[i].mesh), transform.scale, sliceable.density,
-                             Preparation::OnFirstCut);
-        if (physical.status != PhysicalMeshStatus::Ok) {
-            cut.report.pieceStatus = physical.status;
-            cut.report.message = "piece " + std::to_string(i) + ": " + physical.message;
-            cut.pieces.clear();
-            return cut;
-        }
-        cut.pieces.push_back(std::move(physical));
+    cut.pieces = makePiecePhysicalMeshes(cut.result.pieces, transform.scale, sliceable.density);
+    for (std::size_t i = 0; i < cut.pieces.size(); ++i) {
+        if (cut.pieces[i].status == PhysicalMeshStatus::Ok) continue;
+        cut.report.pieceStatus = cut.pieces[i].status;
+        cut.report.message = "piece " + std::to_string(i) + ": " + cut.pieces[i].message;
+        cut.pieces.clear();
+        return cut;
     }
     return cut;
 }
