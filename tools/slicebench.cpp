@@ -27,6 +27,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <malloc.h>
 #include <string>
 #include <vector>
 
@@ -298,7 +299,20 @@ int runSweep(const std::filesystem::path& root, const Arguments& args) {
 
 }  // namespace
 
+// The bench times the cut, not the kernel: glibc gives a large freed block
+// back to the system (and takes fresh, faulting pages for the next cut) by
+// thresholds that adapt to earlier frees, so a sweep of growing meshes paid
+// page faults on every cut (sphere 130k: split 23.6 ms against 4.6 ms with
+// warm pages). Fixed thresholds keep the warm-up's pages, as a game's
+// allocator keeps its heap. The first cut into fresh memory is slower.
+void keepFreedMemory() {
+    constexpr int kMmapThreshold = 32 << 20;  // glibc's largest: blocks up to 32 MiB come from the heap
+    mallopt(M_MMAP_THRESHOLD, kMmapThreshold);
+    mallopt(M_TRIM_THRESHOLD, 2 * kMmapThreshold);
+}
+
 int main(int argc, char** argv) {
+    keepFreedMemory();
     Arguments args;
     if (const int usage = parseArguments(argc, argv, args); usage != 0) return usage;
     const std::filesystem::path root = FREECUT_SOURCE_DIR;
