@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/geometric.hpp>
+
 #include "freecut/cut/assert.h"
 
 namespace freecut {
@@ -257,6 +259,12 @@ std::vector<PolynomialSpan> toPowerBasis(const BSpline& curve) {
         spans.push_back(polynomial);
     }
     return spans;
+}
+
+double maxSecondDerivative(const PolynomialSpan& span) {
+    const auto& a = span.coefficients;
+    const double width = span.u1 - span.u0;
+    return std::max(glm::length(2.0 * a[2]), glm::length(2.0 * a[2] + 6.0 * a[3])) / (width * width);
 }
 
 }  // namespace freecut

@@ -108,8 +108,7 @@ constexpr double kCellsPerCapTriangle = 2.0;
 // The largest grid spacing (scaled Ω units) at which a chord of
 // kCellsPerCapTriangle cells along u stays within `tolerance` of the surface
 // over the caps' box [lo, hi] (scaled): a chord of length h in u deviates by
-// h^2 |R_uu| / 8, with R_uu = C'' on a cylinder and v C'' on a cone. C'' is
-// linear on each cubic span, so its largest length is at a span's end.
+// h^2 |R_uu| / 8, with R_uu = C'' on a cylinder and v C'' on a cone.
 // Infinite when the surface does not bend (a straight stroke: a plane).
 double bendingSpacing(const RuledSurface& surface, const DomainScale& scale, glm::dvec2 lo, glm::dvec2 hi,
                       double tolerance) {
@@ -118,9 +117,7 @@ double bendingSpacing(const RuledSurface& surface, const DomainScale& scale, glm
     double bending = 0.0;
     for (const PolynomialSpan& span : surface.spans) {
         if (span.u1 < u0 || span.u0 > u1 || !(span.u1 > span.u0)) continue;
-        const auto& a = span.coefficients;
-        const double width2 = (span.u1 - span.u0) * (span.u1 - span.u0);
-        bending = std::max({bending, glm::length(2.0 * a[2]) / width2, glm::length(2.0 * a[2] + 6.0 * a[3]) / width2});
+        bending = std::max(bending, maxSecondDerivative(span));
     }
     if (surface.kind == SurfaceKind::Cone) bending *= std::max(std::abs(lo.y), std::abs(hi.y)) / scale.v;
     if (!(bending > 0.0)) return std::numeric_limits<double>::infinity();

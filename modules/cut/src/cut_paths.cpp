@@ -254,12 +254,7 @@ public:
         events_.reserve(kTypicalEvents);
         unique_.reserve(kTypicalEvents);
         if (surface.kind == SurfaceKind::Cylinder) {
-            // |C''| is linear in s on a span, so its largest norm is at an end; per unit u squared.
-            for (const PolynomialSpan& span : surface.spans) {
-                const auto& a = span.coefficients;
-                const double h = span.u1 - span.u0;
-                spanBending_.push_back(std::max(glm::length(2.0 * a[2]), glm::length(2.0 * a[2] + 6.0 * a[3])) / (h * h));
-            }
+            for (const PolynomialSpan& span : surface.spans) spanBending_.push_back(maxSecondDerivative(span));
         }
     }
 
@@ -362,13 +357,9 @@ private:
     [[nodiscard]] bool straightWithinTolerance(const TriangleFrame& tri, double ua, double ub) const {
         if (spanBending_.empty() || !options_.boundStraightChords) return false;  // a cone: no such bound here
         const double low = std::min(ua, ub), high = std::max(ua, ub);
-        const auto spanOf = [&](double u) {
-            const auto it = std::upper_bound(surface_.spans.begin(), surface_.spans.end(), u,
-                                             [](double value, const PolynomialSpan& span) { return value < span.u0; });
-            return it == surface_.spans.begin() ? std::size_t{0} : static_cast<std::size_t>(it - surface_.spans.begin() - 1);
-        };
         double bending = 0.0;
-        for (std::size_t i = spanOf(low); i <= spanOf(high); ++i) bending = std::max(bending, spanBending_[i]);
+        const std::size_t last = spanIndexAt(surface_.spans, high);
+        for (std::size_t i = spanIndexAt(surface_.spans, low); i <= last; ++i) bending = std::max(bending, spanBending_[i]);
         const double normalLength = glm::length(tri.normal), directionLength = glm::length(surface_.direction);
         const double facing = std::abs(glm::dot(tri.normal, surface_.direction));
         if (!(facing > 0.0)) return false;

@@ -249,14 +249,15 @@ StrokeSurfaceResult buildFromWorld(const WorldStroke& stroke, const FitOptions& 
 
 }  // namespace
 
-namespace {
-
-// The span holding u (the last one whose start is at or before u).
-const PolynomialSpan& spanAt(const std::vector<PolynomialSpan>& spans, double u) {
+std::size_t spanIndexAt(const std::vector<PolynomialSpan>& spans, double u) {
     const auto it = std::upper_bound(spans.begin(), spans.end(), u,
                                      [](double value, const PolynomialSpan& span) { return value < span.u0; });
-    return it == spans.begin() ? spans.front() : *(it - 1);
+    return it == spans.begin() ? 0 : static_cast<std::size_t>(it - spans.begin() - 1);
 }
+
+namespace {
+
+const PolynomialSpan& spanAt(const std::vector<PolynomialSpan>& spans, double u) { return spans[spanIndexAt(spans, u)]; }
 
 }  // namespace
 

@@ -62,4 +62,9 @@ struct PolynomialSpan {
            s * (span.coefficients[1] + s * (span.coefficients[2] + s * span.coefficients[3]));
 }
 
+/// The largest |C''| over a span, per unit u squared: C'' is linear in the
+/// span's parameter, so its largest length is at one of the ends.
+/// Precondition: span.u1 > span.u0.
+[[nodiscard]] double maxSecondDerivative(const PolynomialSpan& span);
+
 }  // namespace freecut

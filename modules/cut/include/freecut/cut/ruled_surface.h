@@ -6,6 +6,7 @@
 // u runs over the curve's domain [0,1]; v is unbounded for a cylinder and
 // v > 0 for a cone (in front of the eye).
 
+#include <cstddef>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -42,6 +43,10 @@ struct RuledSurface {
     /// dR/du x dR/dv (not normalised). Zero where the surface is singular (cone apex).
     [[nodiscard]] glm::dvec3 normal(double u, double v) const;
 };
+
+/// Index of the span holding u: the last one that starts at or before u (the
+/// first for u before the domain). Precondition: spans not empty.
+[[nodiscard]] std::size_t spanIndexAt(const std::vector<PolynomialSpan>& spans, double u);
 
 /// Fills spans from curve. Precondition: isValid(curve); direction non-zero for a cylinder.
 [[nodiscard]] RuledSurface makeCylinder(BSpline curve, const glm::dvec3& direction);
