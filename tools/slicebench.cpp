@@ -224,13 +224,6 @@ bool writeCsv(const std::string& path, const std::vector<Row>& rows) {
     return static_cast<bool>(out);
 }
 
-// A game repairs a mesh's safe defects once, when it loads it (dragon-100k's doubled face).
-void repairOnce(freecut::Mesh& mesh) {
-    const freecut::PreparedMesh prepared = freecut::prepareMesh(mesh);
-    if (prepared.closed) return;
-    mesh = freecut::removeDoubledFaces(mesh, prepared.welding).mesh;
-}
-
 int parseArguments(int argc, char** argv, Arguments& args) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -333,7 +326,8 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "slicebench: skipping %s: %s\n", scene.c_str(), mesh.error.c_str());
             continue;
         }
-        repairOnce(mesh.mesh);
+        // A game repairs a mesh's safe defects once, when it loads it (dragon-100k's doubled face).
+        (void)freecut::repairAtLoad(mesh.mesh);
         for (const std::string kind : {"freeform", "straight"}) {
             if (!args.stroke.empty() && kind != args.stroke) continue;
             std::fprintf(stderr, "\rslicebench: %zu/%zu %s (%s)          ", index, scenes.size(), scene.c_str(), kind.c_str());

@@ -12,6 +12,8 @@
 
 #include "cut_checks.h"
 #include "freecut/cut/cut.h"
+#include "freecut/cut/repair.h"
+#include "freecut/cut/validate.h"
 #include "primitives.h"
 
 namespace freecut {
@@ -146,6 +148,26 @@ TEST(BadInput, DoubledFaceIsRepairedThenCut) {
     Mesh repaired = doubled;
     repaired.indices.resize(unitBox().indices.size());
     test::expectValidSolidCut(repaired, surfaceOf(planeAtX(0.3)), result, "doubled face");
+}
+
+// The same repair done once at load (repairAtLoad): the flap goes, a closed
+// mesh and one the repair cannot close are left as they are.
+TEST(BadInput, DoubledFaceIsRepairedAtLoadAndOthersAreLeftAlone) {
+    Mesh doubled = unitBox();
+    const std::uint32_t a = doubled.indices[0], b = doubled.indices[1];
+    const auto tip = static_cast<std::uint32_t>(doubled.positions.size());
+    doubled.positions.push_back(glm::dvec3(3.0, 3.0, 3.0));
+    doubled.indices.insert(doubled.indices.end(), {a, b, tip, b, a, tip});
+    EXPECT_EQ(repairAtLoad(doubled), 2u);
+    EXPECT_TRUE(isValidSolid(analyzeMesh(doubled)));
+    Mesh closed = unitBox();
+    EXPECT_EQ(repairAtLoad(closed), 0u);
+    EXPECT_EQ(closed.indices, unitBox().indices);
+    Mesh open = unitBox();
+    open.indices.resize(open.indices.size() - 3);
+    const std::vector<std::uint32_t> openIndices = open.indices;
+    EXPECT_EQ(repairAtLoad(open), 0u);
+    EXPECT_EQ(open.indices, openIndices);
 }
 
 // Two boxes sharing one edge: that edge has four triangles. Nothing safe

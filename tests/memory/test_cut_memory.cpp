@@ -42,14 +42,11 @@ TEST_P(CutMemory, PeakOfEveryBenchStrokeIsAtMostThreeTimesTheMesh) {
     const std::string path = (scene.shared ? test::sharedMesh(scene.mesh) : test::assetPath(scene.mesh)).string();
     io::LoadResult loaded = io::readMeshFile(path);
     ASSERT_TRUE(loaded.ok) << loaded.error;
-    PreparedMesh prepared = prepareMesh(loaded.mesh);
-    if (!prepared.closed) {
-        // A game repairs a mesh's safe defects once, at load (dragon-100k's
-        // doubled face); cutMesh would otherwise repair a copy on every cut.
-        loaded.mesh = removeDoubledFaces(loaded.mesh, prepared.welding).mesh;
-        prepared = prepareMesh(loaded.mesh);
-        ASSERT_TRUE(prepared.closed) << path;
-    }
+    // A game repairs a mesh's safe defects once, at load (dragon-100k's
+    // doubled face); cutMesh would otherwise repair a copy on every cut.
+    (void)repairAtLoad(loaded.mesh);
+    const PreparedMesh prepared = prepareMesh(loaded.mesh);
+    ASSERT_TRUE(prepared.closed) << path;
     const std::size_t meshBytes = bench::meshBytes(loaded.mesh);
     for (const char* kind : {"freeform", "straight"}) {
         const std::string strokePath = std::string(FREECUT_BENCH_DIR) + "/" + scene.name + "-" + kind + ".json";

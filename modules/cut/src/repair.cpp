@@ -1,7 +1,10 @@
 #include "freecut/cut/repair.h"
 
+#include "freecut/cut/validate.h"
+
 #include <algorithm>
 #include <array>
+#include <utility>
 #include <vector>
 
 namespace freecut {
@@ -58,6 +61,17 @@ RepairResult removeDoubledFaces(const Mesh& mesh, const Welding& welding) {
     out.indices.resize(3 * kept);
     if (!out.materials.empty()) out.materials.resize(kept);
     return result;
+}
+
+std::size_t repairAtLoad(Mesh& mesh) {
+    const Welding welding = weldByPosition(mesh.positions);
+    if (hasClosedOrientedEdges(mesh, welding)) return 0;
+    RepairResult repaired = removeDoubledFaces(mesh, welding);
+    if (repaired.removedTriangles == 0 || !hasClosedOrientedEdges(repaired.mesh, weldByPosition(repaired.mesh.positions))) {
+        return 0;
+    }
+    mesh = std::move(repaired.mesh);
+    return repaired.removedTriangles;
 }
 
 }  // namespace freecut

@@ -20,4 +20,11 @@ struct RepairResult {
 /// unchanged. Precondition: checkMeshData(mesh) == None.
 [[nodiscard]] RepairResult removeDoubledFaces(const Mesh& mesh, const Welding& welding);
 
+/// The repair a game does once, where it loads a mesh, so that cutMesh's
+/// repairDoubledFaces does not redo it on a copy at every cut: when the mesh
+/// is not closed and consistently oriented and removing its doubled faces
+/// makes it so, `mesh` becomes the repaired one. Returns the triangles
+/// removed (0: left as it was). Precondition: checkMeshData(mesh) == None.
+std::size_t repairAtLoad(Mesh& mesh);
+
 }  // namespace freecut
