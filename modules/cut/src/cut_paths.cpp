@@ -258,6 +258,9 @@ public:
         }
     }
 
+    /// Welded id -> index in paths.snappedVertices, for every vertex the surface was snapped to.
+    [[nodiscard]] const std::unordered_map<std::uint32_t, std::size_t>& snappedIndex() const { return snappedIndex_; }
+
     void traceTriangle(std::uint32_t t, const EdgeCrossingTable& table) {
         TriangleFrame tri;
         for (int k = 0; k < 3; ++k) {
@@ -429,7 +432,7 @@ private:
     std::vector<Event> events_;
     std::vector<Event> unique_;  // scratch of collectEvents, kept between triangles
     std::size_t chordInteriorBegin_ = 0;
-    std::unordered_map<std::uint32_t, std::size_t> snappedIndex_;
+    std::unordered_map<std::uint32_t, std::size_t> snappedIndex_;  // welded id -> index in paths_.snappedVertices
     std::vector<double> spanBending_;  // cylinder only: per span, the largest |C''| (per unit u squared)
 };
 
@@ -475,7 +478,9 @@ bool touchesAlongEdge(const Mesh& mesh, const Welding& welding, const RuledSurfa
 // share at most one edge, so both nodes lie on that edge and the chords run
 // along it; keeping one would leave an open path, keeping both a two-node
 // loop whose cap has no area.
-void dropRepeatedChords(const Mesh& mesh, const Welding& welding, const RuledSurface& surface, CutPaths& paths) {
+// `snappedIndex`: the tracer's welded id -> index in paths.snappedVertices.
+void dropRepeatedChords(const Mesh& mesh, const Welding& welding, const RuledSurface& surface,
+                        const std::unordered_map<std::uint32_t, std::size_t>& snappedIndex, CutPaths& paths) {
     // The straight chords by their two end nodes (smaller key first), then
     // by index: a group of repeats comes in chord order, its first being the
     // chord the rule keeps or drops. Sorting costs no allocation per chord.
@@ -495,7 +500,6 @@ void dropRepeatedChords(const Mesh& mesh, const Welding& welding, const RuledSur
     }
     std::sort(straight.begin(), straight.end());
     std::vector<std::uint8_t> keep;
-    std::unordered_map<std::uint32_t, std::size_t> snappedIndex;  // filled on the first edge touch test
     for (std::size_t i = 0; i < straight.size();) {
         std::size_t end = i + 1;
         while (end < straight.size() && straight[end].low == straight[i].low && straight[end].high == straight[i].high) ++end;
@@ -506,14 +510,10 @@ void dropRepeatedChords(const Mesh& mesh, const Welding& welding, const RuledSur
         for (std::size_t j = i + 1; j < end; ++j) {
             const std::uint32_t c = straight[j].chord;
             const bool sameTriangle = kept.triangle == paths.chords[c].triangle;
-            if (alongEdge && !sameTriangle && keep[first] != 0) {
-                if (snappedIndex.empty()) {
-                    for (std::size_t k = 0; k < paths.snappedVertices.size(); ++k) snappedIndex.emplace(paths.snappedVertices[k], k);
-                }
-                if (touchesAlongEdge(mesh, welding, surface, paths, snappedIndex, kept, paths.chords[c])) {
-                    keep[first] = keep[c] = 0;
-                    continue;
-                }
+            if (alongEdge && !sameTriangle && keep[first] != 0 &&
+                touchesAlongEdge(mesh, welding, surface, paths, snappedIndex, kept, paths.chords[c])) {
+                keep[first] = keep[c] = 0;
+                continue;
             }
             if (alongEdge || sameTriangle) {
                 keep[c] = 0;
@@ -649,7 +649,7 @@ CutPaths traceCutPaths(const Mesh& mesh, const Welding& welding, const Candidate
         tracer.traceTriangle(t, table);
         if (paths.status != CutPathStatus::Ok) return paths;
     }
-    dropRepeatedChords(mesh, welding, surface, paths);
+    dropRepeatedChords(mesh, welding, surface, tracer.snappedIndex(), paths);
     if (paths.chords.empty()) {
         paths.status = CutPathStatus::NoCrossing;
         return paths;
