@@ -1,4 +1,5 @@
 // soak [--cuts N] [--seconds S] [--first-seed K] [--failures DIR] [--no-shared]
+//      [--mesh NAME] [--dump-strokes DIR]
 //
 // The long property run of issue 9, outside ctest: N (default 1,000,000)
 // seeded random cuts, round-robin over the cheaper closed meshes (the
@@ -6,7 +7,10 @@
 // (tests/support/random_strokes.h), each checked against every invariant of a
 // solid cut (tests/support/cut_invariants.h). Cut k uses mesh k mod M and
 // stroke seed K + k, so a failure's mesh and seed replay it exactly; its
-// stroke file is written to DIR (default soak-failures/). A progress line
+// stroke file is written to DIR (default soak-failures/). To replay one
+// failure: `--mesh NAME --first-seed SEED --cuts 1` cuts only that mesh
+// (cut k then uses seed K + k), and `--dump-strokes DIR` writes every cut's
+// stroke file, passed or failed, to DIR. A progress line
 // every 10 s on stderr: cuts, cuts/s, failures, resident memory. At the end
 // it compares the resident memory after the first full round of meshes with
 // the final one: growth beyond kAllowedGrowthBytes is a leak and fails
@@ -61,6 +65,8 @@ struct Arguments {
     std::uint64_t firstSeed = 1;
     std::filesystem::path failures = "soak-failures";
     bool shared = true;
+    std::string onlyMesh;              ///< "": every mesh, round-robin
+    std::filesystem::path dumpStrokes;  ///< "": write only failures' stroke files
 };
 
 struct SoakMesh {
@@ -102,6 +108,14 @@ bool parseArguments(int argc, char** argv, Arguments& args) {
             args.shared = false;
             continue;
         }
+        if (flag == "--mesh" && hasValue) {
+            args.onlyMesh = argv[++i];
+            continue;
+        }
+        if (flag == "--dump-strokes" && hasValue) {
+            args.dumpStrokes = argv[++i];
+            continue;
+        }
         return false;
     }
     return true;
@@ -138,6 +152,13 @@ bool loadMeshes(const Arguments& args, std::vector<SoakMesh>& meshes) {
             if (!addFile(meshes, shared / name)) return false;
         }
     }
+    if (!args.onlyMesh.empty()) {
+        std::erase_if(meshes, [&](const SoakMesh& m) { return m.name != args.onlyMesh; });
+        if (meshes.empty()) {
+            std::fprintf(stderr, "soak: no mesh named %s\n", args.onlyMesh.c_str());
+            return false;
+        }
+    }
     for (SoakMesh& m : meshes) m.input = freecut::test::cutInput(m.mesh);
     return true;
 }
@@ -153,6 +174,8 @@ bool soakOne(const SoakMesh& m, std::uint64_t seed, const Arguments& args, Count
     const freecut::Stroke stroke = freecut::test::seededStroke(m.input.prepared.bbox, seed);
     const freecut::StrokeSurfaceResult surface = freecut::buildRuledSurface(stroke);
     ++counts.cuts;
+    const std::string name = m.name + "-seed-" + std::to_string(seed);
+    if (!args.dumpStrokes.empty()) freecut::test::saveStrokeFile(stroke, args.dumpStrokes, name);
     if (surface.status != freecut::StrokeStatus::Ok) return true;
     const freecut::CutResult result = freecut::cutMesh(m.mesh, m.input.prepared, surface.surface);
     if (result.status == freecut::CutStatus::MissesMesh) {
@@ -164,7 +187,7 @@ bool soakOne(const SoakMesh& m, std::uint64_t seed, const Arguments& args, Count
     ++counts.failures;
     std::filesystem::path file;
     if (counts.failures <= kMaxSavedFailures) {
-        file = freecut::test::saveStrokeFile(stroke, args.failures, m.name + "-seed-" + std::to_string(seed));
+        file = freecut::test::saveStrokeFile(stroke, args.failures, name);
     }
     std::fprintf(stderr, "soak: FAIL %s seed %llu: %s (stroke file %s)\n", m.name.c_str(),
                  static_cast<unsigned long long>(seed), failure.c_str(), file.string().c_str());
@@ -176,7 +199,8 @@ bool soakOne(const SoakMesh& m, std::uint64_t seed, const Arguments& args, Count
 int main(int argc, char** argv) {
     Arguments args;
     if (!parseArguments(argc, argv, args)) {
-        std::fprintf(stderr, "usage: soak [--cuts N] [--seconds S] [--first-seed K] [--failures DIR] [--no-shared]\n");
+        std::fprintf(stderr, "usage: soak [--cuts N] [--seconds S] [--first-seed K] [--failures DIR] [--no-shared] "
+                             "[--mesh NAME] [--dump-strokes DIR]\n");
         return 2;
     }
     std::vector<SoakMesh> meshes;
