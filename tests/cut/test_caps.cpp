@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "cut_checks.h"
+#include "freecut/cut/caps.h"
 #include "freecut/cut/cut.h"
 #include "primitives.h"
 
@@ -201,6 +202,56 @@ TEST(Caps, HollowShellHalvesAreJoinedByTheirAnnulusCaps) {
         EXPECT_EQ(analyzeMesh(piece.mesh).genus, 0);
         EXPECT_NEAR(capArea(piece), annulus, 1e-2 * annulus);
     }
+}
+
+// A loop turning through a quarter circle of radius 1e-7 in 14 points (as
+// where a cut passes just beyond the snap distance of a mesh vertex: soak
+// seed 6004937 on capsule.glb). With nothing but those points near the
+// turn, the triangulation joins three nearly collinear ones of them; with
+// CapOptions::degenerateArea the turn's centre becomes a Steiner point and
+// no cap triangle is below that area.
+TEST(Caps, TightTurnOfTheLoopGetsASteinerPointInsteadOfSlivers) {
+    const RuledSurface plane = planeSurface({0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {0.0, 1.0, 0.0});
+    const double radius = 1e-7;
+    std::vector<glm::dvec2> corners{{0.1, 0.1}, {0.9, 0.1}};
+    for (int i = 0; i < 14; ++i) {  // the corner at (0.9, 0.9), rounded
+        const double angle = 0.5 * kPi * i / 13.0;
+        corners.push_back(glm::dvec2(0.9 - radius, 0.9 - radius) + radius * glm::dvec2(std::cos(angle), std::sin(angle)));
+    }
+    corners.push_back({0.1, 0.9});
+    LoopGeometry loops;
+    loops.parameters.push_back(corners);
+    loops.points.emplace_back();
+    std::vector<std::vector<glm::dvec3>> outward(1);
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+        loops.points[0].push_back(plane.point(corners[i].x, corners[i].y));
+        const glm::dvec2 along = corners[(i + 1) % corners.size()] - corners[i];
+        outward[0].push_back(plane.point(along.y, -along.x) - plane.point(0.0, 0.0));  // counter-clockwise loop
+    }
+    const double threshold = 1e-16;
+    auto smallest = [&](const CapResult& caps) {
+        double least = 1.0;
+        for (const auto& t : caps.cap.triangles) {
+            const glm::dvec3& a = caps.cap.positions[t[0]];
+            least = std::min(least, 0.5 * glm::length(glm::cross(caps.cap.positions[t[1]] - a, caps.cap.positions[t[2]] - a)));
+        }
+        return least;
+    };
+    const CapResult plain = buildCaps(plane, loops, outward, {});
+    ASSERT_EQ(plain.status, CapStatus::Ok) << plain.message;
+    EXPECT_LT(smallest(plain), threshold) << "the case needs the refinement";
+    CapOptions options;
+    options.degenerateArea = threshold;
+    const CapResult refined = buildCaps(plane, loops, outward, {}, options);
+    ASSERT_EQ(refined.status, CapStatus::Ok) << refined.message;
+    EXPECT_GE(smallest(refined), threshold);
+    EXPECT_GT(refined.cap.gridVertices, plain.cap.gridVertices);
+    double area = 0.0;
+    for (const auto& t : refined.cap.triangles) {
+        const glm::dvec3& a = refined.cap.positions[t[0]];
+        area += 0.5 * glm::length(glm::cross(refined.cap.positions[t[1]] - a, refined.cap.positions[t[2]] - a));
+    }
+    EXPECT_NEAR(area, 0.64, 1e-12) << "the same region, only triangulated otherwise";
 }
 
 }  // namespace

@@ -252,3 +252,26 @@ TEST(Regression, BobCapEdgeThatPinchedALoopPointIsSplit) {
 
 }  // namespace
 }  // namespace freecut
+
+namespace freecut {
+namespace {
+
+// Found by tools/soak (capsule.glb, seed 6004937): the cut passes 1e-8 from
+// the capsule's pole, just beyond the snap distance, so the loop turns
+// around it through 14 points within 7e-7 of it. The cap's triangulation had
+// only those loop points there and joined them to each other: 5 triangles
+// of three nearly collinear loop points per piece, below the degenerate
+// area. Such a triangle now gets a Steiner point at its circumcentre
+// (CapOptions::degenerateArea, caps.cpp).
+TEST(Regression, CapsuleCutPastThePoleMakesNoDegenerateCapTriangles) {
+    const Mesh capsule = loadedMesh(test::assetPath("capsule.glb"));
+    const StrokeSurfaceResult surface = buildRuledSurface(strokeFrom("capsule_seed_6004937_degenerate_cap_triangles.json"));
+    ASSERT_EQ(surface.status, StrokeStatus::Ok);
+    const CutResult result = cutMesh(capsule, surface.surface);
+    test::expectValidSolidCut(capsule, surface.surface, result, "capsule seed 6004937");
+    EXPECT_EQ(result.pieces.size(), 2u);
+    EXPECT_EQ(result.stats.degenerateFaces, 0u);
+}
+
+}  // namespace
+}  // namespace freecut

@@ -23,6 +23,15 @@ constexpr double kGridClearance = 0.5;
 /// parts of the mesh meeting: a self-intersecting mesh) are a failure.
 constexpr std::size_t kUntangleReach = 8;
 constexpr int kUntangleAttempts = 4;
+/// Triangulations per cap: the first, one with Steiner points on the piece
+/// edges the flips could not remove and on degenerate triangles, one more
+/// for degenerate triangles the second still has.
+constexpr int kTriangulationPasses = 3;
+/// A degenerate cap triangle's circumcentre becomes a Steiner point only
+/// when every loop segment is at least this fraction of the circumradius
+/// away from it: the triangles it makes with the loop segments near it are
+/// then about as high as the tight turn of the loop is wide, not slivers.
+constexpr double kSliverPointClearance = 0.5;
 /// Upper bound on Steiner points per cut, whatever the resolution asks.
 constexpr std::size_t kMaxGridPoints = std::size_t{1} << 18;
 
@@ -308,13 +317,15 @@ public:
         addLoopVertices();
         addGridVertices();
         std::optional<EdgeFaces> edgeFaces;
-        for (int pass = 0; pass < 2; ++pass) {
+        for (int pass = 0; pass < kTriangulationPasses; ++pass) {
             std::vector<glm::dvec2> planar;
             if (!triangulate(planar, result)) return result;
             edgeFaces.emplace(cap_.triangles, cap_.positions.size());
             for (std::uint32_t c = 0; c < constraintKeys_.size(); ++c) edgeFaces->markConstraint(constraintKeys_[c].key, c);
             flipAwayFrom(pieceEdges, planar, *edgeFaces);
-            if (pass == 1 || !splitRemainingPieceEdges(pieceEdges, planar, *edgeFaces)) break;
+            if (pass + 1 == kTriangulationPasses) break;
+            const bool split = pass == 0 && splitRemainingPieceEdges(pieceEdges, planar, *edgeFaces);
+            if (!addPointsInDegenerateTriangles(planar) && !split) break;
             cap_.triangles.clear();
         }
         findRegions(*edgeFaces);
@@ -371,6 +382,64 @@ private:
             added = true;
         }
         return added;
+    }
+
+    // A cap triangle below options_.degenerateArea (three close, nearly
+    // collinear loop points where the loop turns tightly) gets a Steiner
+    // point at its circumcentre in Ω when that lies inside the cap, clear of
+    // the loop segments and of the points added before it: the next
+    // Delaunay triangulation then joins those loop points to it instead of
+    // to each other. Returns whether any was added.
+    bool addPointsInDegenerateTriangles(const std::vector<glm::dvec2>& planar) {
+        if (!(options_.degenerateArea > 0.0)) return false;
+        const std::size_t firstAdded = cap_.parameters.size();
+        std::vector<glm::dvec2> added;
+        for (const auto& tri : cap_.triangles) {
+            const glm::dvec3& a = cap_.positions[tri[0]];
+            if (0.5 * glm::length(glm::cross(cap_.positions[tri[1]] - a, cap_.positions[tri[2]] - a)) >=
+                options_.degenerateArea)
+                continue;
+            const std::optional<glm::dvec2> centre = circumcentre(planar[tri[0]], planar[tri[1]], planar[tri[2]]);
+            if (!centre) continue;
+            const double clearance = kSliverPointClearance * glm::length(*centre - planar[tri[0]]);
+            const bool crowded = std::any_of(added.begin(), added.end(), [&](const glm::dvec2& q) {
+                return glm::length(q - *centre) < clearance;
+            });
+            if (crowded || !insideCap(*centre, planar) || nearLoop(*centre, planar, clearance)) continue;
+            added.push_back(*centre);
+            const glm::dvec2 uv = scale_.toParameters(*centre);
+            cap_.parameters.push_back(uv);
+            cap_.positions.push_back(surface_.point(uv.x, uv.y));
+            ++cap_.gridVertices;
+        }
+        return cap_.parameters.size() > firstAdded;
+    }
+
+    static std::optional<glm::dvec2> circumcentre(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
+        const glm::dvec2 ab = b - a, ac = c - a;
+        const double twiceArea = 2.0 * (ab.x * ac.y - ab.y * ac.x);
+        if (!(std::abs(twiceArea) > 0.0)) return std::nullopt;
+        const double ab2 = glm::dot(ab, ab), ac2 = glm::dot(ac, ac);
+        const glm::dvec2 offset((ac.y * ab2 - ab.y * ac2) / twiceArea, (ab.x * ac2 - ac.x * ab2) / twiceArea);
+        if (!std::isfinite(offset.x) || !std::isfinite(offset.y)) return std::nullopt;
+        return a + offset;
+    }
+
+    // Whether p lies strictly inside one of the (inside) cap triangles.
+    bool insideCap(const glm::dvec2& p, const std::vector<glm::dvec2>& planar) const {
+        auto side = [&](std::uint32_t i, std::uint32_t j) {
+            const glm::dvec2 e = planar[j] - planar[i], f = p - planar[i];
+            return e.x * f.y - e.y * f.x;
+        };
+        return std::any_of(cap_.triangles.begin(), cap_.triangles.end(), [&](const std::array<std::uint32_t, 3>& t) {
+            return side(t[0], t[1]) > 0.0 && side(t[1], t[2]) > 0.0 && side(t[2], t[0]) > 0.0;
+        });
+    }
+
+    bool nearLoop(const glm::dvec2& p, const std::vector<glm::dvec2>& planar, double clearance) const {
+        return std::any_of(constraints_.begin(), constraints_.end(), [&](const std::array<std::uint32_t, 2>& c) {
+            return distanceToSegment(p, {planar[c[0]], planar[c[1]]}) < clearance;
+        });
     }
 
     void addLoopVertices() {

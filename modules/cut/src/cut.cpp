@@ -223,6 +223,7 @@ CapResult capsAtLevel(const RuledSurface& surface, const LoopGeometry& loops, co
     // The bending spacing grows as the square root of the tolerance: a
     // quarter of it halves the spacing on a retry, as for automaticSpacing.
     capOptions.chordTolerance = options.chordTolerance * box.diagonal() * finer * finer;
+    capOptions.degenerateArea = degenerateAreaThreshold(box);
     CapResult caps = buildCaps(surface, loops, split.loopSegmentNormals, edgesBetweenLoopPoints(split, loops), capOptions);
     result.stats.ms.caps += millisecondsSince(stage);
     if (caps.status == CapStatus::Ok) {

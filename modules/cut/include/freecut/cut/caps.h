@@ -45,6 +45,14 @@ struct CapOptions {
     /// Cap texture coordinates per world unit of (arc length along C,
     /// distance along the generator).
     double uvScale = 1.0;
+    /// World units squared: a cap triangle of less area (a degenerate one)
+    /// gets a Steiner point at its circumcentre in Ω, where that lies inside
+    /// the cap and clear of the loops, and the cap is triangulated again. A
+    /// loop that turns tightly through many close points (a cut passing
+    /// next to a mesh vertex) otherwise leaves the triangulation nothing but
+    /// triangles of three nearly collinear loop points there. The cut sets
+    /// it to its degenerate-area threshold; 0 keeps the triangles as made.
+    double degenerateArea = 0.0;
 };
 
 enum class CapStatus {
