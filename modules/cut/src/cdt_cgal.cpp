@@ -3,6 +3,7 @@
 // constructs a point, so every vertex of the result is an input point, bit for bit.
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
@@ -33,6 +34,10 @@ using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
 // No_constraint_intersection_tag: any crossing (or a segment inserted twice) throws instead of
 // inserting a constructed intersection vertex.
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::No_constraint_intersection_tag>;
+/// The points go in through the unconstrained Delaunay triangulation on the same data structure:
+/// with no constraint yet, both make the same flips, and its flips skip the constraint bookkeeping.
+using Dt = CGAL::Delaunay_triangulation_2<Kernel, Tds>;
+using Triangulation = CGAL::Triangulation_2<Kernel, Tds>;
 using Point = Cdt::Point;
 using Segment = Kernel::Segment_2;
 using VertexHandle = Cdt::Vertex_handle;
@@ -154,12 +159,15 @@ CdtResult describePointInsideSegment(const CdtInput& input, std::size_t segment)
 // ---------------------------------------------------------------------------------------------
 // Triangulation.
 
-/// Bulk insertion (spatially sorted by CGAL) with each vertex carrying its input index.
+/// Bulk insertion (spatially sorted by CGAL) with each vertex carrying its input index. A Delaunay
+/// triangulation is a constrained Delaunay one with no constraints, so it is handed to `cdt` as it is.
 std::vector<VertexHandle> insertPoints(Cdt& cdt, const CdtInput& input) {
     std::vector<std::pair<Point, PointIndex>> indexed;
     indexed.reserve(input.points.size());
     for (PointIndex i = 0; i < input.points.size(); ++i) indexed.emplace_back(toPoint(input.points[i]), i);
-    cdt.insert(indexed.begin(), indexed.end());
+    Dt delaunay;
+    delaunay.insert(indexed.begin(), indexed.end());
+    static_cast<Triangulation&>(cdt).swap(delaunay);
 
     std::vector<VertexHandle> vertexOf(input.points.size());
     for (const VertexHandle vertex : cdt.finite_vertex_handles()) vertexOf[vertex->info()] = vertex;
@@ -167,23 +175,39 @@ std::vector<VertexHandle> insertPoints(Cdt& cdt, const CdtInput& input) {
 }
 
 /// Inserts every segment; a crossing or repeated segment makes CGAL throw, which names the culprit.
-std::optional<CdtResult> insertSegments(Cdt& cdt, const CdtInput& input, const std::vector<VertexHandle>& vertexOf) {
+/// A segment that is an edge already (most are: the loops' points are dense) is only marked, without
+/// CGAL's insert_constraint and the work stack it allocates per call; marking an edge keeps the
+/// triangulation constrained Delaunay. Returns the segments CGAL inserted, for checkSegmentsAreEdges.
+std::optional<CdtResult> insertSegments(Cdt& cdt, const CdtInput& input, const std::vector<VertexHandle>& vertexOf,
+                                        std::vector<std::size_t>& inserted) {
     for (std::size_t s = 0; s < input.segments.size(); ++s) {
         const auto [a, b] = input.segments[s];
+        FaceHandle face;
+        int side = 0;
+        if (cdt.dimension() == 2 && cdt.is_edge(vertexOf[a], vertexOf[b], face, side)) {
+            // CGAL throws on a constraint inserted twice; so does this.
+            if (face->is_constrained(side)) return describeCrossing(input, s);
+            face->set_constraint(side, true);
+            face->neighbor(side)->set_constraint(cdt.mirror_index(face, side), true);
+            continue;
+        }
         try {
             cdt.insert_constraint(vertexOf[a], vertexOf[b]);
         } catch (const Cdt::Intersection_of_constraints_exception&) {
             return describeCrossing(input, s);
         }
+        inserted.push_back(s);
     }
     return std::nullopt;
 }
 
 /// CGAL splits a constraint at a point in its interior instead of throwing; then the segment is no
-/// edge of the triangulation (no edge can pass through a vertex).
+/// edge of the triangulation (no edge can pass through a vertex). Only segments CGAL inserted can be
+/// split so: every vertex is in before the first segment, and a constrained edge is never flipped.
 std::optional<CdtResult> checkSegmentsAreEdges(const Cdt& cdt, const CdtInput& input,
-                                               const std::vector<VertexHandle>& vertexOf) {
-    for (std::size_t s = 0; s < input.segments.size(); ++s) {
+                                               const std::vector<VertexHandle>& vertexOf,
+                                               const std::vector<std::size_t>& inserted) {
+    for (const std::size_t s : inserted) {
         const auto [a, b] = input.segments[s];
         if (!cdt.is_edge(vertexOf[a], vertexOf[b])) return describePointInsideSegment(input, s);
     }
@@ -243,8 +267,9 @@ CdtResult triangulateChecked(const CdtInput& input) {
         if (auto duplicate = findDuplicatePoints(input)) return *duplicate;
         return failure(CdtStatus::InvalidInput, "the backend merged points that compare unequal");
     }
-    if (auto crossing = insertSegments(cdt, input, vertexOf)) return *crossing;
-    if (auto inside = checkSegmentsAreEdges(cdt, input, vertexOf)) return *inside;
+    std::vector<std::size_t> inserted;
+    if (auto crossing = insertSegments(cdt, input, vertexOf, inserted)) return *crossing;
+    if (auto inside = checkSegmentsAreEdges(cdt, input, vertexOf, inserted)) return *inside;
 
     CdtResult result;
     if (cdt.dimension() < 2) return result;  // fewer than 3 points or all collinear: nothing to fill
