@@ -275,3 +275,34 @@ TEST(Regression, CapsuleCutPastThePoleMakesNoDegenerateCapTriangles) {
 
 }  // namespace
 }  // namespace freecut
+
+namespace freecut {
+namespace {
+
+// Found by tools/soak (bob-small, seeds 6034803 and 6190970): the surface
+// crosses one mesh edge twice; in one of the edge's triangles (seen nearly
+// edge-on) the cut follows the curve through interior points, in the other
+// it is the straight chord between the two crossings, which runs along the
+// edge. That loop of 3 or 4 points lies in the first triangle's plane, so
+// every cosine of its inside test was rounding (+2e-17, +1.8e-14 summed)
+// and the caps refused with "inside disagrees". Such a flat loop has no
+// vote now (kFlatLoopCosine, caps.cpp): its cap is flat in the face and the
+// merge cancels it against the lens it bounds.
+TEST(Regression, BobEdgeCrossedTwiceWithOneCurvedChordIsNoInsideMismatch) {
+    FREECUT_REQUIRE_SHARED_MESHES();
+    const Mesh bob = loadedMesh(test::sharedMesh("bob-small.ply"));
+    for (const char* file :
+         {"bob_small_seed_6034803_cap_inside_mismatch.json", "bob_small_seed_6190970_cap_inside_mismatch.json"}) {
+        const StrokeSurfaceResult surface = buildRuledSurface(strokeFrom(file));
+        ASSERT_EQ(surface.status, StrokeStatus::Ok);
+        const CutResult result = cutMesh(bob, surface.surface);
+        test::expectValidSolidCut(bob, surface.surface, result, file);
+        EXPECT_EQ(result.stats.degenerateFaces, 0u) << file;
+        double cancelled = 0.0;
+        for (const Piece& piece : result.pieces) cancelled += piece.cancelledArea;
+        EXPECT_GT(cancelled, 0.0) << file << ": the lens and its flat cap cancel";
+    }
+}
+
+}  // namespace
+}  // namespace freecut

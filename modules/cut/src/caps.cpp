@@ -8,6 +8,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "freecut/cut/tolerances.h"
 #include "cdt.h"
 #include "union_find.h"
 
@@ -595,10 +596,12 @@ private:
     }
 
     // At each loop segment, the direction into the region (on the surface)
-    // must point into the solid: against the mesh's outward normal.
+    // must point into the solid: against the mesh's outward normal. A loop
+    // lying in the mesh's faces (every cosine below kFlatLoopCosine) has no
+    // vote: its cap is flat in a face and either side is as good.
     bool insideAgreesWithMesh(const std::vector<std::vector<glm::dvec3>>& segmentNormals) const {
         for (std::size_t l = 0; l < loops_.points.size(); ++l) {
-            double vote = 0.0;
+            double vote = 0.0, steepest = 0.0;
             const std::size_t n = loops_.points[l].size();
             for (std::size_t i = 0; i < n && l < segmentNormals.size(); ++i) {
                 const std::uint32_t segment = cap_.loopOffset[l] + static_cast<std::uint32_t>(i);
@@ -613,9 +616,12 @@ private:
                 const glm::dvec3 inward = cap_.positions[third] - middle;
                 const glm::dvec3& normal = segmentNormals[l][i];
                 const double lengths = glm::length(inward) * glm::length(normal);
-                if (lengths > 0.0) vote += glm::dot(inward, normal) / lengths;
+                if (!(lengths > 0.0)) continue;
+                const double cosine = glm::dot(inward, normal) / lengths;
+                vote += cosine;
+                steepest = std::max(steepest, std::abs(cosine));
             }
-            if (vote > 0.0) return false;
+            if (vote > 0.0 && steepest > kFlatLoopCosine) return false;
         }
         return true;
     }

@@ -10,7 +10,8 @@
 // Which regions are inside: the even-odd rule over the loops, checked against
 // the mesh itself — at every loop segment the mesh's outward normal must point
 // away from the region that is taken as inside (a majority over the loop's
-// segments decides; a contradiction is a status, never a wrong cap).
+// segments decides; a contradiction is a status, never a wrong cap). A loop
+// lying in the mesh's faces (kFlatLoopCosine) has no vote.
 
 #include <array>
 #include <cstdint>

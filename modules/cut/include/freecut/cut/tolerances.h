@@ -36,6 +36,19 @@ inline constexpr double kRootParameterTolerance = 1e-15;
 /// triangle leaving the face is off it by far more than this.
 inline constexpr double kCoplanarRelative = 1e-9;
 
+/// A cut loop whose every segment meets the mesh at a cosine below this
+/// (between the mesh's normal there and the cap's direction into its region)
+/// lies in the planes of the mesh's faces: a surface crossing one edge twice
+/// with the cut curved in one of the edge's triangles and straight along the
+/// edge in the other makes a lens in that one face. Its cap is flat in the
+/// face, so the mesh says nothing about which side it is on (the cosines are
+/// rounding: 1e-16 of the coordinates over the cap triangle's size, 5e-15 on
+/// bob-small, about 1e-7 at an offset of 1e6 with triangles 1e-3 of the
+/// diagonal), and the loop has no vote on the caps' inside (caps.cpp). A real
+/// crossing at an angle of 1e-6 rad all along its loop is beyond what the
+/// intersection stage resolves anyway.
+inline constexpr double kFlatLoopCosine = 1e-6;
+
 /// Upper bound on extra points inserted along one chord inside a triangle.
 inline constexpr int kMaxChordPointsPerTriangle = 256;
 
