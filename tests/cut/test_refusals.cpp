@@ -33,7 +33,9 @@ const HardCut kHardCuts[] = {
     {"xyz_cube_cap_crossing", "xyz-calibration-cube-20mm.stl", "xyz_cube_seed_40762091497324929_cap_crossing.json"},
     {"xyz_cube_zero_volume", "xyz-calibration-cube-20mm.stl", "xyz_cube_seed_40762091497325079_zero_volume_piece.json"},
     // The soak's remaining refusals on 385,274 cuts after the fixes of
-    // 2026-12-16 (seeds 200,001-585,274): still refused, never broken.
+    // 2026-12-16 (seeds 200,001-585,274): still refused, never broken, but
+    // bob-small 386405 and calibration cube 514017, which cut since flat
+    // loops have no vote on the caps' inside (test_regressions.cpp).
     {"soak_bob_small_386405", "bob-small.ply", "bob_small_seed_386405_cap_inside_mismatch.json"},
     {"soak_box1_508023", "box-1", "box1_seed_508023_cap_region_without_piece.json"},
     {"soak_crate_580111", "crate.glb", "crate_seed_580111_geometry_failure.json"},

@@ -1,5 +1,7 @@
 // Named regression tests: each bug or hard case found, with its input file.
 
+#include <utility>
+
 #include <gtest/gtest.h>
 
 #include "cut_checks.h"
@@ -287,16 +289,24 @@ namespace {
 // every cosine of its inside test was rounding (+2e-17, +1.8e-14 summed)
 // and the caps refused with "inside disagrees". Such a flat loop has no
 // vote now (kFlatLoopCosine, caps.cpp): its cap is flat in the face and the
-// merge cancels it against the lens it bounds.
-TEST(Regression, BobEdgeCrossedTwiceWithOneCurvedChordIsNoInsideMismatch) {
+// merge cancels it against the lens it bounds. The two older refusals of
+// the same kind (bob-small 386405: a 3-point lens, +2.7e-16; calibration
+// cube 514017: a 6-point lens, +2.1e-14) cut for the same reason.
+TEST(Regression, EdgeCrossedTwiceWithOneCurvedChordIsNoInsideMismatch) {
     FREECUT_REQUIRE_SHARED_MESHES();
     const Mesh bob = loadedMesh(test::sharedMesh("bob-small.ply"));
-    for (const char* file :
-         {"bob_small_seed_6034803_cap_inside_mismatch.json", "bob_small_seed_6190970_cap_inside_mismatch.json"}) {
+    const Mesh cube = loadedMesh(test::sharedMesh("xyz-calibration-cube-20mm.stl"));
+    const std::pair<const Mesh*, const char*> cases[] = {
+        {&bob, "bob_small_seed_6034803_cap_inside_mismatch.json"},
+        {&bob, "bob_small_seed_6190970_cap_inside_mismatch.json"},
+        {&bob, "bob_small_seed_386405_cap_inside_mismatch.json"},
+        {&cube, "xyz_cube_seed_514017_cap_inside_mismatch.json"},
+    };
+    for (const auto& [mesh, file] : cases) {
         const StrokeSurfaceResult surface = buildRuledSurface(strokeFrom(file));
         ASSERT_EQ(surface.status, StrokeStatus::Ok);
-        const CutResult result = cutMesh(bob, surface.surface);
-        test::expectValidSolidCut(bob, surface.surface, result, file);
+        const CutResult result = cutMesh(*mesh, surface.surface);
+        test::expectValidSolidCut(*mesh, surface.surface, result, file);
         EXPECT_EQ(result.stats.degenerateFaces, 0u) << file;
         double cancelled = 0.0;
         for (const Piece& piece : result.pieces) cancelled += piece.cancelledArea;

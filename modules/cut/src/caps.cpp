@@ -394,12 +394,12 @@ private:
     bool addPointsInDegenerateTriangles(const std::vector<glm::dvec2>& planar) {
         if (!(options_.degenerateArea > 0.0)) return false;
         const std::size_t firstAdded = cap_.parameters.size();
+        const double twiceArea = 2.0 * options_.degenerateArea;  // compared squared: no root per triangle
         std::vector<glm::dvec2> added;
         for (const auto& tri : cap_.triangles) {
             const glm::dvec3& a = cap_.positions[tri[0]];
-            if (0.5 * glm::length(glm::cross(cap_.positions[tri[1]] - a, cap_.positions[tri[2]] - a)) >=
-                options_.degenerateArea)
-                continue;
+            const glm::dvec3 normal = glm::cross(cap_.positions[tri[1]] - a, cap_.positions[tri[2]] - a);
+            if (glm::dot(normal, normal) >= twiceArea * twiceArea) continue;
             const std::optional<glm::dvec2> centre = circumcentre(planar[tri[0]], planar[tri[1]], planar[tri[2]]);
             if (!centre) continue;
             const double clearance = kSliverPointClearance * glm::length(*centre - planar[tri[0]]);
