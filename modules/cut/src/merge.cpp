@@ -51,62 +51,81 @@ void reserveExtra(Mesh& mesh, std::size_t vertices, std::size_t triangles) {
     mesh.indices.reserve(mesh.indices.size() + 3 * triangles);
 }
 
-// Distinct cap vertices of each region.
-std::vector<std::size_t> regionVertexCounts(const Cap& cap, const std::vector<std::vector<std::uint32_t>>& regionTriangles) {
-    std::vector<std::size_t> counts(regionTriangles.size(), 0);
-    std::vector<std::uint32_t> seenIn(cap.positions.size(), ~0u);
-    for (std::uint32_t r = 0; r < regionTriangles.size(); ++r) {
-        for (std::uint32_t t : regionTriangles[r]) {
-            for (std::uint32_t c : cap.triangles[t]) {
-                if (seenIn[c] == r) continue;
-                seenIn[c] = r;
-                ++counts[r];
+// One cap region as the merge appends it: its cap vertices in the order its
+// triangles first use them, and its triangles' corners as indices into that
+// list. Built once per region; both pieces beside it copy it.
+struct RegionMesh {
+    std::vector<std::uint32_t> triangles;               ///< indices into cap.triangles, increasing
+    std::vector<std::uint32_t> vertices;                ///< cap vertex ids
+    std::vector<std::array<std::uint32_t, 3>> corners;  ///< per triangle: its corners in `vertices`
+};
+
+std::vector<RegionMesh> regionMeshes(const Cap& cap) {
+    std::vector<RegionMesh> regions(cap.regions.size());
+    for (std::uint32_t t = 0; t < cap.triangles.size(); ++t) regions[cap.triangleRegion[t]].triangles.push_back(t);
+    std::vector<std::uint32_t> seenIn(cap.positions.size(), ~0u), localOf(cap.positions.size());
+    for (std::uint32_t r = 0; r < regions.size(); ++r) {
+        RegionMesh& region = regions[r];
+        region.corners.reserve(region.triangles.size());
+        for (const std::uint32_t t : region.triangles) {
+            std::array<std::uint32_t, 3>& local = region.corners.emplace_back();
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t c = cap.triangles[t][k];
+                if (seenIn[c] != r) {
+                    seenIn[c] = r;
+                    localOf[c] = static_cast<std::uint32_t>(region.vertices.size());
+                    region.vertices.push_back(c);
+                }
+                local[k] = localOf[c];
             }
         }
     }
-    return counts;
+    return regions;
 }
 
-// Appends the region's triangles (`triangles`, indices into cap.triangles)
-// and the cap vertices they use to `mesh`, and their moments to `moments`; the mesh triangles made of three
-// loop points go to `loopOnly` too, those with one or more to `seam`. `local` (one entry per cap vertex, all
-// ~0u) is scratch and is left all ~0u again.
-void appendCap(Mesh& mesh, VolumeMoments& moments, const Cap& cap, const std::vector<std::uint32_t>& triangles,
-               const CapUse& use, std::vector<std::uint32_t>& local, std::vector<std::uint32_t>& loopOnly,
-               std::vector<std::uint32_t>& seam) {
+// Appends the region's triangles and the cap vertices they use to `mesh`, and
+// their moments to `moments`; the mesh triangles made of three loop points go
+// to `loopOnly` too, those with one or more to `seam`.
+void appendCap(Mesh& mesh, VolumeMoments& moments, const Cap& cap, const RegionMesh& region, const CapUse& use,
+               std::vector<std::uint32_t>& loopOnly, std::vector<std::uint32_t>& seam) {
     // Loop points come first in the cap's vertex pool, grid points after them.
     const std::size_t loopPoints = cap.positions.size() - cap.gridVertices;
     if (mesh.materials.empty()) mesh.materials.assign(mesh.triangleCount(), MaterialSlot::Surface);
-    auto vertexOf = [&](std::uint32_t c) {
-        if (local[c] != ~0u) return local[c];
-        local[c] = static_cast<std::uint32_t>(mesh.positions.size());
-        const float sign = use.flipped ? -1.0f : 1.0f;
-        mesh.positions.push_back(cap.positions[c]);
-        if (mesh.hasNormals()) mesh.normals.push_back(sign * cap.normals[c]);
-        if (mesh.hasUVs()) mesh.uvs.push_back(cap.uvs[c]);
-        if (mesh.hasTangents()) mesh.tangents.push_back(glm::vec4(glm::vec3(cap.tangents[c]), sign));
-        if (mesh.hasColors()) mesh.colors.emplace_back(1.0f);
-        return local[c];
-    };
-    for (std::uint32_t t : triangles) {
-        const auto& tri = cap.triangles[t];
-        const std::uint32_t a = vertexOf(tri[0]), b = vertexOf(tri[1]), c = vertexOf(tri[2]);
+    const auto base = static_cast<std::uint32_t>(mesh.positions.size());
+    const float sign = use.flipped ? -1.0f : 1.0f;
+    const bool normals = mesh.hasNormals(), uvs = mesh.hasUVs(), tangents = mesh.hasTangents();
+    for (const std::uint32_t c : region.vertices) mesh.positions.push_back(cap.positions[c]);
+    if (normals) {
+        for (const std::uint32_t c : region.vertices) mesh.normals.push_back(sign * cap.normals[c]);
+    }
+    if (uvs) {
+        for (const std::uint32_t c : region.vertices) mesh.uvs.push_back(cap.uvs[c]);
+    }
+    if (tangents) {
+        for (const std::uint32_t c : region.vertices) mesh.tangents.push_back(glm::vec4(glm::vec3(cap.tangents[c]), sign));
+    }
+    if (mesh.hasColors()) mesh.colors.insert(mesh.colors.end(), region.vertices.size(), glm::vec4(1.0f));
+    const auto first = static_cast<std::uint32_t>(mesh.triangleCount());
+    for (std::size_t i = 0; i < region.triangles.size(); ++i) {
+        const auto& tri = cap.triangles[region.triangles[i]];
+        const std::array<std::uint32_t, 3>& local = region.corners[i];
         const int loopCorners = (tri[0] < loopPoints) + (tri[1] < loopPoints) + (tri[2] < loopPoints);
-        if (loopCorners == 3) loopOnly.push_back(static_cast<std::uint32_t>(mesh.triangleCount()));
-        if (loopCorners >= 1) seam.push_back(static_cast<std::uint32_t>(mesh.triangleCount()));
+        const auto triangle = first + static_cast<std::uint32_t>(i);
+        if (loopCorners == 3) loopOnly.push_back(triangle);
+        if (loopCorners >= 1) seam.push_back(triangle);
         const glm::dvec3 &pa = cap.positions[tri[0]], &pb = cap.positions[tri[1]], &pc = cap.positions[tri[2]];
+        mesh.indices.push_back(base + local[0]);
         if (use.flipped) {
-            mesh.indices.insert(mesh.indices.end(), {a, c, b});
+            mesh.indices.push_back(base + local[2]);
+            mesh.indices.push_back(base + local[1]);
             moments += triangleMoments(pa, pc, pb, moments.reference);
         } else {
-            mesh.indices.insert(mesh.indices.end(), {a, b, c});
+            mesh.indices.push_back(base + local[1]);
+            mesh.indices.push_back(base + local[2]);
             moments += triangleMoments(pa, pb, pc, moments.reference);
         }
-        mesh.materials.push_back(MaterialSlot::Interior);
     }
-    for (std::uint32_t t : triangles) {
-        for (std::uint32_t c : cap.triangles[t]) local[c] = ~0u;
-    }
+    mesh.materials.insert(mesh.materials.end(), region.triangles.size(), MaterialSlot::Interior);
 }
 
 // Same three points, whatever the order (positions are bit-identical where they coincide).
@@ -586,21 +605,18 @@ MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::siz
             merged.moments += pieces[p].moments;
         }
     }
-    std::vector<std::vector<std::uint32_t>> regionTriangles(cap.regions.size());
-    for (std::uint32_t t = 0; t < cap.triangles.size(); ++t) regionTriangles[cap.triangleRegion[t]].push_back(t);
-    const std::vector<std::size_t> regionVertices = regionVertexCounts(cap, regionTriangles);
+    const std::vector<RegionMesh> regions = regionMeshes(cap);
     std::vector<std::array<std::size_t, 2>> extra(result.pieces.size(), {0, 0});  // vertices, triangles
     for (std::uint32_t p = 0; p < pieces.size(); ++p) {
         for (const CapUse& use : uses[p]) {
             std::array<std::size_t, 2>& room = extra[mergedOf.at(together.find(p))];
-            room[0] += regionVertices[use.region];
-            room[1] += regionTriangles[use.region].size();
+            room[0] += regions[use.region].vertices.size();
+            room[1] += regions[use.region].triangles.size();
         }
     }
     for (std::size_t m = 0; m < result.pieces.size(); ++m) {
         if (extra[m][1] > 0) reserveExtra(result.pieces[m].mesh, extra[m][0], extra[m][1]);
     }
-    std::vector<std::uint32_t> local(cap.positions.size(), ~0u);
     std::vector<std::vector<std::uint32_t>> loopOnlyCaps(result.pieces.size());
     // Each seam starts with the piece's cut triangles; appendCap adds its rim caps.
     std::vector<std::size_t> cutCounts(result.pieces.size());
@@ -611,7 +627,7 @@ MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::siz
         MergedPiece& merged = result.pieces[m];
         for (const CapUse& use : uses[p]) {
             const std::size_t before = merged.mesh.triangleCount();
-            appendCap(merged.mesh, merged.moments, cap, regionTriangles[use.region], use, local, loopOnlyCaps[m], seams[m]);
+            appendCap(merged.mesh, merged.moments, cap, regions[use.region], use, loopOnlyCaps[m], seams[m]);
             merged.capTriangles += merged.mesh.triangleCount() - before;
         }
     }

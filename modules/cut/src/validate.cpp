@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
 
 #include <glm/geometric.hpp>
 
@@ -296,8 +297,11 @@ namespace {
 
 /// Welded ids of the triangles' corners, 3 per triangle in order, by exact
 /// position (-0 and +0 are one point); compact, in first-occurrence order.
+/// Arrays without the zero fill a std::vector gives: every entry is written
+/// before it is read, and the seam check runs on every cut.
 struct CornerIds {
-    std::vector<std::uint32_t> ids;
+    std::unique_ptr<std::uint32_t[]> ids;
+    std::size_t cornerCount = 0;
     std::uint32_t pointCount = 0;
 };
 
@@ -309,10 +313,14 @@ CornerIds weldTriangleCorners(const Mesh& mesh, const std::vector<std::uint32_t>
     std::size_t size = 16;
     while (size <= cornerCount) size *= 2;  // never full, and points are far fewer than corners
     constexpr std::uint32_t kFree = ~0u;
-    std::vector<std::uint32_t> slotVertex(size, kFree);  // slot -> the first vertex met at its position
-    std::vector<std::uint32_t> slotId(size);
+    struct Slot {
+        std::uint32_t vertex;  ///< the first vertex met at the slot's position, kFree if none
+        std::uint32_t id;
+    };
+    std::vector<Slot> slots(size, Slot{kFree, 0});
     CornerIds welded;
-    welded.ids.resize(cornerCount);
+    welded.ids.reset(new std::uint32_t[cornerCount]);
+    welded.cornerCount = cornerCount;
     for (std::size_t i = 0; i < triangles.size(); ++i) {
         const std::uint32_t* corners = &mesh.indices[3 * std::size_t{triangles[i]}];
         for (std::size_t k = 0; k < 3; ++k) {
@@ -326,14 +334,11 @@ CornerIds weldTriangleCorners(const Mesh& mesh, const std::vector<std::uint32_t>
             std::uint64_t h = x * 0x9e3779b97f4a7c15ULL ^ y * 0xc2b2ae3d27d4eb4fULL ^ z * 0x165667b19e3779f9ULL;
             h ^= h >> 32;
             std::size_t slot = h & (size - 1);
-            while (slotVertex[slot] != kFree && slotVertex[slot] != vertex && mesh.positions[slotVertex[slot]] != p) {
+            while (slots[slot].vertex != kFree && slots[slot].vertex != vertex && mesh.positions[slots[slot].vertex] != p) {
                 slot = (slot + 1) & (size - 1);
             }
-            if (slotVertex[slot] == kFree) {
-                slotVertex[slot] = vertex;
-                slotId[slot] = welded.pointCount++;
-            }
-            welded.ids[3 * i + k] = slotId[slot];
+            if (slots[slot].vertex == kFree) slots[slot] = {vertex, welded.pointCount++};
+            welded.ids[3 * i + k] = slots[slot].id;
         }
     }
     return welded;
@@ -346,47 +351,67 @@ CornerIds weldTriangleCorners(const Mesh& mesh, const std::vector<std::uint32_t>
 // whose next point is its own. Around a closed manifold point each
 // triangle's next corner is exactly one other triangle's previous one;
 // following those links walks one fan, and a point whose links close into
-// more than one fan is pinched.
+// more than one fan is pinched. The corners of p are matched through a
+// table indexed by the other point and stamped with p, so a fan costs a
+// pass per corner, not one per pair of corners.
 SeamReport checkCorners(const CornerIds& welded, bool pinches) {
     struct Corner {
         std::uint32_t next, prev;
     };
-    const std::vector<std::uint32_t>& ids = welded.ids;
+    const std::uint32_t* ids = welded.ids.get();
+    const std::size_t cornerCount = welded.cornerCount;
     const std::uint32_t pointCount = welded.pointCount;
-    std::vector<std::uint32_t> groupBegin(std::size_t{pointCount} + 1, 0);
-    for (std::uint32_t id : ids) ++groupBegin[id + 1];
-    for (std::size_t p = 0; p < pointCount; ++p) groupBegin[p + 1] += groupBegin[p];
-    std::vector<Corner> grouped(ids.size());
-    std::vector<std::uint32_t> fill(groupBegin.begin(), groupBegin.end() - 1);
-    for (std::size_t t = 0; t < ids.size(); t += 3) {
+    // groupStart[p] counts down to the start of p's group as its corners are placed.
+    std::vector<std::uint32_t> groupStart(std::size_t{pointCount} + 1, 0);
+    for (std::size_t c = 0; c < cornerCount; ++c) ++groupStart[ids[c] + 1];
+    for (std::size_t p = 0; p < pointCount; ++p) groupStart[p + 1] += groupStart[p];
+    for (std::size_t p = 0; p < pointCount; ++p) groupStart[p] = groupStart[p + 1];
+    const std::unique_ptr<Corner[]> grouped(new Corner[cornerCount]);
+    for (std::size_t t = 0; t < cornerCount; t += 3) {
         const std::uint32_t a = ids[t], b = ids[t + 1], c = ids[t + 2];
-        grouped[fill[a]++] = {b, c};
-        grouped[fill[b]++] = {c, a};
-        grouped[fill[c]++] = {a, b};
+        grouped[--groupStart[a]] = {b, c};
+        grouped[--groupStart[b]] = {c, a};
+        grouped[--groupStart[c]] = {a, b};
     }
+    // Per other point q, for the fan of point `stamp`: how many corners go on to q, and which corner
+    // comes from q (kMany: more than one).
+    constexpr std::uint32_t kNone = ~0u, kMany = ~0u - 1;
+    struct Neighbour {
+        std::uint32_t nextStamp, nextUses, prevStamp, prevCorner;
+    };
+    const std::unique_ptr<Neighbour[]> around(new Neighbour[pointCount]);
+    std::fill_n(around.get(), pointCount, Neighbour{kNone, 0, kNone, kNone});
     SeamReport report;
     std::vector<std::uint32_t> link;
     for (std::uint32_t p = 0; p < pointCount; ++p) {
-        const std::uint32_t begin = groupBegin[p], count = groupBegin[p + 1] - begin;
-        const Corner* fan = grouped.data() + begin;
+        const std::uint32_t begin = groupStart[p], count = groupStart[p + 1] - begin;
+        const Corner* fan = grouped.get() + begin;
+        for (std::uint32_t i = 0; i < count; ++i) {
+            Neighbour& next = around[fan[i].next];
+            if (fan[i].next == p) ++report.overusedEdges;
+            if (next.nextStamp != p) {
+                next.nextStamp = p;
+                next.nextUses = 1;
+            } else if (++next.nextUses == 2) {
+                ++report.overusedEdges;  // its second use
+            }
+            Neighbour& prev = around[fan[i].prev];
+            if (prev.prevStamp != p) {
+                prev.prevStamp = p;
+                prev.prevCorner = i;
+            } else {
+                prev.prevCorner = kMany;
+            }
+        }
+        if (!pinches) continue;
         if (link.size() < count) link.resize(count);
         bool complete = true;
-        // One look at every pair: earlier uses of i's edge, and the corners whose previous point is i's next.
-        for (std::uint32_t i = 0; i < count; ++i) {
-            const std::uint32_t next = fan[i].next;
-            std::uint32_t earlier = 0, links = 0;
-            for (std::uint32_t j = 0; j < count; ++j) {
-                earlier += j < i && fan[j].next == next;
-                if (fan[j].prev == next) {
-                    link[i] = j;
-                    ++links;
-                }
-            }
-            if (next == p) ++report.overusedEdges;
-            if (earlier == 1) ++report.overusedEdges;  // its second use
-            complete = complete && links == 1;
+        for (std::uint32_t i = 0; i < count && complete; ++i) {
+            const Neighbour& next = around[fan[i].next];
+            complete = next.prevStamp == p && next.prevCorner != kMany;
+            link[i] = next.prevCorner;
         }
-        if (!pinches || !complete) continue;
+        if (!complete) continue;
         std::uint32_t walked = 0;
         std::uint32_t at = 0;
         do {
