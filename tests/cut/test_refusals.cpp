@@ -44,6 +44,15 @@ const HardCut kHardCuts[] = {
     // saved failures on file meshes these two are still refused after them.
     {"soak_xyz_cube_334323", "xyz-calibration-cube-20mm.stl", "xyz_cube_seed_334323_geometry_failure.json"},
     {"soak_xyz_cube_396770", "xyz-calibration-cube-20mm.stl", "xyz_cube_seed_396770_cap_failure.json"},
+    // The soak of seeds 7,000,001-7,308,810 after the flat-lens and
+    // degenerate-cap fixes: its three failures, each refused the same way
+    // before them. The cube's 32 screen points do not cross, but the cubic
+    // fitted to them does (a small loop at u 0.363-0.373), so three sheets
+    // of the surface cross one triangle and two of them cross there:
+    // SelfIntersectingStroke, by the policy for strokes crossing over the mesh.
+    {"soak_rock_7255571", "rock.glb", "rock_seed_7255571_geometry_failure.json"},
+    {"soak_crate_7287315", "crate.glb", "crate_seed_7287315_geometry_failure.json"},
+    {"soak_xyz_cube_7250107", "xyz-calibration-cube-20mm.stl", "xyz_cube_seed_7250107_chords_cross.json"},
 };
 
 class HardCutIsSafe : public ::testing::TestWithParam<HardCut> {};
@@ -74,7 +83,8 @@ TEST_P(HardCutIsSafe, GivesValidPiecesOrADocumentedRefusal) {
         test::expectValidSolidCut(input, surface.surface, result, c.name);
         return;
     }
-    const std::set<CutStatus> documented{CutStatus::GeometryFailure, CutStatus::CapFailure, CutStatus::EndsInsideMesh};
+    const std::set<CutStatus> documented{CutStatus::GeometryFailure, CutStatus::CapFailure, CutStatus::EndsInsideMesh,
+                                         CutStatus::SelfIntersectingStroke};
     EXPECT_EQ(documented.count(result.status), 1u) << toString(result.status);
     EXPECT_TRUE(result.pieces.empty()) << "a refusal returns no pieces";
     EXPECT_FALSE(result.message.empty()) << "a refusal says why";
