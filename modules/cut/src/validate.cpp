@@ -64,11 +64,6 @@ double surfaceArea(const Mesh& mesh) {
 
 namespace {
 
-// Six times the signed volume of the tetrahedron (reference, a, b, c), for
-// points taken about the reference; its first moment is that times the sum
-// of the points, over 24.
-double sixVolume(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) { return glm::dot(a, glm::cross(b, c)); }
-
 VolumeMoments volumeMoments(const Mesh& mesh) {
     const BoundingBox box = boundingBox(mesh);
     if (!box.valid) return {};
@@ -84,6 +79,7 @@ VolumeMoments volumeMoments(const Mesh& mesh, const glm::dvec3& reference) {
         const glm::dvec3 a = mesh.positions[mesh.indices[3 * t]] - m.reference;
         const glm::dvec3 b = mesh.positions[mesh.indices[3 * t + 1]] - m.reference;
         const glm::dvec3 c = mesh.positions[mesh.indices[3 * t + 2]] - m.reference;
+        // The tetrahedron (reference, a, b, c): its first moment is six volumes times the sum of its points, over 24.
         const double six = sixVolume(a, b, c);
         m.volume += six;
         m.firstMoment += six * (a + b + c);
@@ -91,13 +87,6 @@ VolumeMoments volumeMoments(const Mesh& mesh, const glm::dvec3& reference) {
     m.firstMoment /= 24.0;
     m.volume /= 6.0;
     return m;
-}
-
-VolumeMoments triangleMoments(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
-                              const glm::dvec3& reference) {
-    const glm::dvec3 ra = a - reference, rb = b - reference, rc = c - reference;
-    const double six = sixVolume(ra, rb, rc);
-    return {six / 6.0, six * (ra + rb + rc) / 24.0, reference};
 }
 
 VolumeProperties volumeProperties(const VolumeMoments& m) {

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include "freecut/cut/mesh.h"
@@ -81,9 +82,18 @@ struct VolumeMoments {
     }
 };
 [[nodiscard]] VolumeMoments volumeMoments(const Mesh& mesh, const glm::dvec3& reference);
-/// One triangle a, b, c (counter-clockwise seen from outside).
-[[nodiscard]] VolumeMoments triangleMoments(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
-                                            const glm::dvec3& reference);
+/// Six times the signed volume of the tetrahedron (origin, a, b, c).
+[[nodiscard]] inline double sixVolume(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+    return glm::dot(a, glm::cross(b, c));
+}
+/// One triangle a, b, c (counter-clockwise seen from outside). Inline: the
+/// split and the merge call it for every triangle they make.
+[[nodiscard]] inline VolumeMoments triangleMoments(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                                                   const glm::dvec3& reference) {
+    const glm::dvec3 ra = a - reference, rb = b - reference, rc = c - reference;
+    const double six = sixVolume(ra, rb, rc);
+    return {six / 6.0, six * (ra + rb + rc) / 24.0, reference};
+}
 /// Volume and centroid from moments (centroid = reference if the volume is 0).
 [[nodiscard]] VolumeProperties volumeProperties(const VolumeMoments& moments);
 
