@@ -1,4 +1,4 @@
-// slicebench [--scene NAME] [--stroke freeform|straight] [--runs N] [--timing-only] [--csv FILE] [--sweep FILE]
+// slicebench [--scene NAME] [--stroke freeform|straight] [--runs N] [--timing-only] [--serial] [--csv FILE] [--sweep FILE]
 //
 // The paper's Table 2 (milliseconds per stage, candidate faces) and Table 3
 // (intersection points and degenerate faces against the same curve
@@ -19,6 +19,11 @@
 // --timing-only runs just the warm-up and the timed cuts of Table 2 (no
 // peak memory, no baselines), so that a profiler sees the cut alone:
 //   valgrind --tool=callgrind slicebench --scene armadillo --stroke freeform --runs 1 --timing-only
+//
+// The cut builds its caps on a second thread beside the split
+// (CutOptions::parallel): a stage's time is its own, so split + caps can
+// exceed what they add to the total. --serial cuts on one thread, for the
+// comparison; "CPU total" is both threads' CPU time.
 
 #include <algorithm>
 #include <charconv>
@@ -58,6 +63,7 @@ struct Arguments {
     std::string sweep;
     std::string stroke;        ///< empty: both kinds
     bool timingOnly = false;
+    bool serial = false;  ///< CutOptions::parallel = false
 };
 
 struct Spread {
@@ -72,14 +78,15 @@ Spread spreadOf(std::vector<double> values) {
 
 struct StageSpreads {
     Spread ruledSurface, candidates, intersection, split, caps, merge, total;
-    /// The same cuts' CPU time (this thread's): on a shared machine it leaves
-    /// out the time other processes held the core.
+    /// The same cuts' CPU time (the process's: the cut's helper thread
+    /// included): on a shared machine it leaves out the time other processes
+    /// held the cores.
     Spread cpu;
 };
 
-double threadCpuMilliseconds() {
+double processCpuMilliseconds() {
     timespec now{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
     return 1e3 * double(now.tv_sec) + 1e-6 * double(now.tv_nsec);
 }
 
@@ -111,9 +118,9 @@ StageSpreads timeCuts(const freecut::Mesh& mesh, const freecut::PreparedMesh& pr
     std::vector<double> stages[7], cpu;
     (void)freecut::cutMesh(mesh, prepared, stroke, options);  // warm-up
     for (int r = 0; r < runs; ++r) {
-        const double cpuStart = threadCpuMilliseconds();
+        const double cpuStart = processCpuMilliseconds();
         const StageTimings ms = freecut::cutMesh(mesh, prepared, stroke, options).stats.ms;
-        cpu.push_back(threadCpuMilliseconds() - cpuStart);
+        cpu.push_back(processCpuMilliseconds() - cpuStart);
         const double values[7] = {ms.ruledSurface, ms.candidates, ms.intersection, ms.split, ms.caps, ms.merge, ms.total};
         for (int k = 0; k < 7; ++k) stages[k].push_back(values[k]);
     }
@@ -134,7 +141,7 @@ double medianIntersectionMs(const freecut::Mesh& mesh, const freecut::PreparedMe
 }
 
 Row benchScene(const std::string& scene, const std::string& strokeName, const freecut::Mesh& mesh,
-               const freecut::Stroke& stroke, int runs, bool timingOnly) {
+               const freecut::Stroke& stroke, int runs, bool timingOnly, const CutOptions& options) {
     Row row;
     row.scene = scene;
     row.stroke = strokeName;
@@ -142,7 +149,6 @@ Row benchScene(const std::string& scene, const std::string& strokeName, const fr
     const auto prepareStart = std::chrono::steady_clock::now();
     const freecut::PreparedMesh prepared = freecut::prepareMesh(mesh);
     row.prepareMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - prepareStart).count();
-    const CutOptions options;
     const CutResult first = freecut::cutMesh(mesh, prepared, stroke, options);
     row.status = freecut::toString(first.status);
     row.candidates = first.stats.candidateFaces;
@@ -229,6 +235,8 @@ int parseArguments(int argc, char** argv, Arguments& args) {
         const std::string a = argv[i];
         if (a == "--timing-only") {
             args.timingOnly = true;
+        } else if (a == "--serial") {
+            args.serial = true;
         } else if ((a == "--scene" || a == "--stroke" || a == "--runs" || a == "--csv" || a == "--sweep") && i + 1 < argc) {
             const std::string v = argv[++i];
             if (a == "--scene") args.scene = v;
@@ -244,7 +252,7 @@ int parseArguments(int argc, char** argv, Arguments& args) {
             }
         } else {
             std::fprintf(stderr,
-                         "usage: slicebench [--scene NAME] [--stroke freeform|straight] [--runs N] [--timing-only] "
+                         "usage: slicebench [--scene NAME] [--stroke freeform|straight] [--runs N] [--timing-only] [--serial] "
                          "[--csv FILE] [--sweep FILE]\n");
             return 2;
         }
@@ -264,6 +272,8 @@ int runSweep(const std::filesystem::path& root, const Arguments& args) {
         return 1;
     }
     std::ofstream out(args.sweep);
+    CutOptions options;
+    options.parallel = !args.serial;
     out << "triangles,candidates,split_ms,caps_ms,merge_ms,total_ms,total_min_ms,total_max_ms,mesh_bytes,peak_bytes,"
            "cpu_total_ms\n";
     for (const int bands : kSweepBands) {
@@ -271,15 +281,15 @@ int runSweep(const std::filesystem::path& root, const Arguments& args) {
         std::fprintf(stderr, "\rslicebench: sweep %zu triangles          ", mesh.triangleCount());
         const freecut::PreparedMesh prepared = freecut::prepareMesh(mesh);
         const freecut::Stroke& stroke = strokes.strokes.front();
-        const CutResult first = freecut::cutMesh(mesh, prepared, stroke);
+        const CutResult first = freecut::cutMesh(mesh, prepared, stroke, options);
         if (first.status != freecut::CutStatus::Cut) {
             std::fprintf(stderr, "\nslicebench: sweep at %zu triangles: %s\n", mesh.triangleCount(), first.message.c_str());
             return 1;
         }
-        const StageSpreads ms = timeCuts(mesh, prepared, stroke, CutOptions{}, args.runs);
+        const StageSpreads ms = timeCuts(mesh, prepared, stroke, options, args.runs);
         out << mesh.triangleCount() << ',' << first.stats.candidateFaces << ',' << ms.split.median << ','
             << ms.caps.median << ',' << ms.merge.median << ',' << ms.total.median << ',' << ms.total.min << ','
-            << ms.total.max << ',' << meshBytes(mesh) << ',' << peakCutBytes(mesh, prepared, stroke, CutOptions{})
+            << ms.total.max << ',' << meshBytes(mesh) << ',' << peakCutBytes(mesh, prepared, stroke, options)
             << ',' << ms.cpu.median << '\n';
     }
     std::fprintf(stderr, "\n");
@@ -316,6 +326,8 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "slicebench: cannot read tools/bench/scenes.json\n");
         return 1;
     }
+    CutOptions options;
+    options.parallel = !args.serial;
     std::vector<Row> rows;
     std::size_t index = 0;
     for (const auto& [scene, path] : scenes.items()) {
@@ -336,7 +348,7 @@ int main(int argc, char** argv) {
                 std::fprintf(stderr, "\nslicebench: %s\n", strokes.error.c_str());
                 return 1;
             }
-            rows.push_back(benchScene(scene, kind, mesh.mesh, strokes.strokes.front(), args.runs, args.timingOnly));
+            rows.push_back(benchScene(scene, kind, mesh.mesh, strokes.strokes.front(), args.runs, args.timingOnly, options));
         }
     }
     std::fprintf(stderr, "\n");

@@ -4,7 +4,9 @@ file(GLOB FREECUT_CUT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/
 add_library(freecut_cut STATIC ${FREECUT_CUT_SOURCES})
 add_library(freecut::cut ALIAS freecut_cut)
 target_include_directories(freecut_cut PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(freecut_cut PUBLIC glm::glm PRIVATE freecut_warnings)
+# Threads: the helper thread that builds the caps beside the split (src/background.cpp).
+find_package(Threads REQUIRED)
+target_link_libraries(freecut_cut PUBLIC glm::glm Threads::Threads PRIVATE freecut_warnings)
 if(FREECUT_ASSERTS)
   target_compile_definitions(freecut_cut PUBLIC FREECUT_ENABLE_ASSERTS=1)
 endif()

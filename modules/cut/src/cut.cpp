@@ -12,7 +12,7 @@
 #include "freecut/cut/repair.h"
 #include "freecut/cut/split.h"
 
-#include "radix_sort.h"
+#include "background.h"
 
 namespace freecut {
 
@@ -50,82 +50,10 @@ CutResult failure(CutResult result, CutStatus status, std::string message) {
 
 // The side of an equilateral triangle with the mean area of the crossed
 // triangles: cap triangles come out about as large as the mesh's at the cut.
-double typicalEdgeLength(const SplitResult& split) {
-    if (split.splitTriangles == 0) return 0.0;
-    const double meanArea = split.splitArea / double(split.splitTriangles);
+double typicalEdgeLength(const SplitBoundary& boundary) {
+    if (boundary.splitTriangles == 0) return 0.0;
+    const double meanArea = boundary.splitArea / double(boundary.splitTriangles);
     return std::sqrt(4.0 * meanArea / std::sqrt(3.0));
-}
-
-// Piece vertex -> cap vertex for a piece's loop vertices: open addressing
-// over those alone (a piece has tens of thousands of vertices, its loops a
-// few hundred), Fibonacci hashing into a power-of-two table at most half full.
-class LoopVertexTable {
-public:
-    static constexpr std::uint32_t kNone = ~0u;
-
-    LoopVertexTable(const SplitPiece& piece, const std::vector<std::uint32_t>& loopOffset) {
-        std::size_t count = 0;
-        for (const PieceLoop& loop : piece.loops) count += loop.vertices.size();
-        int bits = 4;
-        while ((std::size_t{1} << bits) < 2 * count) ++bits;
-        shift_ = 64 - bits;
-        keys_.assign(std::size_t{1} << bits, kNone);
-        values_.resize(keys_.size());
-        for (const PieceLoop& loop : piece.loops) {
-            for (std::uint32_t i = 0; i < loop.vertices.size(); ++i) {
-                const std::size_t slot = slotOf(loop.vertices[i]);
-                if (keys_[slot] != kNone) continue;  // a vertex on two nodes keeps its first
-                keys_[slot] = loop.vertices[i];
-                values_[slot] = loopOffset[loop.loop] + i;
-            }
-        }
-    }
-
-    /// The cap vertex of a loop vertex, kNone for any other vertex.
-    [[nodiscard]] std::uint32_t find(std::uint32_t vertex) const {
-        const std::size_t slot = slotOf(vertex);
-        return keys_[slot] == kNone ? kNone : values_[slot];
-    }
-
-private:
-    // The key's slot, or the empty slot where it would go.
-    [[nodiscard]] std::size_t slotOf(std::uint32_t vertex) const {
-        const std::size_t mask = keys_.size() - 1;
-        std::size_t slot = static_cast<std::size_t>((vertex * 0x9e3779b97f4a7c15ULL) >> shift_);
-        while (keys_[slot] != kNone && keys_[slot] != vertex) slot = (slot + 1) & mask;
-        return slot;
-    }
-
-    int shift_ = 60;
-    std::vector<std::uint32_t> keys_;
-    std::vector<std::uint32_t> values_;
-};
-
-// Edges of the pieces' re-triangulated triangles that join two loop points
-// which are not neighbours on a loop, as cap vertex indices (loop by loop).
-std::vector<std::array<std::uint32_t, 2>> edgesBetweenLoopPoints(const SplitResult& split, const LoopGeometry& loops) {
-    const std::vector<std::uint32_t> loopOffset = loops.offsets();
-    std::vector<std::array<std::uint32_t, 2>> edges;
-    for (const SplitPiece& piece : split.pieces) {
-        const LoopVertexTable capIndex(piece, loopOffset);
-        for (std::uint32_t t : piece.cutTriangles) {
-            const std::array<std::uint32_t, 3> cap{capIndex.find(piece.mesh.indices[3 * t]),
-                                                   capIndex.find(piece.mesh.indices[3 * t + 1]),
-                                                   capIndex.find(piece.mesh.indices[3 * t + 2])};
-            for (int k = 0; k < 3; ++k) {
-                const std::uint32_t a = cap[k], b = cap[(k + 1) % 3];
-                if (a == LoopVertexTable::kNone || b == LoopVertexTable::kNone) continue;
-                edges.push_back({std::min(a, b), std::max(a, b)});
-            }
-        }
-    }
-    // By (lower, higher) cap vertex: a radix sort, the keys sharing their upper bytes.
-    std::vector<std::array<std::uint32_t, 2>> scratch;
-    detail::radixSort(edges, scratch, [](const std::array<std::uint32_t, 2>& e) {
-        return (std::uint64_t{e[0]} << 32) | e[1];
-    });
-    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-    return edges;
 }
 
 // Every cap triangle is created twice, once for the piece on each side.
@@ -211,29 +139,37 @@ constexpr double kCapTrianglesPerCutTriangle = 2.0;
 enum class SeamOutcome { Closed, Open, Failed };
 
 /// The caps at grid level `level` (each level's grid twice as fine as the
-/// last) and their statistics; the merge tries of one level share them.
-CapResult capsAtLevel(const RuledSurface& surface, const LoopGeometry& loops, const SplitResult& split,
-                      const BoundingBox& box, const CutOptions& options, int level, CutResult& result) {
+/// last), with the milliseconds they took; the merge tries of one level
+/// share them. Reads its arguments only, so it runs beside the split.
+struct TimedCaps {
+    CapResult caps;
+    double ms = 0.0;
+};
+TimedCaps capsAtLevel(const RuledSurface& surface, const LoopGeometry& loops, const SplitBoundary& boundary,
+                      const BoundingBox& box, const CutOptions& options, int level) {
     const Clock::time_point stage = Clock::now();
     CapOptions capOptions;
     const double finer = std::ldexp(1.0, -level);
     capOptions.resolution = options.capResolution > 0 ? (options.capResolution << level) : 0;
     capOptions.uvScale = options.capUvScale;
-    capOptions.automaticSpacing = typicalEdgeLength(split) * finer;
+    capOptions.automaticSpacing = typicalEdgeLength(boundary) * finer;
     // The bending spacing grows as the square root of the tolerance: a
     // quarter of it halves the spacing on a retry, as for automaticSpacing.
     capOptions.chordTolerance = options.chordTolerance * box.diagonal() * finer * finer;
-    capOptions.degenerateArea = degenerateAreaThreshold(box);
-    CapResult caps = buildCaps(surface, loops, split.loopSegmentNormals, edgesBetweenLoopPoints(split, loops), capOptions);
-    result.stats.ms.caps += millisecondsSince(stage);
-    if (caps.status == CapStatus::Ok) {
-        result.stats.capVertices = caps.cap.gridVertices;
-        result.capPositions = caps.cap.positions;
-        result.capParameters = caps.cap.parameters;
-        result.stats.degenerateFaces =
-            split.degenerateTriangles + countDegenerateCapTriangles(caps.cap, degenerateAreaThreshold(box));
-    }
-    return caps;
+    TimedCaps timed{buildCaps(surface, loops, boundary.loopSegmentNormals, boundary.loopPointEdges, capOptions), 0.0};
+    timed.ms = millisecondsSince(stage);
+    return timed;
+}
+
+/// The caps' statistics in the result (the split's are there already).
+void recordCaps(const TimedCaps& timed, const SplitResult& split, const BoundingBox& box, CutResult& result) {
+    result.stats.ms.caps += timed.ms;
+    if (timed.caps.status != CapStatus::Ok) return;
+    const Cap& cap = timed.caps.cap;
+    result.stats.capVertices = cap.gridVertices;
+    result.capPositions = cap.positions;
+    result.capParameters = cap.parameters;
+    result.stats.degenerateFaces = split.degenerateTriangles + countDegenerateCapTriangles(cap, degenerateAreaThreshold(box));
 }
 
 /// The merge of one try; fills result.pieces (with volumes). Open: a piece
@@ -340,8 +276,22 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
     stage = Clock::now();
     PieceRoom room;
     if (options.caps) room = {kCapVerticesPerCutTriangle, kCapTrianglesPerCutTriangle};
-    SplitResult split = splitMesh(mesh, welding, prepared.topology, paths, degenerateAreaThreshold(box), room);
+    // The first grid's caps are built beside the rest of the split, from
+    // their own copy of its boundary (the split goes on changing its result).
+    SplitBoundary capBoundary;
+    TimedCaps caps;
+    detail::BackgroundTask capsTask;
+    SplitBoundaryCallback startCaps;
+    if (options.caps) {
+        startCaps = [&](const SplitBoundary& boundary) {
+            capBoundary = boundary;
+            capsTask.start(options.parallel, [&] { caps = capsAtLevel(surface, loops, capBoundary, box, options, 0); });
+        };
+    }
+    const double degenerateArea = degenerateAreaThreshold(box);
+    SplitResult split = splitMesh(mesh, welding, prepared.topology, paths, degenerateArea, room, startCaps);
     result.stats.ms.split = millisecondsSince(stage);
+    capsTask.join();
     if (split.status == SplitStatus::SelfIntersecting) {
         return failure(std::move(result), CutStatus::SelfIntersectingStroke,
                        "the stroke crosses itself over the mesh; draw it without a loop");
@@ -350,21 +300,23 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
         return failure(std::move(result), CutStatus::GeometryFailure, "a crossed triangle could not be subdivided");
     }
     result.stats.degenerateFaces = split.degenerateTriangles;
-    result.stats.splitTriangles = split.splitTriangles;
+    result.stats.splitTriangles = split.boundary.splitTriangles;
     if (options.caps) {
         // A cap grid can fold onto a face where the loop runs along it; a
         // finer grid separates them. The split is redone for each try (the
         // merge consumes its pieces), the caps once per grid (both merge
         // tries use them); only a failed try costs anything.
-        CapResult caps;
         for (int attempt = 0;; ++attempt) {
-            if (attempt > 0) split = splitMesh(mesh, welding, prepared.topology, paths, degenerateAreaThreshold(box), room);
+            if (attempt > 0) split = splitMesh(mesh, welding, prepared.topology, paths, degenerateArea, room);
             if (attempt % kMergeTries == 0) {
-                caps = capsAtLevel(surface, loops, split, box, options, attempt / kMergeTries, result);
-                if (caps.status != CapStatus::Ok) return failure(std::move(result), CutStatus::CapFailure, caps.message);
+                if (attempt > 0) caps = capsAtLevel(surface, loops, split.boundary, box, options, attempt / kMergeTries);
+                recordCaps(caps, split, box, result);
+                if (caps.caps.status != CapStatus::Ok) {
+                    return failure(std::move(result), CutStatus::CapFailure, caps.caps.message);
+                }
             }
             const SeamOutcome outcome =
-                mergeAndCheck(caps.cap, split, paths.loops.size(), box, attempt % kMergeTries == 1, result);
+                mergeAndCheck(caps.caps.cap, split, paths.loops.size(), box, attempt % kMergeTries == 1, result);
             if (outcome == SeamOutcome::Closed) break;
             if (outcome == SeamOutcome::Failed) return result;
             if (attempt + 1 == kCapAttempts * kMergeTries) {

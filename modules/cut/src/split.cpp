@@ -545,9 +545,9 @@ SplitStatus subdivideTriangle(SplitContext& ctx, const Welding& welding, const C
         }
     }
     ctx.replaced[t] = 1;
-    result.splitArea += triangleArea(ctx.input, t);
+    result.boundary.splitArea += triangleArea(ctx.input, t);
     result.newTriangles += ctx.scratch.triangles.size();
-    ++result.splitTriangles;
+    ++result.boundary.splitTriangles;
     return SplitStatus::Ok;
 }
 
@@ -566,9 +566,13 @@ public:
           inputWelded_(static_cast<std::uint32_t>(topology.aroundBegin.size() - 1)),
           triangleCount_(inputTriangles_ + static_cast<std::uint32_t>(newIndices.size() / 3)) {}
 
-    void run(const CutPaths& paths, const PieceRoom& room, SplitResult& result) {
+    void run(const CutPaths& paths, const PieceRoom& room, const SplitBoundaryCallback& onBoundary,
+             SplitResult& result) {
         findLoopTriangles();
         collectFanEdges();
+        findSegmentNormals(paths, result.boundary);
+        findLoopPointEdges(paths, result.boundary);
+        if (onBoundary) onBoundary(result.boundary);
         splitFans();
         labelPieces();
         buildPieces(room, result);
@@ -1010,31 +1014,83 @@ private:
         }
     }
 
-    // For every loop and each side of it: the piece on that side and its vertex per node.
-    void attachLoops(const CutPaths& paths, SplitResult& result) {
-        result.loopSegmentNormals.resize(paths.loops.size());
+    // The two fan edges of loop segment wa-wb (an empty range when it is not exactly two).
+    [[nodiscard]] std::pair<const FanEdge*, const FanEdge*> segmentEdges(std::uint32_t wa, std::uint32_t wb) const {
+        const auto range = std::equal_range(fanEdges_.begin(), fanEdges_.end(), FanEdge{pairKey(wa, wb), 0, 0, 0},
+                                            [](const FanEdge& x, const FanEdge& y) { return x.key < y.key; });
+        if (range.second - range.first != 2) return {nullptr, nullptr};
+        return {&*range.first, &*range.first + 2};
+    }
+
+    void findSegmentNormals(const CutPaths& paths, SplitBoundary& boundary) const {
+        boundary.loopSegmentNormals.resize(paths.loops.size());
         for (std::uint32_t l = 0; l < paths.loops.size(); ++l) {
             const std::vector<PathNode>& nodes = paths.loops[l].nodes;
             const std::size_t n = nodes.size();
-            result.loopSegmentNormals[l].assign(n, glm::dvec3(0.0));
+            std::vector<glm::dvec3>& normals = boundary.loopSegmentNormals[l];
+            normals.assign(n, glm::dvec3(0.0));
+            for (std::size_t i = 0; i < n; ++i) {
+                const std::uint32_t wa = refined_.weldedOf(nodes[i]), wb = refined_.weldedOf(nodes[(i + 1) % n]);
+                const auto [first, last] = segmentEdges(wa, wb);
+                for (const FanEdge* e = first; e != last; ++e) {
+                    if (e->from == wa) normals[i] = loopTriangleNormal(e->localTriangle);
+                }
+            }
+        }
+    }
+
+    // The new triangles' edges between loop points, by a sorted table of
+    // (welded id, loop point) with each id's first point.
+    void findLoopPointEdges(const CutPaths& paths, SplitBoundary& boundary) {
+        std::vector<std::uint64_t> pointOf;
+        std::uint32_t point = 0;
+        for (const CutLoopNodes& loop : paths.loops) {
+            for (const PathNode& node : loop.nodes) pointOf.push_back((std::uint64_t{refined_.weldedOf(node)} << 32) | point++);
+        }
+        detail::radixSort(pointOf, sortScratch_);  // stable: an id's first point first
+        auto loopPoint = [&](std::uint32_t welded) {
+            const auto it = std::lower_bound(pointOf.begin(), pointOf.end(), std::uint64_t{welded} << 32);
+            return static_cast<std::uint32_t>(*it);
+        };
+        std::vector<std::array<std::uint32_t, 2>>& edges = boundary.loopPointEdges;
+        for (std::uint32_t t = inputTriangles_; t < triangleCount_; ++t) {
+            std::array<std::uint32_t, 3> welded{};
+            for (int k = 0; k < 3; ++k) welded[k] = refined_.welded(madeCorner(t, k));
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t wa = welded[k], wb = welded[(k + 1) % 3];
+                if (!onLoop_[wa] || !onLoop_[wb]) continue;
+                const std::uint32_t a = loopPoint(wa), b = loopPoint(wb);
+                edges.push_back({std::min(a, b), std::max(a, b)});
+            }
+        }
+        std::vector<std::array<std::uint32_t, 2>> scratch;
+        detail::radixSort(edges, scratch, [](const std::array<std::uint32_t, 2>& e) {
+            return (std::uint64_t{e[0]} << 32) | e[1];
+        });
+        edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    }
+
+    // For every loop and each side of it: the piece on that side and its vertex per node.
+    void attachLoops(const CutPaths& paths, SplitResult& result) {
+        for (std::uint32_t l = 0; l < paths.loops.size(); ++l) {
+            const std::vector<PathNode>& nodes = paths.loops[l].nodes;
+            const std::size_t n = nodes.size();
             std::array<PieceLoop, 2> sides;
             std::array<std::int64_t, 2> piece{-1, -1};
             bool consistent = true;
             for (std::size_t i = 0; i < n && consistent; ++i) {
                 const std::uint32_t wa = refined_.weldedOf(nodes[i]), wb = refined_.weldedOf(nodes[(i + 1) % n]);
-                const auto range = std::equal_range(fanEdges_.begin(), fanEdges_.end(), FanEdge{pairKey(wa, wb), 0, 0, 0},
-                                                    [](const FanEdge& x, const FanEdge& y) { return x.key < y.key; });
-                if (range.second - range.first != 2) {
+                const auto [first, last] = segmentEdges(wa, wb);
+                if (first == nullptr) {
                     consistent = false;
                     break;
                 }
-                for (auto it = range.first; it != range.second; ++it) {
+                for (const FanEdge* it = first; it != last; ++it) {
                     const std::uint32_t t = loopTriangles_[it->localTriangle];
                     const bool forward = it->from == wa;
                     const int side = forward ? 0 : 1;
                     const int cornerA = forward ? it->corner : (it->corner + 1) % 3;
                     const std::int64_t p = rank_[pieceOf(t, it->localTriangle)];
-                    if (side == 0) result.loopSegmentNormals[l][i] = loopTriangleNormal(it->localTriangle);
                     if (piece[side] < 0) piece[side] = p;
                     if (piece[side] != p) consistent = false;
                     sides[side].vertices.push_back(loopCorners_[3 * it->localTriangle + cornerA]);
@@ -1287,7 +1343,7 @@ SplitTopology splitTopology(const Mesh& mesh, const Welding& welding, const Boun
 }
 
 SplitResult splitMesh(const Mesh& mesh, const Welding& welding, const SplitTopology& topology, const CutPaths& paths,
-                      double degenerateArea, const PieceRoom& room) {
+                      double degenerateArea, const PieceRoom& room, const SplitBoundaryCallback& onBoundary) {
     FREECUT_ASSERT(paths.status == CutPathStatus::Ok, "splitMesh needs closed cut paths");
     SplitResult result;
     SplitContext ctx{mesh, paths, RefinedMesh(mesh, welding, paths),
@@ -1315,7 +1371,7 @@ SplitResult splitMesh(const Mesh& mesh, const Welding& welding, const SplitTopol
     }
     PieceSeparator separator(ctx.refined, topology, ctx.replaced, ctx.newIndices, ctx.newMaterials, ctx.markedEdges,
                              std::move(replacedList));
-    separator.run(paths, room, result);
+    separator.run(paths, room, onBoundary, result);
     return result;
 }
 

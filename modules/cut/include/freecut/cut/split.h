@@ -5,7 +5,9 @@
 // triangle fan around it) and taken apart into its connected components.
 // Attributes are interpolated onto new vertices (normals renormalised).
 
+#include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -45,17 +47,34 @@ struct SplitPiece {
     VolumeMoments moments;
 };
 
+/// What the caps need from the split, known once the crossed triangles are
+/// re-triangulated and before the pieces are taken apart, so that a caller
+/// can build the caps beside the rest of the split (splitMesh's onBoundary).
+struct SplitBoundary {
+    std::size_t splitTriangles = 0;  ///< input triangles that were subdivided
+    double splitArea = 0.0;          ///< their total area
+    /// Per loop, per segment (node i to i+1): the mesh's normal there (the
+    /// side-0 triangle's, not normalised), for the caps' inside check; zero
+    /// where the segment is not an edge of exactly two triangles.
+    std::vector<std::vector<glm::dvec3>> loopSegmentNormals;
+    /// Edges of the re-triangulated triangles that join two loop points, as
+    /// (lower, higher) loop point indices, the points numbered loop by loop
+    /// in node order (LoopGeometry::offsets()); increasing, each once. A
+    /// point that is several nodes counts as its first.
+    std::vector<std::array<std::uint32_t, 2>> loopPointEdges;
+};
+
 struct SplitResult {
     SplitStatus status = SplitStatus::Ok;
     std::vector<SplitPiece> pieces;
     std::size_t newTriangles = 0;          ///< triangles made by re-triangulating crossed ones
     std::size_t degenerateTriangles = 0;   ///< of those, below the degenerate area threshold
-    std::size_t splitTriangles = 0;        ///< input triangles that were subdivided
-    double splitArea = 0.0;                ///< their total area
-    /// Per loop, per segment (node i to i+1): the mesh's normal there (the
-    /// side-0 triangle's, not normalised), for the caps' inside check.
-    std::vector<std::vector<glm::dvec3>> loopSegmentNormals;
+    SplitBoundary boundary;
 };
+
+/// Called by splitMesh on its own thread once `boundary` is complete, before
+/// the pieces are separated; the reference is valid during the call only.
+using SplitBoundaryCallback = std::function<void(const SplitBoundary& boundary)>;
 
 /// What the split reuses from cut to cut of one mesh, so that a cut labels
 /// its pieces with a union-find over patches and the triangles near the cut
@@ -104,7 +123,10 @@ struct PieceRoom {
 /// topology = splitTopology(mesh, welding, boundingBox(mesh)).
 /// `degenerateArea` is the absolute area threshold (degenerateAreaThreshold()).
 /// The input mesh is never modified; on failure the result holds no pieces.
+/// `onBoundary`, when set, receives result.boundary as soon as it is known
+/// (not at all when the subdivision fails).
 [[nodiscard]] SplitResult splitMesh(const Mesh& mesh, const Welding& welding, const SplitTopology& topology,
-                                    const CutPaths& paths, double degenerateArea, const PieceRoom& room = {});
+                                    const CutPaths& paths, double degenerateArea, const PieceRoom& room = {},
+                                    const SplitBoundaryCallback& onBoundary = {});
 
 }  // namespace freecut
