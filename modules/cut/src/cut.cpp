@@ -156,6 +156,7 @@ TimedCaps capsAtLevel(const RuledSurface& surface, const LoopGeometry& loops, co
     // The bending spacing grows as the square root of the tolerance: a
     // quarter of it halves the spacing on a retry, as for automaticSpacing.
     capOptions.chordTolerance = options.chordTolerance * box.diagonal() * finer * finer;
+    capOptions.degenerateArea = degenerateAreaThreshold(box);
     TimedCaps timed{buildCaps(surface, loops, boundary.loopSegmentNormals, boundary.loopPointEdges, capOptions), 0.0};
     timed.ms = millisecondsSince(stage);
     return timed;
