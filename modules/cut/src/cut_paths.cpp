@@ -655,6 +655,10 @@ CutPaths traceCutPaths(const Mesh& mesh, const Welding& welding, const Candidate
         return paths;
     }
     chainLoops(paths);
+    // The reserve is a bound over every candidate (often 3x what a cut
+    // uses) and the paths live through the whole cut: 0.2x the knot's mesh.
+    paths.crossings.shrink_to_fit();
+    paths.chords.shrink_to_fit();
     return paths;
 }
 

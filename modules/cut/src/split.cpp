@@ -30,7 +30,7 @@ public:
         : input_(input),
           paths_(paths),
           inputVertices_(static_cast<std::uint32_t>(input.vertexCount())),
-          welded_(welding.canonical),
+          canonical_(welding.canonical),
           firstCopy_(paths.crossings.size(), ~0u) {
         crossingWeldedBase_ = welding.weldedCount;
         interiorWeldedBase_ = crossingWeldedBase_ + static_cast<std::uint32_t>(paths.crossings.size());
@@ -50,7 +50,7 @@ public:
     [[nodiscard]] std::uint32_t inputVertexCount() const { return inputVertices_; }
     [[nodiscard]] const Mesh& input() const { return input_; }
     [[nodiscard]] std::uint32_t welded(std::uint32_t v) const {
-        return welded_[v];
+        return v < inputVertices_ ? canonical_[v] : addedWelded_[v - inputVertices_];
     }
     [[nodiscard]] const glm::dvec3& position(std::uint32_t v) const { return at(&Mesh::positions, v); }
     /// The attribute array `member` of vertex v (present when the input has it).
@@ -99,7 +99,7 @@ private:
     std::uint32_t addVertex(const glm::dvec3& position, std::uint32_t topologicalId) {
         const auto v = static_cast<std::uint32_t>(vertexCount());
         added.positions.push_back(position);
-        welded_.push_back(topologicalId);
+        addedWelded_.push_back(topologicalId);
         if (input_.hasNormals()) added.normals.emplace_back(0.0f);
         if (input_.hasUVs()) added.uvs.emplace_back(0.0f);
         if (input_.hasTangents()) added.tangents.emplace_back(0.0f);
@@ -151,9 +151,11 @@ private:
     const Mesh& input_;
     const CutPaths& paths_;
     std::uint32_t inputVertices_ = 0;
-    // Per vertex (input's, then new): its topological id. A copy of the
-    // welding (4 bytes a vertex) so that every lookup is one array access.
-    std::vector<std::uint32_t> welded_;
+    // Per vertex: its topological id, the welding's for the input's (not
+    // copied: the copy and its growth were 0.17x the knot's mesh at the
+    // cut's peak), then the new ones'.
+    const std::vector<std::uint32_t>& canonical_;
+    std::vector<std::uint32_t> addedWelded_;
     std::uint32_t crossingWeldedBase_ = 0;
     std::uint32_t interiorWeldedBase_ = 0;
     // A crossing's vertices, one per pair of stored vertices it is seen
@@ -580,11 +582,16 @@ public:
     }
 
 private:
+    // 16 bytes: a cut's fan edges and their sort's scratch are among its largest temporaries.
     struct FanEdge {
         std::uint64_t key;
         std::uint32_t localTriangle;
-        std::uint8_t corner;  // the edge runs from this corner to the next
-        std::uint32_t from;   // welded id at that corner (before any vertex is cloned)
+        std::uint8_t corner;   // the edge runs from this corner to the next
+        std::uint8_t fromLow;  // 1: it runs from the key's lower welded id (before any vertex is cloned)
+        /// The welded id the edge runs from.
+        [[nodiscard]] std::uint32_t from() const {
+            return fromLow ? static_cast<std::uint32_t>(key >> 32) : static_cast<std::uint32_t>(key);
+        }
     };
 
     [[nodiscard]] bool isMarked(std::uint64_t key) const { return std::binary_search(marked_.begin(), marked_.end(), key); }
@@ -633,10 +640,20 @@ private:
     }
 
     void collectFanEdges() {
+        // Counted first: sized exactly, not by doubling.
+        auto touchesLoop = [&](std::uint32_t local, int k) {
+            return onLoop_[weldedAtLoop(local, k)] || onLoop_[weldedAtLoop(local, (k + 1) % 3)];
+        };
+        std::size_t count = 0;
+        for (std::uint32_t local = 0; local < loopTriangles_.size(); ++local) {
+            for (int k = 0; k < 3; ++k) count += touchesLoop(local, k) ? 1 : 0;
+        }
+        fanEdges_.reserve(count);
         for (std::uint32_t local = 0; local < loopTriangles_.size(); ++local) {
             for (int k = 0; k < 3; ++k) {
+                if (!touchesLoop(local, k)) continue;
                 const std::uint32_t a = weldedAtLoop(local, k), b = weldedAtLoop(local, (k + 1) % 3);
-                if (onLoop_[a] || onLoop_[b]) fanEdges_.push_back({pairKey(a, b), local, static_cast<std::uint8_t>(k), a});
+                fanEdges_.push_back({pairKey(a, b), local, static_cast<std::uint8_t>(k), static_cast<std::uint8_t>(a < b ? 1 : 0)});
             }
         }
         // Stable by key over edges made in (local triangle, corner) order: sorted by key, then triangle.
@@ -1033,7 +1050,7 @@ private:
                 const std::uint32_t wa = refined_.weldedOf(nodes[i]), wb = refined_.weldedOf(nodes[(i + 1) % n]);
                 const auto [first, last] = segmentEdges(wa, wb);
                 for (const FanEdge* e = first; e != last; ++e) {
-                    if (e->from == wa) normals[i] = loopTriangleNormal(e->localTriangle);
+                    if (e->from() == wa) normals[i] = loopTriangleNormal(e->localTriangle);
                 }
             }
         }
@@ -1087,7 +1104,7 @@ private:
                 }
                 for (const FanEdge* it = first; it != last; ++it) {
                     const std::uint32_t t = loopTriangles_[it->localTriangle];
-                    const bool forward = it->from == wa;
+                    const bool forward = it->from() == wa;
                     const int side = forward ? 0 : 1;
                     const int cornerA = forward ? it->corner : (it->corner + 1) % 3;
                     const std::int64_t p = rank_[pieceOf(t, it->localTriangle)];
