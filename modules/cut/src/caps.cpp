@@ -5,6 +5,7 @@
 #include <array>
 #include <limits>
 #include <optional>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -171,21 +172,33 @@ std::vector<glm::dvec2> gridPoints(const std::vector<Segment>& segments, double 
             }
         }
     }
-    std::vector<double> crossings;
-    for (std::size_t j = 0; j < rows; ++j) {
-        const double y = lo.y + (double(j) + 0.5) * spacing;
-        crossings.clear();
-        for (const Segment& s : segments) {
-            // Half-open in y so a vertex on the scanline counts once.
+    auto rowY = [&](std::size_t j) { return lo.y + (double(j) + 0.5) * spacing; };
+    // Each segment's crossings with the scanlines it spans, as (row, x), sorted: every row's crossings in
+    // order, found without testing every segment against every row. Half-open in y so a vertex on a
+    // scanline counts once.
+    std::vector<std::pair<std::size_t, double>> crossings;
+    for (const Segment& s : segments) {
+        const double top = std::max(s.a.y, s.b.y);
+        // A row below the first the segment can cross, whatever the rounding.
+        const double below = std::floor((std::min(s.a.y, s.b.y) - lo.y) / spacing - 0.5) - 1.0;
+        for (auto j = static_cast<std::size_t>(std::max(0.0, below)); j < rows; ++j) {
+            const double y = rowY(j);
+            if (!(y < top)) break;  // rows only rise
             if ((s.a.y <= y) == (s.b.y <= y)) continue;
-            crossings.push_back(s.a.x + (y - s.a.y) * (s.b.x - s.a.x) / (s.b.y - s.a.y));
+            crossings.emplace_back(j, s.a.x + (y - s.a.y) * (s.b.x - s.a.x) / (s.b.y - s.a.y));
         }
-        std::sort(crossings.begin(), crossings.end());
+    }
+    std::sort(crossings.begin(), crossings.end());
+    std::size_t rowEnd = 0;
+    for (std::size_t j = 0; j < rows; ++j) {
+        const std::size_t rowBegin = rowEnd;
+        while (rowEnd < crossings.size() && crossings[rowEnd].first == j) ++rowEnd;
+        std::size_t before = rowBegin;  // the row's crossings left of the cell centre end here
         for (std::size_t i = 0; i < columns && points.size() < kMaxGridPoints; ++i) {
             if (blocked[j * columns + i]) continue;
             const glm::dvec2 c = cellCentre(i, j);
-            const auto before = std::lower_bound(crossings.begin(), crossings.end(), c.x) - crossings.begin();
-            if (before % 2 == 1) points.push_back(c);
+            while (before < rowEnd && crossings[before].second < c.x) ++before;
+            if ((before - rowBegin) % 2 == 1) points.push_back(c);
         }
     }
     return points;
@@ -577,9 +590,12 @@ private:
         }
         cap_.regions.resize(regionCount);
         boundaryFace_.assign(constraints_.size(), ~0u);
+        // A loop segment joins two loop points, the first cap vertices: an edge to a Steiner point is none.
+        const auto loopPoints = static_cast<std::uint32_t>(loops_.pointCount());
         for (std::uint32_t t = 0; t < count; ++t) {
             for (int k = 0; k < 3; ++k) {
                 const std::uint32_t a = cap_.triangles[t][k], b = cap_.triangles[t][(k + 1) % 3];
+                if (a >= loopPoints || b >= loopPoints) continue;
                 const EdgeFaces::Edge* edge = edgeFaces.find(edgeKey(a, b));
                 if (edge == nullptr || edge->constraint == ~0u) continue;
                 const ConstraintKey* constraint = &constraintKeys_[edge->constraint];
