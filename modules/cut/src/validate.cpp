@@ -294,40 +294,47 @@ struct CornerIds {
     std::uint32_t pointCount = 0;
 };
 
-// An open-addressing table over the corners alone (the seam of one cut runs
-// on every cut: no node-based map, nothing sized by the mesh), probed by
-// vertex first: a corner at a vertex seen already needs no comparison of positions.
+// Two open-addressing tables over the corners alone (the seam of one cut
+// runs on every cut: no node-based map, nothing sized by the mesh): one by
+// vertex index, so that a vertex met again (each is a corner of a few seam
+// triangles) costs neither its position nor a hash of it, and one by exact
+// position for the vertices met first, which gives the point its id.
 CornerIds weldTriangleCorners(const Mesh& mesh, const std::vector<std::uint32_t>& triangles) {
     const std::size_t cornerCount = 3 * triangles.size();
     std::size_t size = 16;
     while (size <= cornerCount) size *= 2;  // never full, and points are far fewer than corners
+    const std::size_t mask = size - 1;
     constexpr std::uint32_t kFree = ~0u;
     struct Slot {
-        std::uint32_t vertex;  ///< the first vertex met at the slot's position, kFree if none
+        std::uint32_t vertex;  ///< the vertex (by vertex) or the first vertex met at the position (by position); kFree if none
         std::uint32_t id;
     };
-    std::vector<Slot> slots(size, Slot{kFree, 0});
+    std::vector<Slot> byVertex(size, Slot{kFree, 0}), byPosition(size, Slot{kFree, 0});
     CornerIds welded;
     welded.ids.reset(new std::uint32_t[cornerCount]);
     welded.cornerCount = cornerCount;
+    auto pointId = [&](std::uint32_t vertex) {
+        const glm::dvec3& p = mesh.positions[vertex];
+        const glm::dvec3 zeroed = p + 0.0;  // -0 + 0 = +0: one bit pattern for zero
+        std::uint64_t x = 0, y = 0, z = 0;
+        std::memcpy(&x, &zeroed.x, sizeof x);
+        std::memcpy(&y, &zeroed.y, sizeof y);
+        std::memcpy(&z, &zeroed.z, sizeof z);
+        std::uint64_t h = x * 0x9e3779b97f4a7c15ULL ^ y * 0xc2b2ae3d27d4eb4fULL ^ z * 0x165667b19e3779f9ULL;
+        h ^= h >> 32;
+        std::size_t slot = h & mask;
+        while (byPosition[slot].vertex != kFree && mesh.positions[byPosition[slot].vertex] != p) slot = (slot + 1) & mask;
+        if (byPosition[slot].vertex == kFree) byPosition[slot] = {vertex, welded.pointCount++};
+        return byPosition[slot].id;
+    };
     for (std::size_t i = 0; i < triangles.size(); ++i) {
         const std::uint32_t* corners = &mesh.indices[3 * std::size_t{triangles[i]}];
         for (std::size_t k = 0; k < 3; ++k) {
             const std::uint32_t vertex = corners[k];
-            const glm::dvec3& p = mesh.positions[vertex];
-            const glm::dvec3 zeroed = p + 0.0;  // -0 + 0 = +0: one bit pattern for zero
-            std::uint64_t x = 0, y = 0, z = 0;
-            std::memcpy(&x, &zeroed.x, sizeof x);
-            std::memcpy(&y, &zeroed.y, sizeof y);
-            std::memcpy(&z, &zeroed.z, sizeof z);
-            std::uint64_t h = x * 0x9e3779b97f4a7c15ULL ^ y * 0xc2b2ae3d27d4eb4fULL ^ z * 0x165667b19e3779f9ULL;
-            h ^= h >> 32;
-            std::size_t slot = h & (size - 1);
-            while (slots[slot].vertex != kFree && slots[slot].vertex != vertex && mesh.positions[slots[slot].vertex] != p) {
-                slot = (slot + 1) & (size - 1);
-            }
-            if (slots[slot].vertex == kFree) slots[slot] = {vertex, welded.pointCount++};
-            welded.ids[3 * i + k] = slots[slot].id;
+            std::size_t slot = static_cast<std::size_t>((vertex * 0x9e3779b97f4a7c15ULL) >> 32) & mask;
+            while (byVertex[slot].vertex != kFree && byVertex[slot].vertex != vertex) slot = (slot + 1) & mask;
+            if (byVertex[slot].vertex == kFree) byVertex[slot] = {vertex, pointId(vertex)};
+            welded.ids[3 * i + k] = byVertex[slot].id;
         }
     }
     return welded;
