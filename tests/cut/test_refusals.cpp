@@ -35,18 +35,22 @@ const HardCut kHardCuts[] = {
     // The soak's remaining refusals on 385,274 cuts after the fixes of
     // 2026-12-16 (seeds 200,001-585,274): still refused, never broken, but
     // bob-small 386405 and calibration cube 514017, which cut since flat
-    // loops have no vote on the caps' inside (test_regressions.cpp).
+    // loops have no vote on the caps' inside, and crate 580111, which cuts
+    // since the retries put Steiner points where a cap of loop points
+    // leaves the surface (test_regressions.cpp).
     {"soak_bob_small_386405", "bob-small.ply", "bob_small_seed_386405_cap_inside_mismatch.json"},
     {"soak_box1_508023", "box-1", "box1_seed_508023_cap_region_without_piece.json"},
     {"soak_crate_580111", "crate.glb", "crate_seed_580111_geometry_failure.json"},
     {"soak_xyz_cube_514017", "xyz-calibration-cube-20mm.stl", "xyz_cube_seed_514017_cap_inside_mismatch.json"},
     // From the long soak of the code before those fixes (b4a809e): of its 72
-    // saved failures on file meshes these two are still refused after them.
+    // saved failures on file meshes these two were still refused after them
+    // (334323 cuts now, as crate 580111).
     {"soak_xyz_cube_334323", "xyz-calibration-cube-20mm.stl", "xyz_cube_seed_334323_geometry_failure.json"},
     {"soak_xyz_cube_396770", "xyz-calibration-cube-20mm.stl", "xyz_cube_seed_396770_cap_failure.json"},
     // The soak of seeds 7,000,001-7,308,810 after the flat-lens and
     // degenerate-cap fixes: its three failures, each refused the same way
-    // before them. The cube's 32 screen points do not cross, but the cubic
+    // before them (crate 7287315 cuts now, as crate 580111). The cube's 32
+    // screen points do not cross, but the cubic
     // fitted to them does (a small loop at u 0.363-0.373), so three sheets
     // of the surface cross one triangle and two of them cross there:
     // SelfIntersectingStroke, by the policy for strokes crossing over the mesh.

@@ -316,3 +316,27 @@ TEST(Regression, EdgeCrossedTwiceWithOneCurvedChordIsNoInsideMismatch) {
 
 }  // namespace
 }  // namespace freecut
+
+namespace freecut {
+namespace {
+
+// Found by tools/soak (crate.glb seeds 580111 and 7287315, calibration cube
+// seed 334323; all GeometryFailure): the loop runs along a mesh face and
+// leaves it by a little (1e-3 of the diagonal on crate 7287315), so its
+// region in Ω is too narrow for any grid point at any level, and the cap of
+// loop points alone lay flat on that face: an edge with four triangles, or
+// after the coplanar subtraction a pinched loop point, on every grid. On the
+// retries a cap triangle of three loop points farther than the chord
+// tolerance from the surface now gets a Steiner point on the surface
+// (CapOptions::flatTolerance, caps.cpp), and the cap leaves the face.
+TEST(Regression, CapOfLoopPointsAlongAFaceGetsSteinerPointsOnTheSurface) {
+    const Mesh crate = loadedMesh(test::assetPath("crate.glb"));
+    expectSolidCutOfFile(crate, "crate_seed_7287315_geometry_failure.json", "crate seed 7287315");
+    expectSolidCutOfFile(crate, "crate_seed_580111_geometry_failure.json", "crate seed 580111");
+    if (!test::sharedMeshesAvailable()) GTEST_SKIP() << "../shared/meshes is absent";
+    expectSolidCutOfFile(loadedMesh(test::sharedMesh("xyz-calibration-cube-20mm.stl")),
+                         "xyz_cube_seed_334323_geometry_failure.json", "xyz cube seed 334323");
+}
+
+}  // namespace
+}  // namespace freecut

@@ -26,8 +26,8 @@ constexpr double kGridClearance = 0.5;
 constexpr std::size_t kUntangleReach = 8;
 constexpr int kUntangleAttempts = 4;
 /// Triangulations per cap: the first, one with Steiner points on the piece
-/// edges the flips could not remove and on degenerate triangles, one more
-/// for degenerate triangles the second still has.
+/// edges the flips could not remove, on degenerate triangles and where the
+/// cap leaves the surface, one more for such triangles the second still has.
 constexpr int kTriangulationPasses = 3;
 /// A degenerate cap triangle's circumcentre becomes a Steiner point only
 /// when every loop segment is at least this fraction of the circumradius
@@ -339,7 +339,9 @@ public:
             flipAwayFrom(pieceEdges, planar, *edgeFaces);
             if (pass + 1 == kTriangulationPasses) break;
             const bool split = pass == 0 && splitRemainingPieceEdges(pieceEdges, planar, *edgeFaces);
-            if (!addPointsInDegenerateTriangles(planar) && !split) break;
+            const bool degenerate = addPointsInDegenerateTriangles(planar);
+            const bool strayed = addPointsWhereTheCapLeavesTheSurface(planar);
+            if (!split && !degenerate && !strayed) break;
             cap_.triangles.clear();
         }
         findRegions(*edgeFaces);
@@ -424,6 +426,28 @@ private:
             const glm::dvec2 uv = scale_.toParameters(*centre);
             cap_.parameters.push_back(uv);
             cap_.positions.push_back(surface_.point(uv.x, uv.y));
+            ++cap_.gridVertices;
+        }
+        return cap_.parameters.size() > firstAdded;
+    }
+
+    // A cap triangle of three loop points whose middle is farther than
+    // options_.flatTolerance from the surface gets a Steiner point on the
+    // surface at its middle in Ω (inside the triangle, so inside the cap).
+    // Grid points keep the other triangles within the tolerance. Returns
+    // whether any was added.
+    bool addPointsWhereTheCapLeavesTheSurface(const std::vector<glm::dvec2>& planar) {
+        if (!(options_.flatTolerance > 0.0)) return false;
+        const std::size_t firstAdded = cap_.parameters.size();
+        const auto loopPoints = static_cast<std::uint32_t>(loops_.pointCount());
+        for (const auto& tri : cap_.triangles) {
+            if (tri[0] >= loopPoints || tri[1] >= loopPoints || tri[2] >= loopPoints) continue;
+            const glm::dvec2 uv = scale_.toParameters((planar[tri[0]] + planar[tri[1]] + planar[tri[2]]) / 3.0);
+            const glm::dvec3 onSurface = surface_.point(uv.x, uv.y);
+            const glm::dvec3 flat = (cap_.positions[tri[0]] + cap_.positions[tri[1]] + cap_.positions[tri[2]]) / 3.0;
+            if (glm::length(onSurface - flat) <= options_.flatTolerance) continue;
+            cap_.parameters.push_back(uv);
+            cap_.positions.push_back(onSurface);
             ++cap_.gridVertices;
         }
         return cap_.parameters.size() > firstAdded;

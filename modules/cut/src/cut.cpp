@@ -157,6 +157,8 @@ TimedCaps capsAtLevel(const RuledSurface& surface, const LoopGeometry& loops, co
     // quarter of it halves the spacing on a retry, as for automaticSpacing.
     capOptions.chordTolerance = options.chordTolerance * box.diagonal() * finer * finer;
     capOptions.degenerateArea = degenerateAreaThreshold(box);
+    // Only on the retries: every cut the first grid closes keeps its caps.
+    if (level > 0) capOptions.flatTolerance = capOptions.chordTolerance;
     TimedCaps timed{buildCaps(surface, loops, boundary.loopSegmentNormals, boundary.loopPointEdges, capOptions), 0.0};
     timed.ms = millisecondsSince(stage);
     return timed;

@@ -54,6 +54,15 @@ struct CapOptions {
     /// triangles of three nearly collinear loop points there. The cut sets
     /// it to its degenerate-area threshold; 0 keeps the triangles as made.
     double degenerateArea = 0.0;
+    /// World units: a cap triangle of three loop points whose middle lies
+    /// farther than this from the surface at its (u, v) gets a Steiner point
+    /// there (on the surface) and the cap is triangulated again. Where the
+    /// loop runs along a mesh face and leaves it by a little, its region in
+    /// Ω is too narrow for any grid point, and a cap of loop points alone
+    /// lies flat on that face, folding onto the piece. The cut sets it to
+    /// the chord tolerance on its retries (finer grids); 0 keeps the
+    /// triangles as made.
+    double flatTolerance = 0.0;
 };
 
 enum class CapStatus {
