@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstring>
 #include <numbers>
 #include <optional>
 #include <unordered_map>
@@ -14,6 +13,7 @@
 #include "freecut/cut/validate.h"
 
 #include "polygon_triangulate.h"
+#include "position_hash.h"
 #include "union_find.h"
 
 namespace freecut {
@@ -143,18 +143,7 @@ TriangleKey keyOf(const Mesh& mesh, std::size_t t) {
     return key;
 }
 
-// Hash of a position's bits, -0 counted as +0 (they compare equal).
-std::size_t positionHash(const glm::dvec3& p) {
-    std::uint64_t h = 0x9e3779b97f4a7c15ULL;
-    for (int k = 0; k < 3; ++k) {
-        const double c = p[k] + 0.0;
-        std::uint64_t bits = 0;
-        std::memcpy(&bits, &c, sizeof bits);
-        h = (h ^ bits) * 0xff51afd7ed558ccdULL;
-        h ^= h >> 29;
-    }
-    return static_cast<std::size_t>(h);
-}
+std::size_t positionHash(const glm::dvec3& p) { return static_cast<std::size_t>(detail::positionHash(p)); }
 
 glm::dvec3 faceNormal(const Mesh& mesh, std::size_t t) {
     const glm::dvec3& a = mesh.positions[mesh.indices[3 * t]];

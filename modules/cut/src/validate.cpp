@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <memory>
 
 #include <glm/geometric.hpp>
 
 #include "freecut/cut/assert.h"
+#include "position_hash.h"
 #include "union_find.h"
 
 namespace freecut {
@@ -315,14 +315,7 @@ CornerIds weldTriangleCorners(const Mesh& mesh, const std::vector<std::uint32_t>
     welded.cornerCount = cornerCount;
     auto pointId = [&](std::uint32_t vertex) {
         const glm::dvec3& p = mesh.positions[vertex];
-        const glm::dvec3 zeroed = p + 0.0;  // -0 + 0 = +0: one bit pattern for zero
-        std::uint64_t x = 0, y = 0, z = 0;
-        std::memcpy(&x, &zeroed.x, sizeof x);
-        std::memcpy(&y, &zeroed.y, sizeof y);
-        std::memcpy(&z, &zeroed.z, sizeof z);
-        std::uint64_t h = x * 0x9e3779b97f4a7c15ULL ^ y * 0xc2b2ae3d27d4eb4fULL ^ z * 0x165667b19e3779f9ULL;
-        h ^= h >> 32;
-        std::size_t slot = h & mask;
+        std::size_t slot = detail::positionHash(p) & mask;
         while (byPosition[slot].vertex != kFree && mesh.positions[byPosition[slot].vertex] != p) slot = (slot + 1) & mask;
         if (byPosition[slot].vertex == kFree) byPosition[slot] = {vertex, welded.pointCount++};
         return byPosition[slot].id;
