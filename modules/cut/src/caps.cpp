@@ -482,6 +482,11 @@ private:
 
     void addLoopVertices() {
         cap_.loopOffset = loops_.offsets();
+        const std::size_t loopPoints = loops_.pointCount();
+        cap_.positions.reserve(loopPoints);
+        cap_.parameters.reserve(loopPoints);
+        constraints_.reserve(loopPoints);
+        constraintKeys_.reserve(loopPoints);
         for (std::size_t l = 0; l < loops_.points.size(); ++l) {
             const std::uint32_t offset = cap_.loopOffset[l];
             const std::size_t n = loops_.points[l].size();
@@ -493,9 +498,15 @@ private:
                                            static_cast<std::uint32_t>(l), static_cast<std::uint32_t>(i)});
             }
         }
-        // One entry per edge, the first listed (a loop of two points lists its edge twice).
-        std::stable_sort(constraintKeys_.begin(), constraintKeys_.end(),
-                         [](const ConstraintKey& x, const ConstraintKey& y) { return x.key < y.key; });
+        // One entry per edge, the first listed (a loop of two points lists its edge twice). The keys come
+        // sorted but for each loop's closing segment (node 0 with the last), which belongs second in its
+        // loop: a stable insertion sort moves it there in one pass, where a merge sort costs n log n.
+        for (std::size_t i = 1; i < constraintKeys_.size(); ++i) {
+            const ConstraintKey moving = constraintKeys_[i];
+            std::size_t j = i;
+            for (; j > 0 && constraintKeys_[j - 1].key > moving.key; --j) constraintKeys_[j] = constraintKeys_[j - 1];
+            constraintKeys_[j] = moving;
+        }
         constraintKeys_.erase(std::unique(constraintKeys_.begin(), constraintKeys_.end(),
                                           [](const ConstraintKey& x, const ConstraintKey& y) { return x.key == y.key; }),
                               constraintKeys_.end());
