@@ -403,7 +403,7 @@ private:
     // A cap triangle below options_.degenerateArea (three close, nearly
     // collinear loop points where the loop turns tightly) gets a Steiner
     // point at its circumcentre in Ω when that lies inside the cap, clear of
-    // the loop segments and of the points added before it: the next
+    // the loop segments and of every cap vertex (those added too): the next
     // Delaunay triangulation then joins those loop points to it instead of
     // to each other. Returns whether any was added.
     bool addPointsInDegenerateTriangles(const std::vector<glm::dvec2>& planar) {
@@ -418,9 +418,9 @@ private:
             const std::optional<glm::dvec2> centre = circumcentre(planar[tri[0]], planar[tri[1]], planar[tri[2]]);
             if (!centre) continue;
             const double clearance = kSliverPointClearance * glm::length(*centre - planar[tri[0]]);
-            const bool crowded = std::any_of(added.begin(), added.end(), [&](const glm::dvec2& q) {
-                return glm::length(q - *centre) < clearance;
-            });
+            // Behind a loop segment a vertex can sit inside the circumcircle.
+            auto near = [&](const glm::dvec2& q) { return glm::length(q - *centre) < clearance; };
+            const bool crowded = std::any_of(added.begin(), added.end(), near) || std::any_of(planar.begin(), planar.end(), near);
             if (crowded || !insideCap(*centre, planar) || nearLoop(*centre, planar, clearance)) continue;
             added.push_back(*centre);
             const glm::dvec2 uv = scale_.toParameters(*centre);
