@@ -1,7 +1,7 @@
-// The caps are built on the module's helper thread beside the split
-// (CutOptions::parallel). The helper runs one task at a time; a task that
-// finds it busy, or a serial cut, runs on the caller's thread at join().
-// Parallel and serial cuts must give the same pieces, bit for bit.
+// A cut shares its work with the module's helper thread (CutOptions::parallel:
+// candidates by subtree, the caps beside the split, the seam checks by piece).
+// The helper takes queued tasks while it is free; the caller runs the rest
+// at wait(). Parallel and serial cuts must give the same pieces, bit for bit.
 
 #include <atomic>
 #include <future>
@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -21,73 +22,79 @@
 namespace freecut {
 namespace {
 
-TEST(BackgroundTask, ParallelTaskRunsOnceOnTheHelperThread) {
-    std::atomic<int> runs{0};
-    std::thread::id ranOn;
-    detail::BackgroundTask task;
-    task.start(true, [&] {
-        ranOn = std::this_thread::get_id();
-        ++runs;
-    });
-    task.join();
-    EXPECT_EQ(runs.load(), 1);
-    EXPECT_NE(ranOn, std::this_thread::get_id());
-    task.join();  // nothing started: returns at once
-    EXPECT_EQ(runs.load(), 1);
+TEST(TaskGroup, ParallelTasksEachRunOnceAndTheHelperTakesSome) {
+    std::atomic<int> runs{0}, onHelper{0};
+    const std::thread::id caller = std::this_thread::get_id();
+    detail::TaskGroup group(true);
+    for (int i = 0; i < 64; ++i) {
+        group.run([&] {
+            std::this_thread::sleep_for(std::chrono::microseconds(200));
+            if (std::this_thread::get_id() != caller) ++onHelper;
+            ++runs;
+        });
+    }
+    group.wait();
+    EXPECT_EQ(runs.load(), 64);
+    EXPECT_GT(onHelper.load(), 0) << "the helper takes tasks while the caller waits";
+    EXPECT_LT(onHelper.load(), 64) << "the caller runs the tasks the helper has not taken";
+    group.wait();  // nothing queued: returns at once
+    EXPECT_EQ(runs.load(), 64);
 }
 
-TEST(BackgroundTask, SerialTaskRunsOnTheCallersThreadAtJoin) {
-    int runs = 0;
+TEST(TaskGroup, SerialTasksRunOnTheCallersThreadInOrderAtWait) {
+    std::vector<int> order;
     std::thread::id ranOn;
-    detail::BackgroundTask task;
-    task.start(false, [&] {
-        ranOn = std::this_thread::get_id();
-        ++runs;
-    });
-    EXPECT_EQ(runs, 0) << "a serial task waits for join()";
-    task.join();
-    EXPECT_EQ(runs, 1);
+    detail::TaskGroup group(false);
+    for (int i = 0; i < 3; ++i) {
+        group.run([&, i] {
+            ranOn = std::this_thread::get_id();
+            order.push_back(i);
+        });
+    }
+    EXPECT_TRUE(order.empty()) << "a serial group runs its tasks at wait()";
+    group.wait();
+    EXPECT_EQ(order, (std::vector<int>{0, 1, 2}));
     EXPECT_EQ(ranOn, std::this_thread::get_id());
 }
 
-TEST(BackgroundTask, TaskThatFindsTheHelperBusyRunsOnTheCallersThread) {
+TEST(TaskGroup, GroupWhoseTasksTheBusyHelperCannotTakeRunsThemItself) {
     std::promise<void> release;
     std::shared_future<void> released = release.get_future().share();
     std::atomic<bool> firstStarted{false};
-    detail::BackgroundTask first;
-    first.start(true, [&] {
+    detail::TaskGroup first(true);
+    first.run([&] {
         firstStarted = true;
         released.wait();
     });
     while (!firstStarted) std::this_thread::yield();
     std::thread::id secondRanOn;
-    detail::BackgroundTask second;
-    second.start(true, [&] { secondRanOn = std::this_thread::get_id(); });
-    second.join();
+    detail::TaskGroup second(true);
+    second.run([&] { secondRanOn = std::this_thread::get_id(); });
+    second.wait();  // must not wait for the helper, which is held by `first`
     EXPECT_EQ(secondRanOn, std::this_thread::get_id());
     release.set_value();
-    first.join();
+    first.wait();
 }
 
-TEST(BackgroundTask, JoinRethrowsWhatTheTaskThrew) {
+TEST(TaskGroup, WaitRethrowsWhatATaskThrewAndTheGroupIsUsableAgain) {
     for (const bool parallel : {true, false}) {
-        detail::BackgroundTask task;
-        task.start(parallel, [] { throw std::runtime_error("task failed"); });
-        EXPECT_THROW(task.join(), std::runtime_error) << "parallel " << parallel;
+        detail::TaskGroup group(parallel);
+        std::atomic<int> runs{0};
+        group.run([] { throw std::runtime_error("task failed"); });
+        group.run([&] { ++runs; });
+        EXPECT_THROW(group.wait(), std::runtime_error) << "parallel " << parallel;
+        EXPECT_EQ(runs.load(), 1) << "the other tasks still run";
+        group.run([&] { ++runs; });
+        group.wait();
+        EXPECT_EQ(runs.load(), 2);
     }
-    // The helper is free again after a task that threw.
-    std::thread::id ranOn;
-    detail::BackgroundTask task;
-    task.start(true, [&] { ranOn = std::this_thread::get_id(); });
-    task.join();
-    EXPECT_NE(ranOn, std::this_thread::get_id());
 }
 
-TEST(BackgroundTask, DestructorWaitsForTheTask) {
+TEST(TaskGroup, DestructorWaitsForTheTasks) {
     std::atomic<int> runs{0};
     {
-        detail::BackgroundTask task;
-        task.start(true, [&] {
+        detail::TaskGroup group(true);
+        group.run([&] {
             std::this_thread::sleep_for(std::chrono::milliseconds(20));
             ++runs;
         });

@@ -30,6 +30,8 @@ void expectTreeFindsTheSameCandidates(const Mesh& mesh, const TriangleTree& tree
         const CandidateResult throughTree = findCandidates(mesh, image, tree);
         hits += everyTriangle.triangles.empty() ? 0 : 1;
         EXPECT_EQ(throughTree.triangles, everyTriangle.triangles) << "stroke " << i;
+        // Subtrees shared with the helper thread: the same set, in the same order.
+        EXPECT_EQ(findCandidates(mesh, image, tree, true).triangles, everyTriangle.triangles) << "stroke " << i << ", parallel";
     }
     EXPECT_GT(hits, test::kStrokeShapes * test::kStrokeViews);  // most strokes cross the mesh
 }

@@ -1,19 +1,16 @@
 #include "background.h"
 
+#include <algorithm>
 #include <condition_variable>
+#include <deque>
 #include <mutex>
 #include <system_error>
 #include <thread>
 #include <utility>
 
-#include "freecut/cut/assert.h"
-
 namespace freecut::detail {
 
-namespace {
-
-// The process's helper thread: one task at a time, owned by the caller that
-// posted it until that caller collects it (wait()).
+// The process's helper thread and the groups it may take tasks from.
 class HelperThread {
 public:
     static HelperThread& instance() {
@@ -33,102 +30,113 @@ public:
         if (thread_.joinable()) thread_.join();
     }
 
-    /// Takes `task` and runs it when the helper is free; false (task kept) when busy.
-    bool tryPost(std::function<void()>& task) {
+    void run(TaskGroup& group, std::function<void()> task) {
+        bool wake = false;
         {
             const std::lock_guard<std::mutex> lock(mutex_);
-            if (owned_) return false;
-            if (!thread_.joinable()) {
-                try {
-                    thread_ = std::thread([this] { serve(); });
-                } catch (const std::system_error&) {
-                    return false;  // no threads here: the caller runs it
-                }
+            group.tasks_.push_back(std::move(task));
+            if (group.parallel_ && !group.queued_ && started()) {
+                group.queued_ = true;
+                groups_.push_back(&group);
+                wake = true;
             }
-            owned_ = true;
-            done_ = false;
-            error_ = nullptr;
-            task_ = std::move(task);
         }
-        wake_.notify_one();
-        return true;
+        if (wake) wake_.notify_one();
     }
 
-    /// Waits for the posted task and frees the helper; rethrows what the task threw.
-    void wait() {
-        std::exception_ptr error;
-        {
-            std::unique_lock<std::mutex> lock(mutex_);
-            finished_.wait(lock, [this] { return done_; });
-            owned_ = false;
-            error = std::exchange(error_, nullptr);
+    void wait(TaskGroup& group) {
+        std::unique_lock<std::mutex> lock(mutex_);
+        while (group.next_ < group.tasks_.size()) {
+            std::function<void()> task = take(group);
+            lock.unlock();
+            std::exception_ptr error = runTask(task);
+            lock.lock();
+            if (error && !group.error_) group.error_ = error;
         }
-        if (error) std::rethrow_exception(error);
+        finished_.wait(lock, [&] { return group.running_ == 0; });
+        group.tasks_.clear();
+        group.next_ = 0;
+        if (std::exception_ptr error = std::exchange(group.error_, nullptr)) {
+            lock.unlock();
+            std::rethrow_exception(error);
+        }
     }
 
 private:
     HelperThread() = default;
 
+    // Starts the thread at first use; false when none can be started (the groups run their own tasks).
+    bool started() {
+        if (thread_.joinable()) return true;
+        if (failed_) return false;
+        try {
+            thread_ = std::thread([this] { serve(); });
+        } catch (const std::system_error&) {
+            failed_ = true;
+        }
+        return !failed_;
+    }
+
+    // The group's next task; with the mutex held. The group leaves the list when it has no more.
+    std::function<void()> take(TaskGroup& group) {
+        std::function<void()> task = std::move(group.tasks_[group.next_++]);
+        if (group.next_ == group.tasks_.size() && group.queued_) {
+            group.queued_ = false;
+            groups_.erase(std::find(groups_.begin(), groups_.end(), &group));
+        }
+        return task;
+    }
+
+    static std::exception_ptr runTask(std::function<void()>& task) {
+        try {
+            task();
+        } catch (...) {
+            return std::current_exception();
+        }
+        return nullptr;
+    }
+
     void serve() {
         std::unique_lock<std::mutex> lock(mutex_);
         for (;;) {
-            wake_.wait(lock, [this] { return quit_ || task_; });
+            wake_.wait(lock, [this] { return quit_ || !groups_.empty(); });
             if (quit_) return;
-            std::function<void()> task = std::move(task_);
-            task_ = nullptr;
+            TaskGroup& group = *groups_.front();
+            std::function<void()> task = take(group);
+            ++group.running_;
             lock.unlock();
-            std::exception_ptr error;
-            try {
-                task();
-            } catch (...) {
-                error = std::current_exception();
-            }
+            std::exception_ptr error = runTask(task);
+            task = nullptr;  // its captures go before the group may end
             lock.lock();
-            error_ = error;
-            done_ = true;
-            finished_.notify_all();
+            if (error && !group.error_) group.error_ = error;
+            if (--group.running_ == 0) finished_.notify_all();
         }
     }
 
     std::mutex mutex_;
-    std::condition_variable wake_;      // a task posted, or quit
-    std::condition_variable finished_;  // the task ran
-    std::function<void()> task_;
-    bool owned_ = false;  // posted and not yet collected
-    bool done_ = false;
+    std::condition_variable wake_;      // a group has tasks to take, or quit
+    std::condition_variable finished_;  // a group's task the helper took has finished
+    std::deque<TaskGroup*> groups_;     // groups with tasks not taken yet, oldest first
     bool quit_ = false;
-    std::exception_ptr error_;
+    bool failed_ = false;
     std::thread thread_;
 };
 
-}  // namespace
+TaskGroup::TaskGroup(bool parallel) : parallel_(parallel) {}
 
-BackgroundTask::~BackgroundTask() {
+TaskGroup::~TaskGroup() {
     try {
-        join();
-    } catch (...) {  // NOLINT(bugprone-empty-catch): a destructor must not throw; join() reports it
+        wait();
+    } catch (...) {  // NOLINT(bugprone-empty-catch): a destructor must not throw; wait() reports it
     }
 }
 
-void BackgroundTask::start(bool parallel, std::function<void()> task) {
-    FREECUT_ASSERT(!posted_ && !kept_, "one task at a time");
-    if (parallel && HelperThread::instance().tryPost(task)) {
-        posted_ = true;
-        return;
-    }
-    kept_ = std::move(task);
+void TaskGroup::run(std::function<void()> task) {
+    HelperThread::instance().run(*this, std::move(task));
 }
 
-void BackgroundTask::join() {
-    if (posted_) {
-        posted_ = false;
-        HelperThread::instance().wait();
-        return;
-    }
-    if (!kept_) return;
-    const std::function<void()> task = std::move(kept_);
-    kept_ = nullptr;
-    task();
+void TaskGroup::wait() {
+    HelperThread::instance().wait(*this);
 }
 
 }  // namespace freecut::detail

@@ -1,35 +1,45 @@
 #pragma once
-// One task run beside the calling thread, on the module's helper thread: a
-// single thread for the whole process, started by the first task that needs
-// it and joined at exit. A thread costs ~65 us to create on the 2-core bench
-// machine and a waiting one ~8 us to wake, against a ~1 ms cut, so the
-// helper is kept. A task that finds the helper busy (another thread's cut)
-// or cannot start it runs on the caller's thread at join() instead: never a
-// queue, never a deadlock.
+// Tasks the calling thread and the module's helper thread run together: a
+// single helper for the whole process, started by the first group that
+// needs it and joined at exit. A thread costs ~65 us to create on the 2-core
+// bench machine and a waiting one ~8 us to wake, against a ~1 ms cut, so the
+// helper is kept. The helper takes queued tasks while it is free; wait()
+// runs on the caller's thread every task the helper has not taken, so a
+// group never waits for a busy helper (another thread's cut) and never
+// deadlocks, and a serial group runs everything at wait().
 
+#include <cstddef>
 #include <exception>
 #include <functional>
+#include <vector>
 
 namespace freecut::detail {
 
-class BackgroundTask {
+class TaskGroup {
 public:
-    BackgroundTask() = default;
-    BackgroundTask(const BackgroundTask&) = delete;
-    BackgroundTask& operator=(const BackgroundTask&) = delete;
-    /// Waits for a started task (what it threw is dropped: call join() to see it).
-    ~BackgroundTask();
+    /// parallel = false: the tasks run on the caller's thread, in order, at wait().
+    explicit TaskGroup(bool parallel);
+    TaskGroup(const TaskGroup&) = delete;
+    TaskGroup& operator=(const TaskGroup&) = delete;
+    /// Waits for the tasks (what they threw is dropped: call wait() to see it).
+    ~TaskGroup();
 
-    /// Starts `task` on the helper thread when `parallel` and the helper is
-    /// free, else keeps it for join(). Precondition: no task started since the last join().
-    void start(bool parallel, std::function<void()> task);
-    /// Returns once the task has run (running it here when it was kept);
-    /// rethrows what it threw. No task started: returns at once.
-    void join();
+    /// Queues `task`; the helper may start it at once.
+    void run(std::function<void()> task);
+    /// Returns once every queued task has run, running those the helper has
+    /// not taken; rethrows the first exception a task threw. The group can
+    /// be used again after it.
+    void wait();
 
 private:
-    std::function<void()> kept_;
-    bool posted_ = false;
+    friend class HelperThread;
+    bool parallel_;
+    // Guarded by the helper's mutex.
+    std::vector<std::function<void()>> tasks_;
+    std::size_t next_ = 0;      // tasks_[next_..] are not taken yet
+    std::size_t running_ = 0;   // taken by the helper and not finished
+    bool queued_ = false;       // in the helper's list of groups with tasks to take
+    std::exception_ptr error_;
 };
 
 }  // namespace freecut::detail

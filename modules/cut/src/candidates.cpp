@@ -6,6 +6,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "background.h"
+
 namespace freecut {
 
 namespace {
@@ -369,12 +371,14 @@ CandidateResult findCandidates(const Mesh& mesh, const SurfaceImage& image) {
     return result;
 }
 
-CandidateResult findCandidates(const Mesh& mesh, const SurfaceImage& image, const TriangleTree& tree) {
-    CandidateResult result;
-    if (allCandidates(mesh, image, result) || tree.nodes.empty()) return result;
+namespace {
+
+// The candidates among the triangles under tree node `root`, appended to `out` (unsorted).
+void collectCandidates(const Mesh& mesh, const SurfaceImage& image, const TriangleTree& tree, std::uint32_t root,
+                       std::vector<std::uint32_t>& out) {
     std::uint32_t stack[64];
     std::size_t top = 0;
-    stack[top++] = 0;
+    stack[top++] = root;
     std::vector<std::uint32_t> leaves;  // the image pieces near the node being tested
     leaves.reserve(image.spanCount() * kPiecesPerSpan);
     while (top > 0) {
@@ -394,9 +398,57 @@ CandidateResult findCandidates(const Mesh& mesh, const SurfaceImage& image, cons
             const std::uint32_t* c = &mesh.indices[3 * std::size_t{t}];
             if (isCandidate(image, cornerImage(image, mesh.positions[c[0]]), cornerImage(image, mesh.positions[c[1]]),
                             cornerImage(image, mesh.positions[c[2]]), near)) {
-                result.triangles.push_back(t);
+                out.push_back(t);
             }
         }
+    }
+}
+
+/// Subtrees a parallel search shares between the threads: enough that the
+/// few the surface passes through are spread over both (the helper takes
+/// them as it is free), few enough that each is worth a task (~15 us).
+constexpr std::size_t kParallelSubtrees = 16;
+
+// The tree's nodes at the first depth with at least kParallelSubtrees of them (a leaf above it stands for itself).
+std::vector<std::uint32_t> subtreeRoots(const TriangleTree& tree) {
+    std::vector<std::uint32_t> roots{0};
+    for (bool split = true; split && roots.size() < kParallelSubtrees;) {
+        split = false;
+        std::vector<std::uint32_t> next;
+        for (std::uint32_t index : roots) {
+            const TriangleTree::Node& node = tree.nodes[index];
+            if (node.count > 0) {
+                next.push_back(index);
+                continue;
+            }
+            next.push_back(index + 1);
+            next.push_back(node.first);
+            split = true;
+        }
+        roots = std::move(next);
+    }
+    return roots;
+}
+
+}  // namespace
+
+CandidateResult findCandidates(const Mesh& mesh, const SurfaceImage& image, const TriangleTree& tree, bool parallel) {
+    CandidateResult result;
+    if (allCandidates(mesh, image, result) || tree.nodes.empty()) return result;
+    if (!parallel) {
+        collectCandidates(mesh, image, tree, 0, result.triangles);
+    } else {
+        const std::vector<std::uint32_t> roots = subtreeRoots(tree);
+        std::vector<std::vector<std::uint32_t>> found(roots.size());
+        detail::TaskGroup tasks(true);
+        for (std::size_t i = 0; i < roots.size(); ++i) {
+            tasks.run([&, i] { collectCandidates(mesh, image, tree, roots[i], found[i]); });
+        }
+        tasks.wait();
+        std::size_t count = 0;
+        for (const auto& part : found) count += part.size();
+        result.triangles.reserve(count);
+        for (const auto& part : found) result.triangles.insert(result.triangles.end(), part.begin(), part.end());
     }
     std::sort(result.triangles.begin(), result.triangles.end());
     return result;

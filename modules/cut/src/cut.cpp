@@ -179,7 +179,7 @@ void recordCaps(const TimedCaps& timed, const SplitResult& split, const Bounding
 /// has an over-used seam edge or no volume (try again: subtracting coplanar
 /// caps, or a finer grid). Failed: result holds the failure status already.
 SeamOutcome mergeAndCheck(const Cap& cap, SplitResult& split, std::size_t loopCount, const BoundingBox& box,
-                          bool subtractCoplanar, CutResult& result) {
+                          bool subtractCoplanar, bool parallel, CutResult& result) {
     MergeOptions mergeOptions;
     if (subtractCoplanar) mergeOptions.planeTolerance = kCoplanarRelative * box.diagonal();
     mergeOptions.degenerateArea = degenerateAreaThreshold(box);
@@ -198,9 +198,18 @@ SeamOutcome mergeAndCheck(const Cap& cap, SplitResult& split, std::size_t loopCo
     }
     const double diagonal = box.diagonal();
     const double minVolume = kMinPieceVolumeRelative * diagonal * diagonal * diagonal;
+    // The pieces' seams are checked by both threads (the caps' helper is free by now).
+    std::vector<std::uint8_t> seamClean(merged.pieces.size(), 0);
+    {
+        detail::TaskGroup checks(parallel);
+        for (std::size_t p = 0; p < merged.pieces.size(); ++p) {
+            checks.run([&, p] { seamClean[p] = checkSeam(merged.pieces[p].mesh, merged.pieces[p].seamTriangles).clean() ? 1 : 0; });
+        }
+        checks.wait();
+    }
     bool closed = true;
-    for (MergedPiece& mergedPiece : merged.pieces) {
-        const std::vector<std::uint32_t> seam = std::move(mergedPiece.seamTriangles);
+    for (std::size_t p = 0; p < merged.pieces.size(); ++p) {
+        MergedPiece& mergedPiece = merged.pieces[p];
         Piece piece;
         piece.mesh = std::move(mergedPiece.mesh);
         piece.capTriangles = mergedPiece.capTriangles;
@@ -211,7 +220,7 @@ SeamOutcome mergeAndCheck(const Cap& cap, SplitResult& split, std::size_t loopCo
         piece.centroid = properties.centroid;
         const bool solid = piece.volume > minVolume ||
                            piece.volume > kMinPieceThicknessRelative * diagonal * surfaceArea(piece.mesh);
-        closed = closed && solid && checkSeam(piece.mesh, seam).clean();
+        closed = closed && solid && seamClean[p] != 0;
         result.pieces.push_back(std::move(piece));
     }
     return closed ? SeamOutcome::Closed : SeamOutcome::Open;
@@ -251,7 +260,7 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
     const SurfaceImage image(surface);
 
     Clock::time_point stage = Clock::now();
-    const CandidateResult candidates = findCandidates(mesh, image, prepared.tree);
+    const CandidateResult candidates = findCandidates(mesh, image, prepared.tree, options.parallel);
     result.stats.ms.candidates = millisecondsSince(stage);
     result.stats.candidateFaces = candidates.triangles.size();
 
@@ -283,18 +292,18 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
     // their own copy of its boundary (the split goes on changing its result).
     SplitBoundary capBoundary;
     TimedCaps caps;
-    detail::BackgroundTask capsTask;
+    detail::TaskGroup capsTask(options.parallel);
     SplitBoundaryCallback startCaps;
     if (options.caps) {
         startCaps = [&](const SplitBoundary& boundary) {
             capBoundary = boundary;
-            capsTask.start(options.parallel, [&] { caps = capsAtLevel(surface, loops, capBoundary, box, options, 0); });
+            capsTask.run([&] { caps = capsAtLevel(surface, loops, capBoundary, box, options, 0); });
         };
     }
     const double degenerateArea = degenerateAreaThreshold(box);
     SplitResult split = splitMesh(mesh, welding, prepared.topology, paths, degenerateArea, room, startCaps);
     result.stats.ms.split = millisecondsSince(stage);
-    capsTask.join();
+    capsTask.wait();
     if (split.status == SplitStatus::SelfIntersecting) {
         return failure(std::move(result), CutStatus::SelfIntersectingStroke,
                        "the stroke crosses itself over the mesh; draw it without a loop");
@@ -319,7 +328,7 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
                 }
             }
             const SeamOutcome outcome =
-                mergeAndCheck(caps.caps.cap, split, paths.loops.size(), box, attempt % kMergeTries == 1, result);
+                mergeAndCheck(caps.caps.cap, split, paths.loops.size(), box, attempt % kMergeTries == 1, options.parallel, result);
             if (outcome == SeamOutcome::Closed) break;
             if (outcome == SeamOutcome::Failed) return result;
             if (attempt + 1 == kCapAttempts * kMergeTries) {

@@ -111,6 +111,9 @@ struct TriangleTree {
 /// (conservative); wholly behind, never.
 [[nodiscard]] CandidateResult findCandidates(const Mesh& mesh, const SurfaceImage& image);
 /// The same set, found through the mesh's tree (tree = buildTriangleTree(mesh)).
-[[nodiscard]] CandidateResult findCandidates(const Mesh& mesh, const SurfaceImage& image, const TriangleTree& tree);
+/// parallel: the subtrees are shared with the module's helper thread (the
+/// same set either way; see CutOptions::parallel).
+[[nodiscard]] CandidateResult findCandidates(const Mesh& mesh, const SurfaceImage& image, const TriangleTree& tree,
+                                             bool parallel = false);
 
 }  // namespace freecut
