@@ -254,5 +254,50 @@ TEST(Caps, TightTurnOfTheLoopGetsASteinerPointInsteadOfSlivers) {
     EXPECT_NEAR(area, 0.64, 1e-12) << "the same region, only triangulated otherwise";
 }
 
+// A strip of Ω 1/60 as wide as it is long on a bent surface: no grid point
+// clears its loop, so its cap is two flat triangles of its four corners,
+// far off the surface's bump (as where a loop runs along a mesh face and
+// leaves it by a little: crate.glb soak seed 7287315). With
+// CapOptions::flatTolerance the triangles that stray get Steiner points on
+// the surface, and the cap comes closer to it.
+TEST(Caps, FlatToleranceAddsSurfacePointsWhereNoGridPointFits) {
+    const RuledSurface bump = makeCylinder(
+        makeUniformBSpline({{-1.0, 0.0, 0.0}, {-0.3, 0.0, 0.6}, {0.3, 0.0, 0.6}, {1.0, 0.0, 0.0}}, 3), {0.0, 1.0, 0.0});
+    const std::vector<glm::dvec2> corners{{0.2, 0.0}, {0.8, 0.0}, {0.8, 0.01}, {0.2, 0.01}};
+    LoopGeometry loops;
+    loops.parameters.push_back(corners);
+    loops.points.emplace_back();
+    std::vector<std::vector<glm::dvec3>> outward(1);
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+        loops.points[0].push_back(bump.point(corners[i].x, corners[i].y));
+        const glm::dvec2 along = corners[(i + 1) % corners.size()] - corners[i];
+        const glm::dvec2 middle = 0.5 * (corners[i] + corners[(i + 1) % corners.size()]);
+        const glm::dvec2 out = 1e-3 * glm::dvec2(along.y, -along.x) / glm::length(along);  // counter-clockwise loop
+        outward[0].push_back(bump.point(middle.x + out.x, middle.y + out.y) - bump.point(middle.x, middle.y));
+    }
+    auto farthest = [&](const CapResult& caps) {  // of a triangle's middle from the surface
+        double worst = 0.0;
+        for (const auto& t : caps.cap.triangles) {
+            const glm::dvec2 uv = (caps.cap.parameters[t[0]] + caps.cap.parameters[t[1]] + caps.cap.parameters[t[2]]) / 3.0;
+            const glm::dvec3 flat = (caps.cap.positions[t[0]] + caps.cap.positions[t[1]] + caps.cap.positions[t[2]]) / 3.0;
+            worst = std::max(worst, glm::length(bump.point(uv.x, uv.y) - flat));
+        }
+        return worst;
+    };
+    const CapResult plain = buildCaps(bump, loops, outward, {});
+    ASSERT_EQ(plain.status, CapStatus::Ok) << plain.message;
+    EXPECT_EQ(plain.cap.gridVertices, 0u) << "no grid point fits the strip";
+    CapOptions options;
+    options.flatTolerance = 1e-3;
+    const CapResult refined = buildCaps(bump, loops, outward, {}, options);
+    ASSERT_EQ(refined.status, CapStatus::Ok) << refined.message;
+    EXPECT_GT(refined.cap.gridVertices, 0u);
+    EXPECT_LT(farthest(refined), 0.8 * farthest(plain));
+    for (std::size_t i = 0; i < refined.cap.positions.size(); ++i) {
+        const glm::dvec2 uv = refined.cap.parameters[i];
+        EXPECT_LE(glm::length(bump.point(uv.x, uv.y) - refined.cap.positions[i]), 1e-15) << "cap vertex " << i;
+    }
+}
+
 }  // namespace
 }  // namespace freecut
