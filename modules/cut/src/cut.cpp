@@ -301,7 +301,7 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
         };
     }
     const double degenerateArea = degenerateAreaThreshold(box);
-    SplitResult split = splitMesh(mesh, welding, prepared.topology, paths, degenerateArea, room, startCaps);
+    SplitResult split = splitMesh(mesh, welding, prepared.topology, paths, degenerateArea, room, startCaps, options.parallel);
     result.stats.ms.split = millisecondsSince(stage);
     capsTask.wait();
     if (split.status == SplitStatus::SelfIntersecting) {
@@ -319,7 +319,7 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
         // merge consumes its pieces), the caps once per grid (both merge
         // tries use them); only a failed try costs anything.
         for (int attempt = 0;; ++attempt) {
-            if (attempt > 0) split = splitMesh(mesh, welding, prepared.topology, paths, degenerateArea, room);
+            if (attempt > 0) split = splitMesh(mesh, welding, prepared.topology, paths, degenerateArea, room, {}, options.parallel);
             if (attempt % kMergeTries == 0) {
                 if (attempt > 0) caps = capsAtLevel(surface, loops, split.boundary, box, options, attempt / kMergeTries);
                 recordCaps(caps, split, box, result);

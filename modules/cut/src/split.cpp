@@ -9,6 +9,7 @@
 
 #include "freecut/cut/assert.h"
 #include "freecut/cut/validate.h"
+#include "background.h"
 #include "polygon_triangulate.h"
 #include "radix_sort.h"
 #include "union_find.h"
@@ -568,7 +569,7 @@ public:
           inputWelded_(static_cast<std::uint32_t>(topology.aroundBegin.size() - 1)),
           triangleCount_(inputTriangles_ + static_cast<std::uint32_t>(newIndices.size() / 3)) {}
 
-    void run(const CutPaths& paths, const PieceRoom& room, const SplitBoundaryCallback& onBoundary,
+    void run(const CutPaths& paths, const PieceRoom& room, const SplitBoundaryCallback& onBoundary, bool parallel,
              SplitResult& result) {
         findLoopTriangles();
         collectFanEdges();
@@ -577,7 +578,7 @@ public:
         if (onBoundary) onBoundary(result.boundary);
         splitFans();
         labelPieces();
-        buildPieces(room, result);
+        buildPieces(room, parallel, result);
         attachLoops(paths, result);
     }
 
@@ -897,12 +898,10 @@ private:
     }
 
     // Every vertex belongs to exactly one piece (vertices on a cut were given
-    // one copy per side), so one local index per vertex serves all pieces.
-    // A piece's triangles: its clean patches whole (one piece lookup each),
-    // then its triangles of dirty patches, then its local ones (the input's
-    // on a loop, then the new ones in order). Local vertices are numbered in
-    // order of first use; every array is sized once and filled in place.
-    void buildPieces(const PieceRoom& room, SplitResult& result) {
+    // one copy per side), so one local index per vertex serves all pieces,
+    // and each piece is built by a task of its own (they write disjoint
+    // elements of localVertex_), on both threads when parallel.
+    void buildPieces(const PieceRoom& room, bool parallel, SplitResult& result) {
         result.pieces.resize(pieceCount_);
         bool anyInterior = std::any_of(newMaterials_.begin(), newMaterials_.end(),
                                        [](MaterialSlot m) { return m != MaterialSlot::Surface; });
@@ -912,94 +911,17 @@ private:
         // The room a piece gets is counted in its re-triangulated triangles.
         std::vector<std::size_t> cutTriangles(pieceCount_, 0);
         for (std::uint32_t t = inputTriangles_; t < triangleCount_; ++t) ++cutTriangles[pieceOf(t, -1)];
-        std::vector<std::uint32_t*> indices(pieceCount_);
-        for (std::size_t p = 0; p < pieceCount_; ++p) {
-            result.pieces[p].moments = momentsOfPiece_[p];
-            Mesh& mesh = result.pieces[p].mesh;
-            const std::size_t capacity =
-                trianglesOfPiece_[p] + static_cast<std::size_t>(room.trianglesPerCutTriangle * double(cutTriangles[p]));
-            mesh.indices.reserve(3 * capacity);
-            mesh.indices.resize(3 * std::size_t{trianglesOfPiece_[p]});
-            indices[p] = mesh.indices.data();
-            if (anyInterior || capacity > trianglesOfPiece_[p]) mesh.materials.reserve(capacity);
-            if (anyInterior) mesh.materials.resize(trianglesOfPiece_[p]);
-        }
-        const std::size_t vertexCount = refined_.vertexCount();
-        localVertex_.assign(vertexCount, ~0u);
-        pieceOfVertex_.resize(vertexCount);  // read only where localVertex_ is set
-        std::vector<std::uint32_t> vertices(pieceCount_, 0), triangles(pieceCount_, 0);
-        // A triangle's corners as piece p's local vertices; `count` is the piece's vertex count.
-        auto remap = [this](std::uint32_t p, std::uint32_t& count, const std::uint32_t* corners, std::uint32_t* out) {
-            for (int k = 0; k < 3; ++k) {
-                const std::uint32_t v = corners[k];
-                std::uint32_t& lv = localVertex_[v];
-                if (lv == ~0u) {
-                    lv = count++;
-                    pieceOfVertex_[v] = p;
-                }
-                out[k] = lv;
+        localVertex_.assign(refined_.vertexCount(), ~0u);
+        {
+            detail::TaskGroup tasks(parallel && pieceCount_ > 1);
+            for (std::uint32_t p = 0; p < pieceCount_; ++p) {
+                tasks.run([&, p] {
+                    const PieceSize size{room, cutTriangles[p], anyInterior};
+                    buildPiece(p, size, result.pieces[p]);
+                });
             }
-        };
-        auto add = [&](std::uint32_t p, std::uint32_t t, const std::uint32_t* corners) {
-            const std::uint32_t local = triangles[p]++;
-            remap(p, vertices[p], corners, indices[p] + 3 * std::size_t{local});
-            if (anyInterior) result.pieces[p].mesh.materials[local] = materialOf(t);
-            return local;
-        };
-        // Clean patches: the piece's counters held in locals over the patch.
-        const auto patches = static_cast<std::uint32_t>(slotOffset_.size());
-        for (std::uint32_t patch = 0; patch < patches; ++patch) {
-            if (slotOffset_[patch] != ~0u) continue;
-            const std::uint32_t p = pieceOfNode_[patch];
-            const std::uint32_t* first = topology_.patchTriangles.data() + topology_.patchBegin[patch];
-            const std::uint32_t* last = topology_.patchTriangles.data() + topology_.patchBegin[patch + 1];
-            const std::uint32_t local = triangles[p];
-            std::uint32_t* out = indices[p] + 3 * std::size_t{local};
-            std::uint32_t count = vertices[p];
-            for (const std::uint32_t* t = first; t != last; ++t, out += 3) remap(p, count, &input_.indices[3 * std::size_t{*t}], out);
-            vertices[p] = count;
-            triangles[p] = local + static_cast<std::uint32_t>(last - first);
-            if (!anyInterior) continue;
-            MaterialSlot* materials = result.pieces[p].mesh.materials.data() + local;
-            for (const std::uint32_t* t = first; t != last; ++t) *materials++ = input_.material(*t);
+            tasks.wait();
         }
-        const std::uint32_t slotBase = patches + localCount_;
-        for (std::uint32_t patch : dirty_) {
-            for (std::uint32_t i = topology_.patchBegin[patch]; i < topology_.patchBegin[patch + 1]; ++i) {
-                const std::uint32_t node = slotNode_[slotOffset_[patch] + (i - topology_.patchBegin[patch])];
-                if (node == ~0u || node < slotBase) continue;  // replaced or local
-                const std::uint32_t t = topology_.patchTriangles[i];
-                add(pieceOfNode_[node], t, &input_.indices[3 * std::size_t{t}]);
-            }
-        }
-        for (std::uint32_t l = 0; l < inputLoopTriangles_; ++l) {
-            add(pieceOfNode_[patches + l], loopTriangles_[l], &loopCorners_[3 * std::size_t{l}]);
-        }
-        std::size_t next = inputLoopTriangles_;
-        for (std::uint32_t t = inputTriangles_; t < triangleCount_; ++t) {
-            const std::int64_t onLoop = loopIndexOf(t, next);
-            const std::uint32_t p = pieceOf(t, onLoop);
-            const std::uint32_t* corners =
-                onLoop >= 0 ? &loopCorners_[3 * onLoop] : &newIndices_[3 * std::size_t{t - inputTriangles_}];
-            result.pieces[p].cutTriangles.push_back(add(p, t, corners));
-        }
-        for (std::size_t p = 0; p < pieceCount_; ++p) {
-            FREECUT_ASSERT(triangles[p] == trianglesOfPiece_[p], "every triangle of a piece is written once");
-            Mesh& mesh = result.pieces[p].mesh;
-            const std::size_t capacity =
-                vertices[p] + static_cast<std::size_t>(room.verticesPerCutTriangle * double(cutTriangles[p]));
-            auto size = [&](auto& array) {
-                array.reserve(capacity);
-                array.resize(vertices[p]);
-            };
-            size(mesh.positions);
-            if (input_.hasNormals()) size(mesh.normals);
-            if (input_.hasUVs()) size(mesh.uvs);
-            if (input_.hasTangents()) size(mesh.tangents);
-            if (input_.hasColors()) size(mesh.colors);
-        }
-        fillVertices(result, input_, 0, refined_.inputVertexCount());
-        fillVertices(result, refined_.added, refined_.inputVertexCount(), static_cast<std::uint32_t>(vertexCount));
         // Pieces numbered by their first triangle (in the input's order, then the new ones').
         std::vector<std::uint32_t> order(pieceCount_);
         std::iota(order.begin(), order.end(), 0u);
@@ -1013,22 +935,96 @@ private:
         result.pieces = std::move(ordered);
     }
 
-    // Vertices [begin, end) in order, from `source` (the input's, or the new
-    // ones at offset `begin`): the source's arrays are read front to back.
-    void fillVertices(SplitResult& result, const Mesh& source, std::uint32_t begin, std::uint32_t end) {
-        const bool normals = input_.hasNormals(), uvs = input_.hasUVs(), tangents = input_.hasTangents(),
-                   colors = input_.hasColors();
-        for (std::uint32_t v = begin; v < end; ++v) {
-            if (localVertex_[v] == ~0u) continue;  // unused
-            const std::uint32_t p = pieceOfVertex_[v];
-            Mesh& mesh = result.pieces[p].mesh;
-            const std::uint32_t local = localVertex_[v], from = v - begin;
-            mesh.positions[local] = source.positions[from];
-            if (normals) mesh.normals[local] = source.normals[from];
-            if (uvs) mesh.uvs[local] = source.uvs[from];
-            if (tangents) mesh.tangents[local] = source.tangents[from];
-            if (colors) mesh.colors[local] = source.colors[from];
+    struct PieceSize {
+        const PieceRoom& room;
+        std::size_t cutTriangles;  // re-triangulated triangles of the piece, by which its room is counted
+        bool materials;            // the piece stores per-triangle materials
+    };
+
+    // Piece p's triangles: its clean patches whole, then its triangles of
+    // dirty patches, then its local ones (the input's on a loop, then the new
+    // ones in order). Local vertices are numbered in order of first use;
+    // every array is sized once and filled in place.
+    void buildPiece(std::uint32_t p, const PieceSize& size, SplitPiece& piece) {
+        piece.moments = momentsOfPiece_[p];
+        Mesh& mesh = piece.mesh;
+        const std::size_t triangleCapacity =
+            trianglesOfPiece_[p] + static_cast<std::size_t>(size.room.trianglesPerCutTriangle * double(size.cutTriangles));
+        mesh.indices.reserve(3 * triangleCapacity);
+        mesh.indices.resize(3 * std::size_t{trianglesOfPiece_[p]});
+        if (size.materials || triangleCapacity > trianglesOfPiece_[p]) mesh.materials.reserve(triangleCapacity);
+        if (size.materials) mesh.materials.resize(trianglesOfPiece_[p]);
+        std::vector<std::uint32_t> used;  // per local vertex: the refined mesh's
+        std::uint32_t* const indices = mesh.indices.data();
+        std::uint32_t triangles = 0;
+        auto remap = [&](const std::uint32_t* corners, std::uint32_t* out) {
+            for (int k = 0; k < 3; ++k) {
+                std::uint32_t& lv = localVertex_[corners[k]];
+                if (lv == ~0u) {
+                    lv = static_cast<std::uint32_t>(used.size());
+                    used.push_back(corners[k]);
+                }
+                out[k] = lv;
+            }
+        };
+        auto add = [&](std::uint32_t t, const std::uint32_t* corners) {
+            const std::uint32_t local = triangles++;
+            remap(corners, indices + 3 * std::size_t{local});
+            if (size.materials) mesh.materials[local] = materialOf(t);
+            return local;
+        };
+        const auto patches = static_cast<std::uint32_t>(slotOffset_.size());
+        for (std::uint32_t patch = 0; patch < patches; ++patch) {
+            if (slotOffset_[patch] != ~0u || pieceOfNode_[patch] != p) continue;
+            const std::uint32_t* first = topology_.patchTriangles.data() + topology_.patchBegin[patch];
+            const std::uint32_t* last = topology_.patchTriangles.data() + topology_.patchBegin[patch + 1];
+            std::uint32_t* out = indices + 3 * std::size_t{triangles};
+            for (const std::uint32_t* t = first; t != last; ++t, out += 3) remap(&input_.indices[3 * std::size_t{*t}], out);
+            if (size.materials) {
+                MaterialSlot* materials = mesh.materials.data() + triangles;
+                for (const std::uint32_t* t = first; t != last; ++t) *materials++ = input_.material(*t);
+            }
+            triangles += static_cast<std::uint32_t>(last - first);
         }
+        const std::uint32_t slotBase = patches + localCount_;
+        for (std::uint32_t patch : dirty_) {
+            for (std::uint32_t i = topology_.patchBegin[patch]; i < topology_.patchBegin[patch + 1]; ++i) {
+                const std::uint32_t node = slotNode_[slotOffset_[patch] + (i - topology_.patchBegin[patch])];
+                if (node == ~0u || node < slotBase || pieceOfNode_[node] != p) continue;  // replaced, local or another's
+                const std::uint32_t t = topology_.patchTriangles[i];
+                add(t, &input_.indices[3 * std::size_t{t}]);
+            }
+        }
+        for (std::uint32_t l = 0; l < inputLoopTriangles_; ++l) {
+            if (pieceOfNode_[patches + l] == p) add(loopTriangles_[l], &loopCorners_[3 * std::size_t{l}]);
+        }
+        std::size_t next = inputLoopTriangles_;
+        piece.cutTriangles.reserve(size.cutTriangles);
+        for (std::uint32_t t = inputTriangles_; t < triangleCount_; ++t) {
+            const std::int64_t onLoop = loopIndexOf(t, next);
+            if (pieceOf(t, onLoop) != p) continue;
+            const std::uint32_t* corners =
+                onLoop >= 0 ? &loopCorners_[3 * onLoop] : &newIndices_[3 * std::size_t{t - inputTriangles_}];
+            piece.cutTriangles.push_back(add(t, corners));
+        }
+        FREECUT_ASSERT(triangles == trianglesOfPiece_[p], "every triangle of a piece is written once");
+        fillVertices(used, static_cast<std::size_t>(size.room.verticesPerCutTriangle * double(size.cutTriangles)), mesh);
+    }
+
+    // The piece's vertices from the refined mesh's `used` ones, in order,
+    // with room for `extra` more.
+    void fillVertices(const std::vector<std::uint32_t>& used, std::size_t extra, Mesh& mesh) const {
+        const std::size_t capacity = used.size() + extra;
+        auto fill = [&](auto member) {
+            auto& array = mesh.*member;
+            array.reserve(capacity);
+            for (std::uint32_t v : used) array.push_back(refined_.at(member, v));
+        };
+        fill(&Mesh::positions);
+        if (input_.hasNormals()) fill(&Mesh::normals);
+        if (input_.hasUVs()) fill(&Mesh::uvs);
+        if (input_.hasTangents()) fill(&Mesh::tangents);
+        if (input_.hasColors()) fill(&Mesh::colors);
     }
 
     // The two fan edges of loop segment wa-wb (an empty range when it is not exactly two).
@@ -1156,7 +1152,6 @@ private:
     std::vector<std::uint32_t> rank_;             // per piece as labelled: its place in the result
     std::size_t pieceCount_ = 0;
     std::vector<std::uint32_t> localVertex_;
-    std::vector<std::uint32_t> pieceOfVertex_;
     std::vector<std::uint32_t> trianglesOfPiece_;
     std::vector<VolumeMoments> momentsOfPiece_;
     std::vector<std::uint32_t> firstOfPiece_;     // per piece as labelled: its first triangle
@@ -1360,7 +1355,8 @@ SplitTopology splitTopology(const Mesh& mesh, const Welding& welding, const Boun
 }
 
 SplitResult splitMesh(const Mesh& mesh, const Welding& welding, const SplitTopology& topology, const CutPaths& paths,
-                      double degenerateArea, const PieceRoom& room, const SplitBoundaryCallback& onBoundary) {
+                      double degenerateArea, const PieceRoom& room, const SplitBoundaryCallback& onBoundary,
+                      bool parallel) {
     FREECUT_ASSERT(paths.status == CutPathStatus::Ok, "splitMesh needs closed cut paths");
     SplitResult result;
     SplitContext ctx{mesh, paths, RefinedMesh(mesh, welding, paths),
@@ -1388,7 +1384,7 @@ SplitResult splitMesh(const Mesh& mesh, const Welding& welding, const SplitTopol
     }
     PieceSeparator separator(ctx.refined, topology, ctx.replaced, ctx.newIndices, ctx.newMaterials, ctx.markedEdges,
                              std::move(replacedList));
-    separator.run(paths, room, onBoundary, result);
+    separator.run(paths, room, onBoundary, parallel, result);
     return result;
 }
 

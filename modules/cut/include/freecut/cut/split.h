@@ -124,9 +124,10 @@ struct PieceRoom {
 /// `degenerateArea` is the absolute area threshold (degenerateAreaThreshold()).
 /// The input mesh is never modified; on failure the result holds no pieces.
 /// `onBoundary`, when set, receives result.boundary as soon as it is known
-/// (not at all when the subdivision fails).
+/// (not at all when the subdivision fails). parallel: the pieces are built
+/// by both threads, one task a piece (the same pieces; CutOptions::parallel).
 [[nodiscard]] SplitResult splitMesh(const Mesh& mesh, const Welding& welding, const SplitTopology& topology,
                                     const CutPaths& paths, double degenerateArea, const PieceRoom& room = {},
-                                    const SplitBoundaryCallback& onBoundary = {});
+                                    const SplitBoundaryCallback& onBoundary = {}, bool parallel = false);
 
 }  // namespace freecut
