@@ -29,6 +29,7 @@
 //   merge.h           caps attached to the pieces on each side
 //   repair.h          safe input repairs (doubled faces)
 //   cut.h             all of the above in order, with CutStats and CutStatus
+// cutMesh shares its work with one helper thread for the process (CutOptions::parallel).
 // Validators (closed, manifold, oriented, volume, degenerate count, ...) are in validate.h.
 // Every tolerance is in tolerances.h (and kDegenerateAreaRelative in validate.h).
 

@@ -64,11 +64,14 @@ struct CutOptions {
     /// Close every piece with its caps. false stops after the split and
     /// returns pieces with open cut boundaries (Piece::loops says where).
     bool caps = true;
-    /// Build the caps on the module's helper thread while the split
-    /// separates the pieces (one thread for the whole process, started by
-    /// the first cut that uses it and joined at exit; a cut that finds it
-    /// busy with another thread's cut runs everything on its own). The
-    /// pieces are the same either way. false: the calling thread only.
+    /// Share the cut's work with the module's helper thread (one thread for
+    /// the whole process, started by the first cut that uses it and joined
+    /// at exit): the candidates by subtree, the caps while the split
+    /// separates the pieces, the pieces one task each, their seam checks.
+    /// The helper takes tasks while it is free and this thread runs the
+    /// rest, so a cut never waits for a helper busy with another thread's
+    /// cut. The pieces are the same bit for bit either way. false: the
+    /// calling thread only (better where every core is busy).
     bool parallel = true;
     /// Benchmark only (the paper's Figure 17): intersect edges by the general
     /// Newton line–surface solve instead of PCI+LLI. Slower, may miss roots.
