@@ -636,6 +636,20 @@ LoopGeometry loopGeometry(const CutPaths& paths) {
     return geometry;
 }
 
+namespace {
+
+/// Unused capacity worth a copy to give back: below it (a small cut) the
+/// reallocation would cost more than the memory is worth (crate: 5% of its
+/// 4 us intersection stage).
+constexpr std::size_t kWastefulBytes = 16 << 10;
+
+template <typename T>
+void shrinkIfWasteful(std::vector<T>& items) {
+    if ((items.capacity() - items.size()) * sizeof(T) > kWastefulBytes) items.shrink_to_fit();
+}
+
+}  // namespace
+
 CutPaths traceCutPaths(const Mesh& mesh, const Welding& welding, const CandidateResult& candidates,
                        const RuledSurface& surface, const SurfaceImage& image, const CutPathOptions& options) {
     CutPaths paths;
@@ -657,8 +671,8 @@ CutPaths traceCutPaths(const Mesh& mesh, const Welding& welding, const Candidate
     chainLoops(paths);
     // The reserve is a bound over every candidate (often 3x what a cut
     // uses) and the paths live through the whole cut: 0.2x the knot's mesh.
-    paths.crossings.shrink_to_fit();
-    paths.chords.shrink_to_fit();
+    shrinkIfWasteful(paths.crossings);
+    shrinkIfWasteful(paths.chords);
     return paths;
 }
 
