@@ -1,6 +1,8 @@
 #include "background.h"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <mutex>
@@ -9,6 +11,16 @@
 #include <utility>
 
 namespace freecut::detail {
+
+namespace {
+
+/// How long the helper keeps looking for work before it sleeps: a cut hands
+/// over work in bursts (candidates, crossings, caps, pieces, seam checks)
+/// tens of microseconds apart, and waking a sleeping thread costs 8-50 us on
+/// the 2-core bench machine, as long as a burst's tasks.
+constexpr std::chrono::microseconds kSpinBeforeSleep{200};
+
+}  // namespace
 
 // The process's helper thread and the groups it may take tasks from.
 class HelperThread {
@@ -38,6 +50,7 @@ public:
             if (group.parallel_ && !group.queued_ && started()) {
                 group.queued_ = true;
                 groups_.push_back(&group);
+                queuedGroups_.store(groups_.size(), std::memory_order_release);
                 wake = true;
             }
         }
@@ -83,6 +96,7 @@ private:
         if (group.next_ == group.tasks_.size() && group.queued_) {
             group.queued_ = false;
             groups_.erase(std::find(groups_.begin(), groups_.end(), &group));
+            queuedGroups_.store(groups_.size(), std::memory_order_release);
         }
         return task;
     }
@@ -96,9 +110,24 @@ private:
         return nullptr;
     }
 
+    // Looks for queued work without the lock for kSpinBeforeSleep; true if some came.
+    bool spinForWork() const {
+        const auto until = std::chrono::steady_clock::now() + kSpinBeforeSleep;
+        while (queuedGroups_.load(std::memory_order_acquire) == 0) {
+            if (std::chrono::steady_clock::now() > until) return false;
+            std::this_thread::yield();
+        }
+        return true;
+    }
+
     void serve() {
         std::unique_lock<std::mutex> lock(mutex_);
         for (;;) {
+            if (groups_.empty() && !quit_) {
+                lock.unlock();
+                spinForWork();
+                lock.lock();
+            }
             wake_.wait(lock, [this] { return quit_ || !groups_.empty(); });
             if (quit_) return;
             TaskGroup& group = *groups_.front();
@@ -117,6 +146,7 @@ private:
     std::condition_variable wake_;      // a group has tasks to take, or quit
     std::condition_variable finished_;  // a group's task the helper took has finished
     std::deque<TaskGroup*> groups_;     // groups with tasks not taken yet, oldest first
+    std::atomic<std::size_t> queuedGroups_{0};  // groups_.size(), read without the lock while spinning
     bool quit_ = false;
     bool failed_ = false;
     std::thread thread_;

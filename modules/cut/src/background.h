@@ -3,7 +3,9 @@
 // single helper for the whole process, started by the first group that
 // needs it and joined at exit. A thread costs ~65 us to create on the 2-core
 // bench machine and a waiting one ~8 us to wake, against a ~1 ms cut, so the
-// helper is kept. The helper takes queued tasks while it is free; wait()
+// helper is kept, and it looks for work for 200 us after its last task
+// before it sleeps (a cut's bursts of tasks come tens of microseconds
+// apart). The helper takes queued tasks while it is free; wait()
 // runs on the caller's thread every task the helper has not taken, so a
 // group never waits for a busy helper (another thread's cut) and never
 // deadlocks, and a serial group runs everything at wait().

@@ -269,6 +269,7 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
     pathOptions.snapDistance = options.snapTolerance * diagonal;
     pathOptions.chordTolerance = options.chordTolerance * diagonal;
     pathOptions.newtonReference = options.newtonIntersection;
+    pathOptions.parallel = options.parallel;
     const CutPaths paths = traceCutPaths(mesh, welding, candidates, surface, image, pathOptions);
     result.stats.ms.intersection = millisecondsSince(stage);
     result.stats.candidateEdges = paths.candidateEdges;

@@ -9,6 +9,8 @@
 #include "freecut/cut/assert.h"
 #include "freecut/cut/tolerances.h"
 
+#include "background.h"
+
 namespace freecut {
 
 namespace {
@@ -87,11 +89,13 @@ public:
 
     void build(const Mesh& mesh, const Welding& welding, const CandidateResult& candidates,
                const RuledSurface& surface, const SurfaceImage& image, const CutPathOptions& options, CutPaths& paths) {
-        const double snapDistance = options.snapDistance;
-        newton_ = options.newtonReference;
         ranges_ = EdgeKeyTable<Range>(candidates.triangles.size() * 2);
-        spans_.reserve(surface.spans.size());
-        hits_.reserve(kTypicalEvents);
+        const EdgeCrosser crosser{surface, image, options.snapDistance, options.newtonReference};
+        // Each undirected welded edge once, from its lower welded end.
+        std::vector<EdgeJob> jobs;
+        const bool parallel = options.parallel && candidates.triangles.size() >= kParallelCandidates;
+        if (parallel) jobs.reserve(candidates.triangles.size() * 2);
+        CrossingScratch scratch(surface.spans.size());
         for (std::uint32_t t : candidates.triangles) {
             for (int k = 0; k < 3; ++k) {
                 const std::uint32_t ia = mesh.indices[3 * t + k];
@@ -101,11 +105,18 @@ public:
                 auto [range, inserted] = ranges_.tryEmplace(edgeKey(a, b));
                 if (!inserted) continue;
                 const bool aLow = a < b;
-                const glm::dvec3& p = mesh.positions[aLow ? ia : ib];
-                const glm::dvec3& q = mesh.positions[aLow ? ib : ia];
-                *range = crossEdge(std::min(a, b), std::max(a, b), p, q, surface, image, snapDistance, paths);
+                const EdgeJob job{std::min(a, b), std::max(a, b), &mesh.positions[aLow ? ia : ib],
+                                  &mesh.positions[aLow ? ib : ia]};
+                if (parallel) {
+                    jobs.push_back(job);
+                    continue;
+                }
+                range->begin = static_cast<std::uint32_t>(paths.crossings.size());
+                crosser.append(job, scratch, paths.crossings);
+                range->end = static_cast<std::uint32_t>(paths.crossings.size());
             }
         }
+        if (parallel) crossInParallel(crosser, jobs, paths);
         paths.candidateEdges = ranges_.size();
     }
 
@@ -115,48 +126,107 @@ public:
     }
 
 private:
-    Range crossEdge(std::uint32_t low, std::uint32_t high, const glm::dvec3& p, const glm::dvec3& q,
-                    const RuledSurface& surface, const SurfaceImage& image, double snapDistance, CutPaths& paths) {
-        const glm::dvec3 d = q - p;
-        spans_.clear();
-        glm::dvec2 ip, iq;
-        if (image.project(p, ip) && image.project(q, iq)) {
-            ImageBox box;
-            box.expand(ip);
-            box.expand(iq);
-            image.spansOverlapping(box, spans_);
-        } else {
-            for (std::uint32_t s = 0; s < surface.spans.size(); ++s) spans_.push_back(s);
+    struct EdgeJob {
+        std::uint32_t low, high;
+        const glm::dvec3* p;  // the low end's position
+        const glm::dvec3* q;
+    };
+
+    struct CrossingScratch {
+        explicit CrossingScratch(std::size_t spanCount) {
+            spans.reserve(spanCount);
+            hits.reserve(kTypicalEvents);
         }
-        hits_.clear();
-        if (newton_) {
-            hits_ = intersectLineNewton(surface, p, d);
-        } else {
-            intersectLineSpans(surface, p, d, spans_, hits_);
-        }
-        const double length = glm::length(d);
-        const double snapT = length > 0.0 ? snapDistance / length : 0.0;
-        Range range;
-        range.begin = static_cast<std::uint32_t>(paths.crossings.size());
-        for (LineHit hit : hits_) {
-            if (hit.t < -snapT || hit.t > 1.0 + snapT) continue;
-            if (hit.t <= snapT) {
-                hit.t = 0.0;
-                hit.point = p;
-            } else if (hit.t >= 1.0 - snapT) {
-                hit.t = 1.0;
-                hit.point = q;
+        std::vector<std::uint32_t> spans;
+        std::vector<LineHit> hits;
+    };
+
+    // An edge's crossings with the surface, snapped to its ends within the snap distance.
+    struct EdgeCrosser {
+        const RuledSurface& surface;
+        const SurfaceImage& image;
+        double snapDistance;
+        bool newton;
+
+        void append(const EdgeJob& job, CrossingScratch& scratch, std::vector<EdgeCrossing>& out) const {
+            const glm::dvec3& p = *job.p;
+            const glm::dvec3& q = *job.q;
+            const glm::dvec3 d = q - p;
+            scratch.spans.clear();
+            glm::dvec2 ip, iq;
+            if (image.project(p, ip) && image.project(q, iq)) {
+                ImageBox box;
+                box.expand(ip);
+                box.expand(iq);
+                image.spansOverlapping(box, scratch.spans);
+            } else {
+                for (std::uint32_t s = 0; s < surface.spans.size(); ++s) scratch.spans.push_back(s);
             }
-            paths.crossings.push_back({low, high, hit});
+            scratch.hits.clear();
+            if (newton) {
+                scratch.hits = intersectLineNewton(surface, p, d);
+            } else {
+                intersectLineSpans(surface, p, d, scratch.spans, scratch.hits);
+            }
+            const double length = glm::length(d);
+            const double snapT = length > 0.0 ? snapDistance / length : 0.0;
+            for (LineHit hit : scratch.hits) {
+                if (hit.t < -snapT || hit.t > 1.0 + snapT) continue;
+                if (hit.t <= snapT) {
+                    hit.t = 0.0;
+                    hit.point = p;
+                } else if (hit.t >= 1.0 - snapT) {
+                    hit.t = 1.0;
+                    hit.point = q;
+                }
+                out.push_back({job.low, job.high, hit});
+            }
         }
-        range.end = static_cast<std::uint32_t>(paths.crossings.size());
-        return range;
+    };
+
+    /// Below this many candidates a cut's edges are crossed on its own
+    /// thread: handing them over would cost more than it saves.
+    static constexpr std::size_t kParallelCandidates = 256;
+    /// Parts the edges are crossed in, taken by either thread as it is free.
+    static constexpr std::size_t kParallelParts = 8;
+
+    // The jobs in parts on both threads, then their crossings appended in job order (as the serial pass makes them).
+    void crossInParallel(const EdgeCrosser& crosser, const std::vector<EdgeJob>& jobs, CutPaths& paths) {
+        struct Part {
+            std::vector<EdgeCrossing> crossings;
+            std::vector<std::uint32_t> ends;  // per job: its crossings' end in `crossings`
+        };
+        std::vector<Part> parts(kParallelParts);
+        const std::size_t perPart = (jobs.size() + kParallelParts - 1) / kParallelParts;
+        {
+            detail::TaskGroup tasks(true);
+            for (std::size_t part = 0; part < kParallelParts; ++part) {
+                tasks.run([&, part] {
+                    CrossingScratch scratch(crosser.surface.spans.size());
+                    Part& out = parts[part];
+                    for (std::size_t j = part * perPart; j < std::min(jobs.size(), (part + 1) * perPart); ++j) {
+                        crosser.append(jobs[j], scratch, out.crossings);
+                        out.ends.push_back(static_cast<std::uint32_t>(out.crossings.size()));
+                    }
+                });
+            }
+            tasks.wait();
+        }
+        std::size_t j = 0;
+        for (const Part& part : parts) {
+            std::uint32_t begin = 0;
+            for (const std::uint32_t end : part.ends) {
+                const EdgeJob& job = jobs[j++];
+                Range& range = *ranges_.tryEmplace(edgeKey(job.low, job.high)).first;
+                range.begin = static_cast<std::uint32_t>(paths.crossings.size());
+                paths.crossings.insert(paths.crossings.end(), part.crossings.begin() + begin, part.crossings.begin() + end);
+                range.end = static_cast<std::uint32_t>(paths.crossings.size());
+                begin = end;
+            }
+        }
     }
 
     EdgeKeyTable<Range> ranges_;
-    std::vector<std::uint32_t> spans_;
-    std::vector<LineHit> hits_;
-    bool newton_ = false;
 };
 
 struct Event {
