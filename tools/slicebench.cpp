@@ -3,7 +3,8 @@
 // The paper's Table 2 (milliseconds per stage, candidate faces) and Table 3
 // (intersection points and degenerate faces against the same curve
 // discretised into 30 and 100 segments), plus Figure 17 (PCI+LLI against the
-// general Newton line–surface solve in the intersection stage), on fixed
+// general Newton line–surface solve in the intersection stage, both on one
+// thread with caps off: the methods are compared, not the threads), on fixed
 // scenes: the meshes of ../shared/meshes and the project's assets, each with
 // a freeform and a straight stroke from tools/bench/. Medians of N runs after
 // one warm-up; a progress line on stderr; Markdown on stdout. Peak memory
@@ -97,7 +98,8 @@ struct Row {
     double prepareMs = 0.0;  ///< prepareMesh, once per mesh (not in the cut's total)
     StageSpreads ms;
     std::size_t points30 = 0, points100 = 0, degenerate30 = 0, degenerate100 = 0;
-    double newtonIntersectionMs = 0.0;
+    double pciIntersectionMs = 0.0;     ///< Figure 17: the intersection stage on one thread, caps off
+    double newtonIntersectionMs = 0.0;  ///< the same with the Newton solve
     std::size_t newtonPoints = 0;
 };
 
@@ -167,9 +169,14 @@ Row benchScene(const std::string& scene, const std::string& strokeName, const fr
         (segments == kCoarseSegments ? row.points30 : row.points100) = polyline.stats.intersectionPoints;
         (segments == kCoarseSegments ? row.degenerate30 : row.degenerate100) = polyline.stats.degenerateFaces;
     }
-    CutOptions newton = options;
+    // The methods are compared, not the threads: both on the cutting thread alone.
+    CutOptions pci = options;
+    pci.caps = false;
+    pci.parallel = false;
+    std::size_t pciPoints = 0;
+    row.pciIntersectionMs = medianIntersectionMs(mesh, prepared, surface.surface, pci, runs, pciPoints);
+    CutOptions newton = pci;
     newton.newtonIntersection = true;
-    newton.caps = false;
     row.newtonIntersectionMs = medianIntersectionMs(mesh, prepared, surface.surface, newton, std::max(3, runs / 4), row.newtonPoints);
     return row;
 }
@@ -208,8 +215,8 @@ void printTables(const std::vector<Row>& rows, int runs, bool timingOnly) {
         if (r.status != "cut") continue;
         std::printf("| %s | %s | %zu | %zu | %zu | %zu | %zu | %zu | %s | %s | %sx | %zu |\n", r.scene.c_str(), r.stroke.c_str(), r.points,
                     r.points30, r.points100, r.degenerate, r.degenerate30, r.degenerate100,
-                    fixed(r.ms.intersection.median, 3).c_str(), fixed(r.newtonIntersectionMs, 3).c_str(),
-                    fixed(r.newtonIntersectionMs / std::max(r.ms.intersection.median, 1e-9), 1).c_str(), r.newtonPoints);
+                    fixed(r.pciIntersectionMs, 3).c_str(), fixed(r.newtonIntersectionMs, 3).c_str(),
+                    fixed(r.newtonIntersectionMs / std::max(r.pciIntersectionMs, 1e-9), 1).c_str(), r.newtonPoints);
     }
 }
 
@@ -217,7 +224,8 @@ bool writeCsv(const std::string& path, const std::vector<Row>& rows) {
     std::ofstream out(path);
     out << "scene,stroke,status,triangles,candidates,points,degenerate,pieces,ruled_surface_ms,candidates_ms,"
            "intersection_ms,split_ms,caps_ms,merge_ms,total_ms,total_min_ms,total_max_ms,points_30,points_100,"
-           "degenerate_30,degenerate_100,newton_intersection_ms,mesh_bytes,peak_bytes,cpu_total_ms,prepare_ms\n";
+           "degenerate_30,degenerate_100,newton_intersection_ms,mesh_bytes,peak_bytes,cpu_total_ms,prepare_ms,"
+           "serial_intersection_ms\n";
     for (const Row& r : rows) {
         const StageSpreads& m = r.ms;
         out << r.scene << ',' << r.stroke << ',' << r.status << ',' << r.triangles << ',' << r.candidates << ',' << r.points << ','
@@ -225,7 +233,7 @@ bool writeCsv(const std::string& path, const std::vector<Row>& rows) {
             << m.intersection.median << ',' << m.split.median << ',' << m.caps.median << ',' << m.merge.median << ','
             << m.total.median << ',' << m.total.min << ',' << m.total.max << ',' << r.points30 << ',' << r.points100 << ','
             << r.degenerate30 << ',' << r.degenerate100 << ',' << r.newtonIntersectionMs << ',' << r.meshBytes << ','
-            << r.peakBytes << ',' << m.cpu.median << ',' << r.prepareMs << '\n';
+            << r.peakBytes << ',' << m.cpu.median << ',' << r.prepareMs << ',' << r.pciIntersectionMs << '\n';
     }
     return static_cast<bool>(out);
 }

@@ -578,6 +578,7 @@ public:
         if (onBoundary) onBoundary(result.boundary);
         splitFans();
         labelPieces();
+        releaseLabelling();
         buildPieces(room, parallel, result);
         attachLoops(paths, result);
     }
@@ -886,6 +887,16 @@ private:
         }
         dirty_ = std::move(dirty);
         std::vector<std::uint64_t>().swap(localCorners_);
+    }
+
+    // What only the fans and the labels needed, freed before the pieces are
+    // allocated: the cut's peak is there, with the caps being built beside
+    // it (fandisk freeform 3.07x the mesh with them held).
+    void releaseLabelling() {
+        unionFind_ = detail::UnionFind{};
+        std::vector<std::uint64_t>().swap(sortScratch_);
+        std::vector<std::uint32_t>().swap(cornerTopology_);
+        std::vector<std::uint8_t>().swap(onLoop_);
     }
 
     /// The piece of a triangle that is not replaced, whose loopTriangles_ index is `onLoop` (-1: none).
