@@ -138,6 +138,11 @@ constexpr double kCapTrianglesPerCutTriangle = 2.0;
 
 enum class SeamOutcome { Closed, Open, Failed };
 
+/// Meshes below this many triangles are cut on the calling thread alone: a
+/// cut of them takes tens of microseconds, about what handing work to the
+/// helper costs (crate, 12 triangles: 0.09 ms serial, 0.11 ms shared).
+constexpr std::size_t kParallelMinTriangles = 1024;
+
 /// The caps at grid level `level` (each level's grid twice as fine as the
 /// last), with the milliseconds they took; the merge tries of one level
 /// share them. Reads its arguments only, so it runs beside the split.
@@ -260,7 +265,8 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
     const SurfaceImage image(surface);
 
     Clock::time_point stage = Clock::now();
-    const CandidateResult candidates = findCandidates(mesh, image, prepared.tree, options.parallel);
+    const bool parallel = options.parallel && mesh.triangleCount() >= kParallelMinTriangles;
+    const CandidateResult candidates = findCandidates(mesh, image, prepared.tree, parallel);
     result.stats.ms.candidates = millisecondsSince(stage);
     result.stats.candidateFaces = candidates.triangles.size();
 
@@ -269,7 +275,7 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
     pathOptions.snapDistance = options.snapTolerance * diagonal;
     pathOptions.chordTolerance = options.chordTolerance * diagonal;
     pathOptions.newtonReference = options.newtonIntersection;
-    pathOptions.parallel = options.parallel;
+    pathOptions.parallel = parallel;
     const CutPaths paths = traceCutPaths(mesh, welding, candidates, surface, image, pathOptions);
     result.stats.ms.intersection = millisecondsSince(stage);
     result.stats.candidateEdges = paths.candidateEdges;
@@ -293,7 +299,7 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
     // their own copy of its boundary (the split goes on changing its result).
     SplitBoundary capBoundary;
     TimedCaps caps;
-    detail::TaskGroup capsTask(options.parallel);
+    detail::TaskGroup capsTask(parallel);
     SplitBoundaryCallback startCaps;
     if (options.caps) {
         startCaps = [&](const SplitBoundary& boundary) {
@@ -302,7 +308,7 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
         };
     }
     const double degenerateArea = degenerateAreaThreshold(box);
-    SplitResult split = splitMesh(mesh, welding, prepared.topology, paths, degenerateArea, room, startCaps, options.parallel);
+    SplitResult split = splitMesh(mesh, welding, prepared.topology, paths, degenerateArea, room, startCaps, parallel);
     result.stats.ms.split = millisecondsSince(stage);
     capsTask.wait();
     if (split.status == SplitStatus::SelfIntersecting) {
@@ -320,7 +326,7 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
         // merge consumes its pieces), the caps once per grid (both merge
         // tries use them); only a failed try costs anything.
         for (int attempt = 0;; ++attempt) {
-            if (attempt > 0) split = splitMesh(mesh, welding, prepared.topology, paths, degenerateArea, room, {}, options.parallel);
+            if (attempt > 0) split = splitMesh(mesh, welding, prepared.topology, paths, degenerateArea, room, {}, parallel);
             if (attempt % kMergeTries == 0) {
                 if (attempt > 0) caps = capsAtLevel(surface, loops, split.boundary, box, options, attempt / kMergeTries);
                 recordCaps(caps, split, box, result);
@@ -329,7 +335,7 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
                 }
             }
             const SeamOutcome outcome =
-                mergeAndCheck(caps.caps.cap, split, paths.loops.size(), box, attempt % kMergeTries == 1, options.parallel, result);
+                mergeAndCheck(caps.caps.cap, split, paths.loops.size(), box, attempt % kMergeTries == 1, parallel, result);
             if (outcome == SeamOutcome::Closed) break;
             if (outcome == SeamOutcome::Failed) return result;
             if (attempt + 1 == kCapAttempts * kMergeTries) {

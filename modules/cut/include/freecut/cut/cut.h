@@ -72,7 +72,8 @@ struct CutOptions {
     /// after its last task before it sleeps.
     /// The helper takes tasks while it is free and this thread runs the
     /// rest, so a cut never waits for a helper busy with another thread's
-    /// cut. The pieces are the same bit for bit either way. false: the
+    /// cut. The pieces are the same bit for bit either way. Meshes under
+    /// 1,024 triangles are always cut on the calling thread. false: the
     /// calling thread only (better where every core is busy).
     bool parallel = true;
     /// Benchmark only (the paper's Figure 17): intersect edges by the general
