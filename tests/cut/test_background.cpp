@@ -135,7 +135,7 @@ TEST(ParallelCut, ParallelAndSerialCutsGiveTheSamePiecesOnATorus) {
 }
 
 TEST(ParallelCut, ParallelAndSerialCutsGiveTheSamePiecesOnABox) {
-    expectParallelAndSerialCutsAgree(test::makeBox(glm::dvec3(-1.0), glm::dvec3(1.0), 3), "box");
+    expectParallelAndSerialCutsAgree(test::makeBox(glm::dvec3(-1.0), glm::dvec3(1.0), 10), "box");  // 1,200 triangles: cut in parallel
 }
 
 // Two threads cutting at once share one helper: whichever finds it busy
