@@ -1,5 +1,6 @@
 # Time of one cut against triangle count, log-log, with the slope fitted to
-# the CPU time (robust on a shared machine; the wall clock is drawn too).
+# the wall clock (the cut shares its work with a helper thread, so the
+# process's CPU time, drawn too, is more than the cut's latency).
 #   build/tools/slicebench --sweep build/scaling.csv
 #   gnuplot -e "csv='build/scaling.csv'; png='docs/scaling.png'" tools/bench/scaling.gnuplot
 # gnuplot is optional (Debian: gnuplot-nox); nothing else needs it.
@@ -18,9 +19,9 @@ f(x) = slope * x + intercept
 slope = 1.0
 intercept = -3.0
 set fit quiet logfile '/dev/null'
-fit [*:*] f(x) csv every ::1 using (log10($1)):(log10($11)) via slope, intercept
-set title sprintf('freecut cut time, caps included: CPU time ~ n^%.2f (log-log fit)', slope)
-plot csv every ::1 using 1:11 with linespoints pt 7 title 'total (CPU time)', \
+fit [*:*] f(x) csv every ::1 using (log10($1)):(log10($6)) via slope, intercept
+set title sprintf('freecut cut time, caps included: wall clock ~ n^%.2f (log-log fit)', slope)
+plot csv every ::1 using 1:11 with linespoints pt 7 title 'CPU time (both threads)', \
      csv every ::1 using 1:6 with linespoints pt 6 title 'total (wall clock)', \
      csv every ::1 using 1:3 with linespoints pt 5 title 'split (wall clock)', \
      csv every ::1 using 1:4 with linespoints pt 9 title 'caps (wall clock)', \
