@@ -110,14 +110,12 @@ private:
         return nullptr;
     }
 
-    // Looks for queued work without the lock for kSpinBeforeSleep; true if some came.
-    bool spinForWork() const {
+    // Looks for queued work without the lock for up to kSpinBeforeSleep (the caller then checks under it).
+    void spinForWork() const {
         const auto until = std::chrono::steady_clock::now() + kSpinBeforeSleep;
-        while (queuedGroups_.load(std::memory_order_acquire) == 0) {
-            if (std::chrono::steady_clock::now() > until) return false;
+        while (queuedGroups_.load(std::memory_order_acquire) == 0 && std::chrono::steady_clock::now() <= until) {
             std::this_thread::yield();
         }
-        return true;
     }
 
     void serve() {

@@ -919,15 +919,27 @@ private:
         for (std::uint32_t t = 0; t < input_.materials.size() && !anyInterior; ++t) {
             anyInterior = !replaced_[t] && input_.materials[t] != MaterialSlot::Surface;
         }
-        // The room a piece gets is counted in its re-triangulated triangles.
-        std::vector<std::size_t> cutTriangles(pieceCount_, 0);
-        for (std::uint32_t t = inputTriangles_; t < triangleCount_; ++t) ++cutTriangles[pieceOf(t, -1)];
+        // The new triangles grouped by piece, in order within each (a
+        // counting sort): each piece's task reads its own, and the room a
+        // piece gets is counted in them.
+        std::vector<std::uint32_t> cutBegin(pieceCount_ + 1, 0);
+        for (std::uint32_t t = inputTriangles_; t < triangleCount_; ++t) ++cutBegin[pieceOf(t, -1) + 1];
+        std::partial_sum(cutBegin.begin(), cutBegin.end(), cutBegin.begin());
+        std::vector<CutTriangle> cutByPiece(triangleCount_ - inputTriangles_);
+        {
+            std::vector<std::uint32_t> cursor(cutBegin.begin(), cutBegin.end() - 1);
+            std::size_t next = inputLoopTriangles_;
+            for (std::uint32_t t = inputTriangles_; t < triangleCount_; ++t) {
+                cutByPiece[cursor[pieceOf(t, -1)]++] = {t, loopIndexOf(t, next)};
+            }
+        }
         localVertex_.assign(refined_.vertexCount(), ~0u);
         {
             detail::TaskGroup tasks(parallel && pieceCount_ > 1);
             for (std::uint32_t p = 0; p < pieceCount_; ++p) {
                 tasks.run([&, p] {
-                    const PieceSize size{room, cutTriangles[p], anyInterior};
+                    const PieceSize size{room, cutByPiece.data() + cutBegin[p], cutByPiece.data() + cutBegin[p + 1],
+                                         anyInterior};
                     buildPiece(p, size, result.pieces[p]);
                 });
             }
@@ -946,10 +958,17 @@ private:
         result.pieces = std::move(ordered);
     }
 
+    struct CutTriangle {
+        std::uint32_t triangle;  // a new one
+        std::int64_t onLoop;     // its loopTriangles_ index, -1: none
+    };
+
     struct PieceSize {
         const PieceRoom& room;
-        std::size_t cutTriangles;  // re-triangulated triangles of the piece, by which its room is counted
-        bool materials;            // the piece stores per-triangle materials
+        const CutTriangle* cutFirst;  // the piece's re-triangulated triangles, by which its room is counted
+        const CutTriangle* cutLast;
+        bool materials;               // the piece stores per-triangle materials
+        [[nodiscard]] std::size_t cutTriangles() const { return static_cast<std::size_t>(cutLast - cutFirst); }
     };
 
     // Piece p's triangles: its clean patches whole, then its triangles of
@@ -960,7 +979,7 @@ private:
         piece.moments = momentsOfPiece_[p];
         Mesh& mesh = piece.mesh;
         const std::size_t triangleCapacity =
-            trianglesOfPiece_[p] + static_cast<std::size_t>(size.room.trianglesPerCutTriangle * double(size.cutTriangles));
+            trianglesOfPiece_[p] + static_cast<std::size_t>(size.room.trianglesPerCutTriangle * double(size.cutTriangles()));
         mesh.indices.reserve(3 * triangleCapacity);
         mesh.indices.resize(3 * std::size_t{trianglesOfPiece_[p]});
         if (size.materials || triangleCapacity > trianglesOfPiece_[p]) mesh.materials.reserve(triangleCapacity);
@@ -1009,17 +1028,15 @@ private:
         for (std::uint32_t l = 0; l < inputLoopTriangles_; ++l) {
             if (pieceOfNode_[patches + l] == p) add(loopTriangles_[l], &loopCorners_[3 * std::size_t{l}]);
         }
-        std::size_t next = inputLoopTriangles_;
-        piece.cutTriangles.reserve(size.cutTriangles);
-        for (std::uint32_t t = inputTriangles_; t < triangleCount_; ++t) {
-            const std::int64_t onLoop = loopIndexOf(t, next);
-            if (pieceOf(t, onLoop) != p) continue;
+        piece.cutTriangles.reserve(size.cutTriangles());
+        for (const CutTriangle* cut = size.cutFirst; cut != size.cutLast; ++cut) {
+            const std::uint32_t t = cut->triangle;
             const std::uint32_t* corners =
-                onLoop >= 0 ? &loopCorners_[3 * onLoop] : &newIndices_[3 * std::size_t{t - inputTriangles_}];
+                cut->onLoop >= 0 ? &loopCorners_[3 * cut->onLoop] : &newIndices_[3 * std::size_t{t - inputTriangles_}];
             piece.cutTriangles.push_back(add(t, corners));
         }
         FREECUT_ASSERT(triangles == trianglesOfPiece_[p], "every triangle of a piece is written once");
-        fillVertices(used, static_cast<std::size_t>(size.room.verticesPerCutTriangle * double(size.cutTriangles)), mesh);
+        fillVertices(used, static_cast<std::size_t>(size.room.verticesPerCutTriangle * double(size.cutTriangles())), mesh);
     }
 
     // The piece's vertices from the refined mesh's `used` ones, in order,
@@ -1167,8 +1184,8 @@ private:
     std::vector<VolumeMoments> momentsOfPiece_;
     std::vector<std::uint32_t> firstOfPiece_;     // per piece as labelled: its first triangle
     std::vector<std::uint32_t> dirty_;            // the dirty patches, increasing
-    detail::UnionFind unionFind_;
-    std::vector<std::uint64_t> sortScratch_;      // radixSort's  // the fans' corners, then the pieces' nodes
+    detail::UnionFind unionFind_;                 // the fans' corners, then the pieces' nodes
+    std::vector<std::uint64_t> sortScratch_;      // radixSort's
 };
 
 }  // namespace
