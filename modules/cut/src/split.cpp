@@ -239,7 +239,6 @@ struct SubdivisionScratch {
     std::vector<std::uint32_t> regionBegin;  // per region, and one past the last
     std::vector<int> ring;                   // triangulatePolygon's working ring
     std::vector<std::array<int, 3>> triangles;  // local node indices
-    std::vector<std::int64_t> vertexOf;      // per node: its output vertex, -1 until made
 };
 
 // One crossed triangle, subdivided along its chords (in `scratch`).
@@ -323,20 +322,6 @@ public:
     [[nodiscard]] std::uint32_t chordCount() const { return static_cast<std::uint32_t>(s_.chordBegin.size() - 1); }
     /// Chord c's nodes: [chordNodes(c), chordNodes(c + 1)).
     [[nodiscard]] const int* chordNodes(std::uint32_t c) const { return s_.chordNodes.data() + s_.chordBegin[c]; }
-    [[nodiscard]] std::uint32_t storedCorner(int k) const { return stored_[k]; }
-    [[nodiscard]] std::uint32_t weldedCorner(int k) const { return welded_[k]; }
-    [[nodiscard]] const std::uint32_t* storedCorners() const { return stored_; }
-    /// For an edge node: the stored vertices of this triangle at the crossing's low and high ends.
-    [[nodiscard]] std::pair<std::uint32_t, std::uint32_t> edgeEnds(const LocalNode& node) const {
-        const EdgeCrossing& c = paths_.crossings[node.node.id];
-        std::uint32_t low = stored_[0], high = stored_[0];
-        for (int k = 0; k < 3; ++k) {
-            if (welded_[k] == c.low) low = stored_[k];
-            if (welded_[k] == c.high) high = stored_[k];
-        }
-        return {low, high};
-    }
-
 private:
     int addNode(const PathNode& node, const glm::dvec3& position, int corner) {
         const glm::dvec3 r = position - origin_;
@@ -498,40 +483,97 @@ struct SplitContext {
     std::vector<std::uint32_t> newIndices;     // triangles from subdivisions
     std::vector<MaterialSlot> newMaterials;
     std::vector<std::uint64_t> markedEdges;    // welded pairs along the cut (sorted, unique at the end)
-    SubdivisionScratch scratch;
+    std::vector<std::int64_t> vertexOf;        // per node of the triangle being output: its vertex, -1 until made
 };
 
-std::uint32_t outputVertex(SplitContext& ctx, const TriangleSubdivision& sub,
-                           const TriangleSubdivision::LocalNode& node) {
+// The subdivisions of a run of crossed triangles, in order, as local node
+// indices: what subdividing a triangle needs of nothing but its inputs, so
+// that runs are subdivided on both threads; their vertices and triangles
+// are then made in order on one (emitSubdivision), as if done one by one.
+struct SubdivisionRun {
+    using LocalNode = SubdivisionScratch::LocalNode;
+    struct Triangle {
+        std::uint32_t triangle = 0;
+        SplitStatus status = SplitStatus::Ok;
+        // One past its last element in each array below (it begins where the previous ends).
+        std::uint32_t nodeEnd = 0, triangleEnd = 0, chordEnd = 0;
+    };
+    std::vector<Triangle> triangles;
+    std::vector<LocalNode> nodes;
+    std::vector<std::array<int, 3>> faces;   // local node indices
+    std::vector<std::uint32_t> chordEnds;    // per chord: one past its last node in chordNodes
+    std::vector<int> chordNodes;
+};
+
+/// Crossed triangles subdivided by one task (bunny-8k: 303 in all, about
+/// 1 us each): a few tasks, each long against the ~1 us of queuing it.
+constexpr std::size_t kSubdivisionRunTriangles = 64;
+
+// Subdivides the crossed triangle of chords [chordBegin, chordEnd) into `run`.
+void subdivideTriangle(const Mesh& mesh, const Welding& welding, const CutPaths& paths, const CrossingsByEdge& byEdge,
+                       std::size_t chordBegin, std::size_t chordEnd, SubdivisionScratch& scratch, SubdivisionRun& run) {
+    SubdivisionRun::Triangle record;
+    record.triangle = paths.chords[chordBegin].triangle;
+    TriangleSubdivision sub(mesh, welding, paths, byEdge, record.triangle, scratch);
+    if (!sub.addChords(chordBegin, chordEnd)) {
+        record.status = SplitStatus::TopologyFailure;
+    } else if (sub.chordsCross()) {
+        record.status = SplitStatus::SelfIntersecting;
+    } else if (!sub.triangulate()) {
+        record.status = SplitStatus::TopologyFailure;
+    } else {
+        run.nodes.insert(run.nodes.end(), sub.nodes().begin(), sub.nodes().end());
+        run.faces.insert(run.faces.end(), scratch.triangles.begin(), scratch.triangles.end());
+        for (std::uint32_t c = 0; c < sub.chordCount(); ++c) {
+            run.chordNodes.insert(run.chordNodes.end(), sub.chordNodes(c), sub.chordNodes(c + 1));
+            run.chordEnds.push_back(static_cast<std::uint32_t>(run.chordNodes.size()));
+        }
+    }
+    record.nodeEnd = static_cast<std::uint32_t>(run.nodes.size());
+    record.triangleEnd = static_cast<std::uint32_t>(run.faces.size());
+    record.chordEnd = static_cast<std::uint32_t>(run.chordEnds.size());
+    run.triangles.push_back(record);
+}
+
+// The output vertex of a node of crossed triangle t (stored corners `stored`).
+std::uint32_t outputVertex(SplitContext& ctx, const Welding& welding, const std::uint32_t stored[3],
+                           const SubdivisionRun::LocalNode& node) {
     switch (node.node.kind) {
-        case PathNode::Kind::Vertex: return sub.storedCorner(node.corner);
+        case PathNode::Kind::Vertex: return stored[node.corner];
         case PathNode::Kind::Edge: {
-            const auto [low, high] = sub.edgeEnds(node);
+            // The stored vertices of this triangle at the crossing's low and high ends.
+            const EdgeCrossing& c = ctx.paths.crossings[node.node.id];
+            std::uint32_t low = stored[0], high = stored[0];
+            for (int k = 0; k < 3; ++k) {
+                if (welding.canonical[stored[k]] == c.low) low = stored[k];
+                if (welding.canonical[stored[k]] == c.high) high = stored[k];
+            }
             return ctx.refined.crossingVertex(node.node.id, low, high);
         }
-        case PathNode::Kind::Interior: return ctx.refined.interiorVertex(node.node.id, sub.storedCorners());
+        case PathNode::Kind::Interior: return ctx.refined.interiorVertex(node.node.id, stored);
     }
     return 0;
 }
 
-SplitStatus subdivideTriangle(SplitContext& ctx, const Welding& welding, const CrossingsByEdge& byEdge,
-                              std::size_t chordBegin, std::size_t chordEnd, double degenerateArea,
-                              SplitResult& result) {
-    const std::uint32_t t = ctx.paths.chords[chordBegin].triangle;
-    TriangleSubdivision sub(ctx.input, welding, ctx.paths, byEdge, t, ctx.scratch);
-    if (!sub.addChords(chordBegin, chordEnd)) return SplitStatus::TopologyFailure;
-    if (sub.chordsCross()) return SplitStatus::SelfIntersecting;
-    if (!sub.triangulate()) return SplitStatus::TopologyFailure;
-
-    std::vector<std::int64_t>& vertexOf = ctx.scratch.vertexOf;
-    vertexOf.assign(sub.nodes().size(), -1);
+// The vertices, triangles and marked edges of run's triangle i, whose
+// elements begin at `from` (the previous triangle's ends).
+void emitSubdivision(SplitContext& ctx, const Welding& welding, const SubdivisionRun& run, std::size_t i,
+                     const SubdivisionRun::Triangle& from, double degenerateArea, SplitResult& result) {
+    const SubdivisionRun::Triangle& record = run.triangles[i];
+    const std::uint32_t t = record.triangle;
+    const std::uint32_t stored[3] = {ctx.input.indices[3 * std::size_t{t}], ctx.input.indices[3 * std::size_t{t} + 1],
+                                     ctx.input.indices[3 * std::size_t{t} + 2]};
+    const SubdivisionRun::LocalNode* nodes = run.nodes.data() + from.nodeEnd;
+    std::vector<std::int64_t>& vertexOf = ctx.vertexOf;
+    vertexOf.assign(record.nodeEnd - from.nodeEnd, -1);
     auto vertexFor = [&](int n) {
-        if (vertexOf[n] < 0) vertexOf[n] = outputVertex(ctx, sub, sub.nodes()[n]);
+        if (vertexOf[n] < 0) vertexOf[n] = outputVertex(ctx, welding, stored, nodes[n]);
         return static_cast<std::uint32_t>(vertexOf[n]);
     };
     const MaterialSlot material = ctx.input.material(t);
     const RefinedMesh& refined = ctx.refined;
-    for (const auto& tri : ctx.scratch.triangles) {
+    for (std::uint32_t f = from.triangleEnd; f < record.triangleEnd; ++f) {
+        const std::array<int, 3>& tri = run.faces[f];
         const std::uint32_t a = vertexFor(tri[0]), b = vertexFor(tri[1]), c = vertexFor(tri[2]);
         ctx.newIndices.insert(ctx.newIndices.end(), {a, b, c});
         ctx.newMaterials.push_back(material);
@@ -539,20 +581,63 @@ SplitStatus subdivideTriangle(SplitContext& ctx, const Welding& welding, const C
         const double area = 0.5 * glm::length(glm::cross(refined.position(b) - pa, refined.position(c) - pa));
         if (area < degenerateArea) ++result.degenerateTriangles;
     }
-    for (std::uint32_t c = 0; c < sub.chordCount(); ++c) {
-        const int* chord = sub.chordNodes(c);
-        for (const int* node = chord; node + 1 < sub.chordNodes(c + 1); ++node) {
-            const std::uint32_t wa = ctx.refined.weldedOf(sub.nodes()[node[0]].node);
-            const std::uint32_t wb = ctx.refined.weldedOf(sub.nodes()[node[1]].node);
+    std::uint32_t chordStart = from.chordEnd == 0 ? 0 : run.chordEnds[from.chordEnd - 1];
+    for (std::uint32_t c = from.chordEnd; c < record.chordEnd; ++c) {
+        for (std::uint32_t k = chordStart; k + 1 < run.chordEnds[c]; ++k) {
+            const std::uint32_t wa = refined.weldedOf(nodes[run.chordNodes[k]].node);
+            const std::uint32_t wb = refined.weldedOf(nodes[run.chordNodes[k + 1]].node);
             ctx.markedEdges.push_back(pairKey(wa, wb));
         }
+        chordStart = run.chordEnds[c];
     }
     ctx.replaced[t] = 1;
     result.boundary.splitArea += triangleArea(ctx.input, t);
-    result.newTriangles += ctx.scratch.triangles.size();
+    result.newTriangles += record.triangleEnd - from.triangleEnd;
     ++result.boundary.splitTriangles;
+}
+
+// Every crossed triangle subdivided (runs of them on both threads when
+// parallel), then output in order. Returns the first failed triangle's
+// status, as a one-by-one subdivision stopping there would.
+SplitStatus subdivideCrossedTriangles(SplitContext& ctx, const Welding& welding, double degenerateArea, bool parallel,
+                                      SplitResult& result) {
+    const CutPaths& paths = ctx.paths;
+    // Each crossed triangle's chords are contiguous: the first of each.
+    std::vector<std::uint32_t> firstChord;
+    for (std::uint32_t c = 0; c < paths.chords.size(); ++c) {
+        if (c == 0 || paths.chords[c].triangle != paths.chords[c - 1].triangle) firstChord.push_back(c);
+    }
+    firstChord.push_back(static_cast<std::uint32_t>(paths.chords.size()));
+    const std::size_t crossed = firstChord.size() - 1;
+    const CrossingsByEdge byEdge(paths);
+    std::vector<SubdivisionRun> runs((crossed + kSubdivisionRunTriangles - 1) / kSubdivisionRunTriangles);
+    {
+        detail::TaskGroup tasks(parallel && runs.size() > 1);
+        for (std::size_t r = 0; r < runs.size(); ++r) {
+            tasks.run([&, r] {
+                SubdivisionScratch scratch;
+                const std::size_t last = std::min(crossed, (r + 1) * kSubdivisionRunTriangles);
+                for (std::size_t i = r * kSubdivisionRunTriangles; i < last; ++i) {
+                    subdivideTriangle(ctx.input, welding, paths, byEdge, firstChord[i], firstChord[i + 1], scratch, runs[r]);
+                }
+            });
+        }
+        tasks.wait();
+    }
+    for (const SubdivisionRun& run : runs) {
+        for (std::size_t i = 0; i < run.triangles.size(); ++i) {
+            if (run.triangles[i].status != SplitStatus::Ok) return run.triangles[i].status;
+            emitSubdivision(ctx, welding, run, i, i == 0 ? SubdivisionRun::Triangle{} : run.triangles[i - 1],
+                            degenerateArea, result);
+        }
+    }
     return SplitStatus::Ok;
 }
+
+/// Triangles (or vertices) one task of the pieces' copy handles at most:
+/// bunny-8k's larger piece makes several, so both threads share it, and
+/// each is ~5 us of work against the ~0.3 us of queuing it.
+constexpr std::uint32_t kPieceChunkTriangles = 2048;
 
 // Opens the refined mesh along the marked edges and takes it apart.
 class PieceSeparator {
@@ -577,6 +662,7 @@ public:
         findLoopPointEdges(paths, result.boundary);
         if (onBoundary) onBoundary(result.boundary);
         splitFans();
+        indexLocalTriangles();
         labelPieces();
         releaseLabelling();
         buildPieces(room, parallel, result);
@@ -767,7 +853,6 @@ private:
     // (dirty). Pieces are numbered as they are met in the copy
     // (buildPieces), by their first triangle.
     void labelPieces() {
-        indexLocalTriangles();
         const auto patches = static_cast<std::uint32_t>(topology_.patchBegin.size() - 1);
         slotOffset_.assign(patches, ~0u);
         std::vector<std::uint32_t> dirty;
@@ -849,10 +934,11 @@ private:
         pieceOfNode_.assign(slotBase + slots, ~0u);
         std::vector<std::uint32_t> pieceOfRoot(slotBase + slots, ~0u);
         // Each piece's volume moments too: a clean patch's were summed once
-        // (splitTopology), the other triangles add their own.
+        // (splitTopology); the other triangles add their own when the piece
+        // is built (gatherOthers, on both threads).
         const glm::dvec3& reference = topology_.momentReference;
         // And its first triangle (a patch's is its seed, the smallest), by which the pieces are numbered.
-        auto pieceFor = [&](std::uint32_t n, std::uint32_t first, std::uint32_t triangles, const VolumeMoments& moments) {
+        auto pieceFor = [&](std::uint32_t n, std::uint32_t first, std::uint32_t triangles, const VolumeMoments* moments) {
             std::uint32_t& piece = pieceOfRoot[nodes.find(n)];
             if (piece == ~0u) {
                 piece = static_cast<std::uint32_t>(pieceCount_++);
@@ -862,27 +948,23 @@ private:
             }
             pieceOfNode_[n] = piece;
             trianglesOfPiece_[piece] += triangles;
-            momentsOfPiece_[piece] += moments;
+            if (moments != nullptr) momentsOfPiece_[piece] += *moments;
             firstOfPiece_[piece] = std::min(firstOfPiece_[piece], first);
-        };
-        auto momentsOf = [&](std::uint32_t t) {
-            const std::uint32_t a = madeCorner(t, 0), b = madeCorner(t, 1), c = madeCorner(t, 2);
-            return triangleMoments(refined_.position(a), refined_.position(b), refined_.position(c), reference);
         };
         for (std::uint32_t p = 0; p < patches; ++p) {
             if (slotOffset_[p] != ~0u) continue;
             const std::uint32_t begin = topology_.patchBegin[p];
-            pieceFor(p, topology_.patchTriangles[begin], topology_.patchBegin[p + 1] - begin, topology_.patchMoments[p]);
+            pieceFor(p, topology_.patchTriangles[begin], topology_.patchBegin[p + 1] - begin, &topology_.patchMoments[p]);
         }
         for (std::uint32_t l = 0; l < localCount_; ++l) {
             const std::uint32_t t = localTriangle(l);
-            pieceFor(patches + l, t, 1, momentsOf(t));
+            pieceFor(patches + l, t, 1, nullptr);
         }
         for (std::uint32_t p : dirty) {
             for (std::uint32_t i = topology_.patchBegin[p]; i < topology_.patchBegin[p + 1]; ++i) {
                 const std::uint32_t node = slotNode_[slotOffset_[p] + (i - topology_.patchBegin[p])];
                 const std::uint32_t t = topology_.patchTriangles[i];
-                if (node != ~0u && node >= slotBase) pieceFor(node, t, 1, momentsOf(t));
+                if (node != ~0u && node >= slotBase) pieceFor(node, t, 1, nullptr);
             }
         }
         dirty_ = std::move(dirty);
@@ -909,9 +991,12 @@ private:
     }
 
     // Every vertex belongs to exactly one piece (vertices on a cut were given
-    // one copy per side), so one local index per vertex serves all pieces,
-    // and each piece is built by a task of its own (they write disjoint
-    // elements of localVertex_), on both threads when parallel.
+    // one copy per side), so one array serves all pieces: first each vertex's
+    // piece, marked by the piece's triangles, then its index in that piece.
+    // A piece's vertices are the refined mesh's in their order (the input's,
+    // then the new ones), found by one pass over the vertices; the pieces'
+    // triangles are gathered and renumbered by a task per piece (disjoint
+    // elements everywhere), on both threads when parallel.
     void buildPieces(const PieceRoom& room, bool parallel, SplitResult& result) {
         result.pieces.resize(pieceCount_);
         bool anyInterior = std::any_of(newMaterials_.begin(), newMaterials_.end(),
@@ -933,18 +1018,22 @@ private:
                 cutByPiece[cursor[pieceOf(t, -1)]++] = {t, loopIndexOf(t, next)};
             }
         }
-        localVertex_.assign(refined_.vertexCount(), ~0u);
+        auto sizeOf = [&](std::uint32_t p) {
+            return PieceSize{room, cutByPiece.data() + cutBegin[p], cutByPiece.data() + cutBegin[p + 1], anyInterior};
+        };
+        for (std::uint32_t p = 0; p < pieceCount_; ++p) allocatePiece(p, sizeOf(p), result.pieces[p]);
+        markCutVertices(cutByPiece, cutBegin);
+        numberVertices();
         {
-            detail::TaskGroup tasks(parallel && pieceCount_ > 1);
+            detail::TaskGroup tasks(parallel);
+            queueCleanPatches(tasks, result);
             for (std::uint32_t p = 0; p < pieceCount_; ++p) {
-                tasks.run([&, p] {
-                    const PieceSize size{room, cutByPiece.data() + cutBegin[p], cutByPiece.data() + cutBegin[p + 1],
-                                         anyInterior};
-                    buildPiece(p, size, result.pieces[p]);
-                });
+                tasks.run([&, p] { gatherOthers(p, sizeOf(p), result.pieces[p]); });
+                queueVertices(tasks, p, sizeOf(p), result.pieces[p].mesh);
             }
             tasks.wait();
         }
+        std::vector<std::vector<std::uint32_t>>().swap(verticesOfPiece_);
         // Pieces numbered by their first triangle (in the input's order, then the new ones').
         std::vector<std::uint32_t> order(pieceCount_);
         std::iota(order.begin(), order.end(), 0u);
@@ -971,11 +1060,8 @@ private:
         [[nodiscard]] std::size_t cutTriangles() const { return static_cast<std::size_t>(cutLast - cutFirst); }
     };
 
-    // Piece p's triangles: its clean patches whole, then its triangles of
-    // dirty patches, then its local ones (the input's on a loop, then the new
-    // ones in order). Local vertices are numbered in order of first use;
-    // every array is sized once and filled in place.
-    void buildPiece(std::uint32_t p, const PieceSize& size, SplitPiece& piece) {
+    // Piece p's arrays sized once: its triangles, with room for its caps.
+    void allocatePiece(std::uint32_t p, const PieceSize& size, SplitPiece& piece) const {
         piece.moments = momentsOfPiece_[p];
         Mesh& mesh = piece.mesh;
         const std::size_t triangleCapacity =
@@ -984,38 +1070,102 @@ private:
         mesh.indices.resize(3 * std::size_t{trianglesOfPiece_[p]});
         if (size.materials || triangleCapacity > trianglesOfPiece_[p]) mesh.materials.reserve(triangleCapacity);
         if (size.materials) mesh.materials.resize(trianglesOfPiece_[p]);
-        std::vector<std::uint32_t> used;  // per local vertex: the refined mesh's
-        std::uint32_t* const indices = mesh.indices.data();
-        std::uint32_t triangles = 0;
-        auto remap = [&](const std::uint32_t* corners, std::uint32_t* out) {
-            for (int k = 0; k < 3; ++k) {
-                std::uint32_t& lv = localVertex_[corners[k]];
-                if (lv == ~0u) {
-                    lv = static_cast<std::uint32_t>(used.size());
-                    used.push_back(corners[k]);
-                }
-                out[k] = lv;
-            }
+        piece.cutTriangles.reserve(size.cutTriangles());
+    }
+
+    // A triangle's corners (the refined mesh's vertex ids) copied to its
+    // piece as the piece's own vertex indices (numberVertices).
+    void copyCorners(const std::uint32_t* corners, std::uint32_t* out) const {
+        const std::uint32_t a = vertexSlot_[corners[0]], b = vertexSlot_[corners[1]], c = vertexSlot_[corners[2]];
+        out[0] = a;
+        out[1] = b;
+        out[2] = c;
+    }
+
+    // The piece of each vertex that a clean patch does not hold (the
+    // prepared vertexPatch's patch is dirty, or it is a new vertex), marked
+    // in vertexSlot_ by the triangles outside clean patches that use it.
+    void markCutVertices(const std::vector<CutTriangle>& cutByPiece, const std::vector<std::uint32_t>& cutBegin) {
+        vertexSlot_.assign(refined_.vertexCount(), ~0u);
+        auto mark = [&](std::uint32_t p, const std::uint32_t* corners) {
+            for (int k = 0; k < 3; ++k) vertexSlot_[corners[k]] = p;
         };
+        const auto patches = static_cast<std::uint32_t>(slotOffset_.size());
+        const std::uint32_t slotBase = patches + localCount_;
+        for (std::uint32_t patch : dirty_) {
+            for (std::uint32_t i = topology_.patchBegin[patch]; i < topology_.patchBegin[patch + 1]; ++i) {
+                const std::uint32_t node = slotNode_[slotOffset_[patch] + (i - topology_.patchBegin[patch])];
+                if (node == ~0u || node < slotBase) continue;  // replaced or local
+                mark(pieceOfNode_[node], &input_.indices[3 * std::size_t{topology_.patchTriangles[i]}]);
+            }
+        }
+        for (std::uint32_t l = 0; l < inputLoopTriangles_; ++l) mark(pieceOfNode_[patches + l], &loopCorners_[3 * std::size_t{l}]);
+        for (std::uint32_t p = 0; p < pieceCount_; ++p) {
+            for (std::uint32_t i = cutBegin[p]; i < cutBegin[p + 1]; ++i) {
+                const CutTriangle& cut = cutByPiece[i];
+                mark(p, cut.onLoop >= 0 ? &loopCorners_[3 * cut.onLoop] : &newIndices_[3 * std::size_t{cut.triangle - inputTriangles_}]);
+            }
+        }
+    }
+
+    // The clean patches, whole, come first in each piece, in patch order; a
+    // task copies a run of them of up to kPieceChunkTriangles triangles, so
+    // that both threads share a large piece.
+    void queueCleanPatches(detail::TaskGroup& tasks, SplitResult& result) {
+        const auto patches = static_cast<std::uint32_t>(slotOffset_.size());
+        std::vector<std::uint32_t> written(pieceCount_, 0);  // per piece: triangles queued so far
+        std::vector<std::uint32_t> runStart(pieceCount_, ~0u);  // per piece: first patch of the open run
+        std::vector<std::uint32_t> runTriangles(pieceCount_, 0);
+        auto flush = [&](std::uint32_t piece, std::uint32_t endPatch) {
+            if (runStart[piece] == ~0u) return;
+            const std::uint32_t first = runStart[piece], out = written[piece];
+            tasks.run([this, &result, piece, first, endPatch, out] { copyCleanPatches(piece, first, endPatch, out, result.pieces[piece]); });
+            written[piece] += runTriangles[piece];
+            runStart[piece] = ~0u;
+            runTriangles[piece] = 0;
+        };
+        for (std::uint32_t patch = 0; patch < patches; ++patch) {
+            if (slotOffset_[patch] != ~0u) continue;
+            const std::uint32_t piece = pieceOfNode_[patch];
+            if (runStart[piece] == ~0u) runStart[piece] = patch;
+            runTriangles[piece] += topology_.patchBegin[patch + 1] - topology_.patchBegin[patch];
+            if (runTriangles[piece] >= kPieceChunkTriangles) flush(piece, patch + 1);
+        }
+        for (std::uint32_t piece = 0; piece < pieceCount_; ++piece) flush(piece, patches);
+        cleanTrianglesOfPiece_ = std::move(written);
+    }
+
+    // Piece p's clean patches in [firstPatch, endPatch), written from its triangle `out` on.
+    void copyCleanPatches(std::uint32_t p, std::uint32_t firstPatch, std::uint32_t endPatch, std::uint32_t out,
+                          SplitPiece& piece) {
+        Mesh& mesh = piece.mesh;
+        for (std::uint32_t patch = firstPatch; patch < endPatch; ++patch) {
+            if (slotOffset_[patch] != ~0u || pieceOfNode_[patch] != p) continue;
+            const std::uint32_t* first = topology_.patchTriangles.data() + topology_.patchBegin[patch];
+            const std::uint32_t* last = topology_.patchTriangles.data() + topology_.patchBegin[patch + 1];
+            std::uint32_t* corners = mesh.indices.data() + 3 * std::size_t{out};
+            for (const std::uint32_t* t = first; t != last; ++t, corners += 3) copyCorners(&input_.indices[3 * std::size_t{*t}], corners);
+            if (!mesh.materials.empty()) {
+                MaterialSlot* materials = mesh.materials.data() + out;
+                for (const std::uint32_t* t = first; t != last; ++t) *materials++ = input_.material(*t);
+            }
+            out += static_cast<std::uint32_t>(last - first);
+        }
+    }
+
+    // Piece p's other triangles after its clean patches: its triangles of
+    // dirty patches, then its local ones (the input's on a loop, then the
+    // new ones in order).
+    void gatherOthers(std::uint32_t p, const PieceSize& size, SplitPiece& piece) {
+        Mesh& mesh = piece.mesh;
+        std::uint32_t triangles = cleanTrianglesOfPiece_[p];
         auto add = [&](std::uint32_t t, const std::uint32_t* corners) {
             const std::uint32_t local = triangles++;
-            remap(corners, indices + 3 * std::size_t{local});
+            copyCorners(corners, mesh.indices.data() + 3 * std::size_t{local});
             if (size.materials) mesh.materials[local] = materialOf(t);
             return local;
         };
         const auto patches = static_cast<std::uint32_t>(slotOffset_.size());
-        for (std::uint32_t patch = 0; patch < patches; ++patch) {
-            if (slotOffset_[patch] != ~0u || pieceOfNode_[patch] != p) continue;
-            const std::uint32_t* first = topology_.patchTriangles.data() + topology_.patchBegin[patch];
-            const std::uint32_t* last = topology_.patchTriangles.data() + topology_.patchBegin[patch + 1];
-            std::uint32_t* out = indices + 3 * std::size_t{triangles};
-            for (const std::uint32_t* t = first; t != last; ++t, out += 3) remap(&input_.indices[3 * std::size_t{*t}], out);
-            if (size.materials) {
-                MaterialSlot* materials = mesh.materials.data() + triangles;
-                for (const std::uint32_t* t = first; t != last; ++t) *materials++ = input_.material(*t);
-            }
-            triangles += static_cast<std::uint32_t>(last - first);
-        }
         const std::uint32_t slotBase = patches + localCount_;
         for (std::uint32_t patch : dirty_) {
             for (std::uint32_t i = topology_.patchBegin[patch]; i < topology_.patchBegin[patch + 1]; ++i) {
@@ -1028,7 +1178,6 @@ private:
         for (std::uint32_t l = 0; l < inputLoopTriangles_; ++l) {
             if (pieceOfNode_[patches + l] == p) add(loopTriangles_[l], &loopCorners_[3 * std::size_t{l}]);
         }
-        piece.cutTriangles.reserve(size.cutTriangles());
         for (const CutTriangle* cut = size.cutFirst; cut != size.cutLast; ++cut) {
             const std::uint32_t t = cut->triangle;
             const std::uint32_t* corners =
@@ -1036,23 +1185,97 @@ private:
             piece.cutTriangles.push_back(add(t, corners));
         }
         FREECUT_ASSERT(triangles == trianglesOfPiece_[p], "every triangle of a piece is written once");
-        fillVertices(used, static_cast<std::size_t>(size.room.verticesPerCutTriangle * double(size.cutTriangles())), mesh);
+        addMoments(p, size, piece.moments);
     }
 
-    // The piece's vertices from the refined mesh's `used` ones, in order,
-    // with room for `extra` more.
-    void fillVertices(const std::vector<std::uint32_t>& used, std::size_t extra, Mesh& mesh) const {
-        const std::size_t capacity = used.size() + extra;
-        auto fill = [&](auto member) {
+    [[nodiscard]] VolumeMoments momentsOf(std::uint32_t t) const {
+        const std::uint32_t a = madeCorner(t, 0), b = madeCorner(t, 1), c = madeCorner(t, 2);
+        return triangleMoments(refined_.position(a), refined_.position(b), refined_.position(c), topology_.momentReference);
+    }
+
+    // The moments of piece p's triangles outside clean patches added to its
+    // clean patches' (`moments`), local triangles first, then those of dirty
+    // patches, each set in its order: the same sums whichever thread adds them.
+    void addMoments(std::uint32_t p, const PieceSize& size, VolumeMoments& moments) const {
+        const auto patches = static_cast<std::uint32_t>(slotOffset_.size());
+        for (std::uint32_t l = 0; l < inputLoopTriangles_; ++l) {
+            if (pieceOfNode_[patches + l] == p) moments += momentsOf(loopTriangles_[l]);
+        }
+        for (const CutTriangle* cut = size.cutFirst; cut != size.cutLast; ++cut) moments += momentsOf(cut->triangle);
+        const std::uint32_t slotBase = patches + localCount_;
+        for (std::uint32_t patch : dirty_) {
+            for (std::uint32_t i = topology_.patchBegin[patch]; i < topology_.patchBegin[patch + 1]; ++i) {
+                const std::uint32_t node = slotNode_[slotOffset_[patch] + (i - topology_.patchBegin[patch])];
+                if (node != ~0u && node >= slotBase && pieceOfNode_[node] == p) moments += momentsOf(topology_.patchTriangles[i]);
+            }
+        }
+    }
+
+    // Every vertex's piece: a clean patch's (vertexPatch) or as marked
+    // (markCutVertices); none for a vertex no triangle uses. Then each gets
+    // its index in its piece (in vertexSlot_, over the piece) and joins the
+    // piece's list, in order: two passes, the first counting (a push_back
+    // per vertex cost twice as much).
+    void numberVertices() {
+        std::vector<std::uint32_t> count(pieceCount_, 0);
+        const std::uint32_t inputVertices = refined_.inputVertexCount();
+        for (std::uint32_t v = 0; v < vertexSlot_.size(); ++v) {
+            std::uint32_t piece = vertexSlot_[v];
+            if (v < inputVertices) {
+                const std::uint32_t patch = topology_.vertexPatch[v];
+                if (patch != ~0u && slotOffset_[patch] == ~0u) piece = vertexSlot_[v] = pieceOfNode_[patch];
+            }
+            if (piece != ~0u) ++count[piece];
+        }
+        verticesOfPiece_.resize(pieceCount_);
+        for (std::uint32_t p = 0; p < pieceCount_; ++p) verticesOfPiece_[p].resize(count[p]);
+        std::fill(count.begin(), count.end(), 0);
+        for (std::uint32_t v = 0; v < vertexSlot_.size(); ++v) {
+            const std::uint32_t piece = vertexSlot_[v];
+            if (piece == ~0u) continue;
+            const std::uint32_t local = count[piece]++;
+            verticesOfPiece_[piece][local] = v;
+            vertexSlot_[v] = local;
+        }
+    }
+
+    // Piece p's vertices' attributes (verticesOfPiece_[p]), with room for
+    // the caps: tasks of up to kPieceChunkTriangles vertices.
+    void queueVertices(detail::TaskGroup& tasks, std::uint32_t p, const PieceSize& size, Mesh& mesh) const {
+        const std::size_t count = verticesOfPiece_[p].size();
+        const std::size_t capacity = count + static_cast<std::size_t>(size.room.verticesPerCutTriangle * double(size.cutTriangles()));
+        auto allocate = [&](auto member) {
             auto& array = mesh.*member;
             array.reserve(capacity);
-            for (std::uint32_t v : used) array.push_back(refined_.at(member, v));
+            array.resize(count);
         };
-        fill(&Mesh::positions);
-        if (input_.hasNormals()) fill(&Mesh::normals);
-        if (input_.hasUVs()) fill(&Mesh::uvs);
-        if (input_.hasTangents()) fill(&Mesh::tangents);
-        if (input_.hasColors()) fill(&Mesh::colors);
+        // A piece's vertices are increasing: the input's, then the added ones.
+        auto fill = [this, &mesh, p](auto member, std::size_t begin, std::size_t end) {
+            auto* array = (mesh.*member).data();
+            const std::uint32_t* vertices = verticesOfPiece_[p].data();
+            const std::uint32_t inputVertices = refined_.inputVertexCount();
+            const std::size_t added = static_cast<std::size_t>(
+                std::lower_bound(vertices + begin, vertices + end, inputVertices) - vertices);
+            const auto* input = (input_.*member).data();
+            for (std::size_t i = begin; i < added; ++i) array[i] = input[vertices[i]];
+            const auto* more = (refined_.added.*member).data();
+            for (std::size_t i = added; i < end; ++i) array[i] = more[vertices[i] - inputVertices];
+        };
+        allocate(&Mesh::positions);
+        if (input_.hasNormals()) allocate(&Mesh::normals);
+        if (input_.hasUVs()) allocate(&Mesh::uvs);
+        if (input_.hasTangents()) allocate(&Mesh::tangents);
+        if (input_.hasColors()) allocate(&Mesh::colors);
+        for (std::size_t begin = 0; begin < count; begin += kPieceChunkTriangles) {
+            const std::size_t end = std::min(count, begin + kPieceChunkTriangles);
+            tasks.run([this, fill, begin, end] {
+                fill(&Mesh::positions, begin, end);
+                if (input_.hasNormals()) fill(&Mesh::normals, begin, end);
+                if (input_.hasUVs()) fill(&Mesh::uvs, begin, end);
+                if (input_.hasTangents()) fill(&Mesh::tangents, begin, end);
+                if (input_.hasColors()) fill(&Mesh::colors, begin, end);
+            });
+        }
     }
 
     // The two fan edges of loop segment wa-wb (an empty range when it is not exactly two).
@@ -1080,19 +1303,20 @@ private:
         }
     }
 
-    // The new triangles' edges between loop points, by a sorted table of
-    // (welded id, loop point) with each id's first point.
+    // The new triangles' edges between loop points, by each welded id's
+    // first loop point (a table over the welded ids: bunny-8k's sorted table
+    // of its ~900 points and their bisections took 0.25 M instructions).
     void findLoopPointEdges(const CutPaths& paths, SplitBoundary& boundary) {
-        std::vector<std::uint64_t> pointOf;
+        std::vector<std::uint32_t> firstPoint(refined_.weldedCount, ~0u);
         std::uint32_t point = 0;
         for (const CutLoopNodes& loop : paths.loops) {
-            for (const PathNode& node : loop.nodes) pointOf.push_back((std::uint64_t{refined_.weldedOf(node)} << 32) | point++);
+            for (const PathNode& node : loop.nodes) {
+                std::uint32_t& first = firstPoint[refined_.weldedOf(node)];
+                if (first == ~0u) first = point;
+                ++point;
+            }
         }
-        detail::radixSort(pointOf, sortScratch_);  // stable: an id's first point first
-        auto loopPoint = [&](std::uint32_t welded) {
-            const auto it = std::lower_bound(pointOf.begin(), pointOf.end(), std::uint64_t{welded} << 32);
-            return static_cast<std::uint32_t>(*it);
-        };
+        auto loopPoint = [&](std::uint32_t welded) { return firstPoint[welded]; };
         std::vector<std::array<std::uint32_t, 2>>& edges = boundary.loopPointEdges;
         for (std::uint32_t t = inputTriangles_; t < triangleCount_; ++t) {
             std::array<std::uint32_t, 3> welded{};
@@ -1142,7 +1366,7 @@ private:
                 PieceLoop loop;
                 loop.loop = l;
                 loop.side = static_cast<std::uint8_t>(side);
-                for (std::uint32_t v : sides[side].vertices) loop.vertices.push_back(localVertex_[v]);
+                for (std::uint32_t v : sides[side].vertices) loop.vertices.push_back(vertexSlot_[v]);
                 result.pieces[piece[side]].loops.push_back(std::move(loop));
             }
         }
@@ -1179,7 +1403,9 @@ private:
     std::vector<std::uint32_t> pieceOfNode_;
     std::vector<std::uint32_t> rank_;             // per piece as labelled: its place in the result
     std::size_t pieceCount_ = 0;
-    std::vector<std::uint32_t> localVertex_;
+    std::vector<std::uint32_t> vertexSlot_;       // per refined vertex: its piece, then its index there
+    std::vector<std::vector<std::uint32_t>> verticesOfPiece_;  // per piece: its vertices, increasing (numberVertices)
+    std::vector<std::uint32_t> cleanTrianglesOfPiece_;  // per piece: its triangles in clean patches
     std::vector<std::uint32_t> trianglesOfPiece_;
     std::vector<VolumeMoments> momentsOfPiece_;
     std::vector<std::uint32_t> firstOfPiece_;     // per piece as labelled: its first triangle
@@ -1341,6 +1567,13 @@ SplitTopology splitTopology(const Mesh& mesh, const Welding& welding, const Boun
         }
         topology.patchBegin.push_back(static_cast<std::uint32_t>(topology.patchTriangles.size()));
     }
+    topology.vertexPatch.assign(mesh.vertexCount(), ~0u);
+    for (std::uint32_t t = 0; t < triangles; ++t) {
+        for (int k = 0; k < 3; ++k) {
+            std::uint32_t& patch = topology.vertexPatch[mesh.indices[3 * std::size_t{t} + k]];
+            if (patch == ~0u) patch = topology.patchOf[t];
+        }
+    }
     const auto patches = static_cast<std::uint32_t>(topology.patchBegin.size() - 1);
     // Patch moments about the bounding-box centre: near every triangle, so the sums stay well conditioned.
     topology.momentReference = box.valid ? 0.5 * (box.min + box.max) : glm::dvec3(0.0);
@@ -1389,17 +1622,11 @@ SplitResult splitMesh(const Mesh& mesh, const Welding& welding, const SplitTopol
     SplitResult result;
     SplitContext ctx{mesh, paths, RefinedMesh(mesh, welding, paths),
                      std::vector<std::uint8_t>(mesh.triangleCount(), 0), {}, {}, {}, {}};
-    const CrossingsByEdge byEdge(paths);
-    for (std::size_t begin = 0; begin < paths.chords.size();) {
-        std::size_t end = begin + 1;
-        while (end < paths.chords.size() && paths.chords[end].triangle == paths.chords[begin].triangle) ++end;
-        const SplitStatus status = subdivideTriangle(ctx, welding, byEdge, begin, end, degenerateArea, result);
-        if (status != SplitStatus::Ok) {
-            result = SplitResult{};
-            result.status = status;
-            return result;
-        }
-        begin = end;
+    const SplitStatus status = subdivideCrossedTriangles(ctx, welding, degenerateArea, parallel, result);
+    if (status != SplitStatus::Ok) {
+        result = SplitResult{};
+        result.status = status;
+        return result;
     }
     std::vector<std::uint64_t> scratch;
     detail::radixSort(ctx.markedEdges, scratch);

@@ -97,6 +97,11 @@ struct SplitTopology {
     std::vector<std::uint8_t> patchSlot;       ///< per triangle: its place in its patch
     std::vector<std::uint32_t> patchBegin;     ///< per patch, and one past the last: offsets into patchTriangles
     std::vector<std::uint32_t> patchTriangles;
+    /// Per stored vertex: the patch of a triangle using it, ~0u when none
+    /// does. A vertex of a patch the cut leaves clean is in that patch's
+    /// piece, so the split numbers the pieces' vertices without a pass over
+    /// their triangles.
+    std::vector<std::uint32_t> vertexPatch;
     /// Per patch: the patches it shares an edge or a pinch with (CSR, like aroundBegin/around).
     std::vector<std::uint32_t> patchNeighbourBegin;
     std::vector<std::uint32_t> patchNeighbours;
@@ -124,8 +129,9 @@ struct PieceRoom {
 /// `degenerateArea` is the absolute area threshold (degenerateAreaThreshold()).
 /// The input mesh is never modified; on failure the result holds no pieces.
 /// `onBoundary`, when set, receives result.boundary as soon as it is known
-/// (not at all when the subdivision fails). parallel: the pieces are built
-/// by both threads, one task a piece (the same pieces; CutOptions::parallel).
+/// (not at all when the subdivision fails). parallel: the crossed triangles
+/// are subdivided and the pieces built by both threads, in runs and chunks
+/// (the same pieces, bit for bit; CutOptions::parallel).
 [[nodiscard]] SplitResult splitMesh(const Mesh& mesh, const Welding& welding, const SplitTopology& topology,
                                     const CutPaths& paths, double degenerateArea, const PieceRoom& room = {},
                                     const SplitBoundaryCallback& onBoundary = {}, bool parallel = false);
