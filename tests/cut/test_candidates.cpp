@@ -3,11 +3,14 @@
 // from a perspective view, orthographic) and meshes whose triangles are
 // very unequal (a UV sphere's poles) or far from the origin.
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
 
 #include "freecut/cut/candidates.h"
+#include "freecut/cut/intersect.h"
 #include "freecut/cut/ruled_surface.h"
 #include "freecut/cut/split.h"
 #include "freecut/cut/validate.h"
@@ -50,6 +53,66 @@ TEST(Candidates, TreeFindsTheSameTrianglesOnAUvSphereFarFromTheOrigin) {
 }
 
 TEST(Candidates, TreeFindsTheSameTrianglesOnATorus) { expectTreesFindTheSameCandidates(test::makeTorus(1.0, 0.3, 64, 24), 7); }
+
+TEST(Candidates, TreeOverOneGroupOfEveryTriangleFindsTheSameTriangles) {
+    // One group larger than a leaf may hold: it is cut into leaves of TriangleTree::kMaxLeafTriangles.
+    const Mesh mesh = test::makeTorus(1.0, 0.3, 32, 12);
+    std::vector<std::uint32_t> begin{0, static_cast<std::uint32_t>(mesh.triangleCount())}, every(mesh.triangleCount());
+    for (std::uint32_t t = 0; t < every.size(); ++t) every[t] = t;
+    expectTreeFindsTheSameCandidates(mesh, buildTriangleTree(mesh, begin, every), 11);
+}
+
+// The spans the image gives an edge hold every crossing on the edge: the
+// same hits as a solve over all the spans, for curves of a few spans (the
+// image's grid), of hundreds (a coarser grid) and of more (its tree alone).
+TEST(Candidates, SpansOverlappingAnEdgeHoldEveryCrossingOnIt) {
+    const Mesh mesh = test::makeIcosphere(1.0, 3);
+    std::mt19937_64 rng(13);
+    std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+    std::size_t crossings = 0;
+    for (const int controlCount : {8, 100, 200}) {
+        std::vector<glm::dvec3> control;
+        for (int i = 0; i < controlCount; ++i) {
+            const double x = -1.2 + 2.4 * i / (controlCount - 1);
+            control.emplace_back(x, 0.5 * std::sin(9.0 * x) + jitter(rng), 2.0);
+        }
+        for (const bool cone : {false, true}) {
+            const BSpline curve = makeUniformBSpline(control, 3);
+            const RuledSurface surface = cone ? makeCone(curve, glm::dvec3(0.1, 0.2, 5.0))
+                                              : makeCylinder(curve, glm::normalize(glm::dvec3(0.1, -0.2, -1.0)));
+            const SurfaceImage image(surface);
+            std::vector<std::uint32_t> spans;
+            std::vector<LineHit> restricted;
+            for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+                for (int k = 0; k < 3; ++k) {
+                    const glm::dvec3& p = mesh.positions[mesh.indices[3 * t + k]];
+                    const glm::dvec3& q = mesh.positions[mesh.indices[3 * t + (k + 1) % 3]];
+                    glm::dvec2 ip, iq;
+                    ASSERT_TRUE(image.project(p, ip) && image.project(q, iq));
+                    ImageBox box;
+                    box.expand(ip);
+                    box.expand(iq);
+                    spans.clear();
+                    image.spansOverlapping(box, spans);
+                    EXPECT_TRUE(std::is_sorted(spans.begin(), spans.end()));
+                    EXPECT_EQ(std::adjacent_find(spans.begin(), spans.end()), spans.end());
+                    restricted.clear();
+                    intersectLineSpans(surface, p, q - p, spans, restricted);
+                    std::vector<double> expected, found;
+                    for (const LineHit& hit : intersectLine(surface, p, q - p)) {
+                        if (hit.t >= 0.0 && hit.t <= 1.0) expected.push_back(hit.u);
+                    }
+                    for (const LineHit& hit : restricted) {
+                        if (hit.t >= 0.0 && hit.t <= 1.0) found.push_back(hit.u);
+                    }
+                    EXPECT_EQ(found, expected) << controlCount << " control points, triangle " << t << ", edge " << k;
+                    crossings += expected.size();
+                }
+            }
+        }
+    }
+    EXPECT_GT(crossings, 1000u);  // the curves do cross the sphere
+}
 
 TEST(Candidates, TreeOfAnEmptyMeshFindsNothing) {
     const Mesh empty;

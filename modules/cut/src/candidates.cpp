@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 
 #include <glm/geometric.hpp>
+
+#include "freecut/cut/assert.h"
 
 #include "background.h"
 
@@ -19,6 +22,18 @@ constexpr double kBoxPaddingRelative = 1e-9;
 /// Each span's image is bounded by this many sub-boxes (Bézier subdivision):
 /// a wavy span's single hull box would cover far more triangles than it touches.
 constexpr int kPiecesPerSpan = 8;
+
+/// The image's grid has at most this many words of leaf bits per cell (1,024
+/// leaves, 128 spans); a longer curve is searched through its tree alone.
+constexpr std::size_t kGridWordsMost = 16;
+/// The grid's words in all (32 KiB): a curve of many spans gets fewer cells.
+constexpr std::size_t kGridWordBudget = 4096;
+/// Cells along each axis per square root of the leaf count: a cell then
+/// holds a few leaves, and an edge's box one or two cells.
+constexpr int kGridCellsPerRootLeaf = 2;
+/// A query covering more cells than this walks the tree instead (a large
+/// box, e.g. a node of the mesh's tree, costs fewer node tests than cells).
+constexpr int kGridCellsPerQueryMost = 4;
 
 using Bezier = std::array<glm::dvec3, 4>;
 
@@ -90,6 +105,47 @@ SurfaceImage::SurfaceImage(const RuledSurface& surface)
         box.max += padding;
     }
     build(0, static_cast<std::uint32_t>(leafBoxes_.size()));
+    buildGrid();
+}
+
+void SurfaceImage::buildGrid() {
+    const std::size_t leaves = leafBoxes_.size();
+    gridWords_ = (leaves + 63) / 64;
+    if (gridWords_ > kGridWordsMost) return;
+    const int bySpread = kGridCellsPerRootLeaf * static_cast<int>(std::ceil(std::sqrt(static_cast<double>(leaves))));
+    const int byBudget = static_cast<int>(std::sqrt(static_cast<double>(kGridWordBudget / gridWords_)));
+    gridSize_ = std::max(1, std::min(bySpread, byBudget));
+    const ImageBox& all = nodes_[0].box;
+    const glm::dvec2 extent = all.max - all.min;
+    const double sx = gridSize_ / extent.x, sy = gridSize_ / extent.y;
+    // A degenerate extent (a straight stroke seen along itself) puts every leaf in one row or column.
+    gridScale_ = {extent.x > 0.0 && std::isfinite(sx) ? sx : 0.0, extent.y > 0.0 && std::isfinite(sy) ? sy : 0.0};
+    grid_.assign(static_cast<std::size_t>(gridSize_) * gridSize_ * gridWords_, 0);
+    for (std::uint32_t leaf = 0; leaf < leaves; ++leaf) {
+        const ImageBox& box = leafBoxes_[leaf];
+        int x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+        cellRange(0, box.min.x, box.max.x, x0, x1);
+        cellRange(1, box.min.y, box.max.y, y0, y1);
+        for (int y = y0; y <= y1; ++y) {
+            for (int x = x0; x <= x1; ++x) {
+                grid_[(static_cast<std::size_t>(y) * gridSize_ + x) * gridWords_ + leaf / 64] |= std::uint64_t{1} << (leaf % 64);
+            }
+        }
+    }
+}
+
+// Rounding is monotonic, so the cell of a larger coordinate is never a
+// smaller one: two overlapping ranges always share a cell.
+void SurfaceImage::cellRange(int axis, double low, double high, int& first, int& last) const {
+    const double origin = axis == 0 ? nodes_[0].box.min.x : nodes_[0].box.min.y;
+    const double scale = axis == 0 ? gridScale_.x : gridScale_.y;
+    const double lastCell = gridSize_ - 1;
+    auto cell = [&](double value) {
+        const double c = (value - origin) * scale;
+        return static_cast<int>(c > 0.0 ? std::min(c, lastCell) : 0.0);
+    };
+    first = cell(low);
+    last = cell(high);
 }
 
 // Pieces in curve order are spatially coherent, so halving the sequence
@@ -124,10 +180,32 @@ bool SurfaceImage::project(const glm::dvec3& p, glm::dvec2& image) const {
     return true;
 }
 
-// Visits the leaves overlapping `query` in curve order; stops when visit returns false.
+// Visits the leaves overlapping `query` in curve order; stops when visit
+// returns false. The grid and the tree give the same leaves: a leaf's node
+// box is its own, and every node above holds it.
 template <typename Visit>
 void SurfaceImage::forEachOverlappingLeaf(const ImageBox& query, Visit&& visit) const {
-    if (nodes_.empty()) return;
+    if (nodes_.empty() || !nodes_[0].box.overlaps(query)) return;
+    if (gridSize_ > 0) {
+        int x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+        cellRange(0, query.min.x, query.max.x, x0, x1);
+        cellRange(1, query.min.y, query.max.y, y0, y1);
+        if ((x1 - x0 + 1) * (y1 - y0 + 1) <= kGridCellsPerQueryMost) {
+            const std::uint64_t* row = grid_.data() + (static_cast<std::size_t>(y0) * gridSize_ + x0) * gridWords_;
+            const std::size_t rowStride = static_cast<std::size_t>(gridSize_) * gridWords_;
+            for (std::size_t w = 0; w < gridWords_; ++w) {
+                std::uint64_t bits = 0;
+                for (int y = 0; y <= y1 - y0; ++y) {
+                    for (int x = 0; x <= x1 - x0; ++x) bits |= row[y * rowStride + x * gridWords_ + w];
+                }
+                for (; bits != 0; bits &= bits - 1) {
+                    const auto leaf = static_cast<std::uint32_t>(64 * w + std::countr_zero(bits));
+                    if (leafBoxes_[leaf].overlaps(query) && !visit(leaf)) return;
+                }
+            }
+            return;
+        }
+    }
     std::uint32_t stack[64];
     std::size_t top = 0;
     stack[top++] = 0;
@@ -145,9 +223,7 @@ void SurfaceImage::forEachOverlappingLeaf(const ImageBox& query, Visit&& visit) 
 
 std::uint8_t SurfaceImage::outcode(const glm::dvec2& p) const {
     if (unbounded_ || nodes_.empty()) return 0;
-    const ImageBox& all = nodes_[0].box;
-    return static_cast<std::uint8_t>((p.x < all.min.x ? 1 : 0) | (p.x > all.max.x ? 2 : 0) |
-                                     (p.y < all.min.y ? 4 : 0) | (p.y > all.max.y ? 8 : 0));
+    return nodes_[0].box.outcode(p);
 }
 
 bool SurfaceImage::overlapsAny(const ImageBox& query) const {
@@ -171,12 +247,15 @@ void SurfaceImage::spansOverlapping(const ImageBox& query, std::vector<std::uint
     });
 }
 
-void SurfaceImage::leavesOverlapping(const ImageBox& query, std::vector<std::uint32_t>& leaves) const {
+ImageBox SurfaceImage::leavesOverlapping(const ImageBox& query, std::vector<std::uint32_t>& leaves) const {
     leaves.clear();
+    ImageBox found;
     forEachOverlappingLeaf(query, [&](std::uint32_t leaf) {
         leaves.push_back(leaf);
+        found.expand(leafBoxes_[leaf]);
         return true;
     });
+    return found;
 }
 
 bool SurfaceImage::overlapsAnyOf(const ImageBox& query, const std::vector<std::uint32_t>& leaves) const {
@@ -207,7 +286,18 @@ CornerImage cornerImage(const SurfaceImage& image, const glm::dvec3& p) {
     return c;
 }
 
-// `leaves`: null, or the image's pieces near the triangle (overlapping a box that holds its image).
+// The same with the outcode against `near`, a box holding every image piece
+// that a triangle with this corner could overlap.
+CornerImage cornerImage(const SurfaceImage& image, const glm::dvec3& p, const ImageBox& near) {
+    CornerImage c;
+    c.inFront = image.project(p, c.point);
+    if (c.inFront) c.outcode = near.outcode(c.point);
+    return c;
+}
+
+// `leaves`: null, or the image's pieces near the triangle (overlapping a box
+// that holds its image); the corners' outcodes are against the whole image's
+// box, or against the union of `leaves`' boxes.
 bool isCandidate(const SurfaceImage& image, const CornerImage& a, const CornerImage& b, const CornerImage& c,
                  const std::vector<std::uint32_t>* leaves = nullptr) {
     const int front = a.inFront + b.inFront + c.inFront;
@@ -237,10 +327,10 @@ enum class BoxVerdict { None, Some, Unknown };
 // wholly behind the apex or its image overlaps no part of the curve's.
 // Some: its image (padded, holding every image of a point in the box)
 // overlaps part of the curve's, and then, if `leaves` is given, the image
-// pieces it overlaps are left there. Unknown: the box reaches behind a
+// pieces it overlaps are left there and their boxes' union in `near`. Unknown: the box reaches behind a
 // cone's apex, where a point's image is unbounded.
 BoxVerdict boxMayHoldCandidates(const SurfaceImage& image, const glm::dvec3& lo, const glm::dvec3& hi,
-                                std::vector<std::uint32_t>* leaves) {
+                                std::vector<std::uint32_t>* leaves, ImageBox* near) {
     ImageBox box;
     int front = 0;
     for (int corner = 0; corner < 8; ++corner) {
@@ -256,7 +346,7 @@ BoxVerdict boxMayHoldCandidates(const SurfaceImage& image, const glm::dvec3& lo,
     box.min -= pad;
     box.max += pad;
     if (leaves == nullptr) return image.overlapsAny(box) ? BoxVerdict::Some : BoxVerdict::None;
-    image.leavesOverlapping(box, *leaves);
+    *near = image.leavesOverlapping(box, *leaves);
     return leaves->empty() ? BoxVerdict::None : BoxVerdict::Some;
 }
 
@@ -270,6 +360,7 @@ struct TreeBuilder {
     std::vector<glm::dvec3> low, high;            // per group: its triangles' box
     std::vector<std::array<double, 3>> centre;    // per group: its box's centre (by axis, without glm's per-index switch)
     std::vector<std::uint32_t> groups;            // in tree order
+    std::vector<std::uint32_t> leafOf, localOf;   // per mesh vertex: the last leaf that numbered it, its number there
 
     void boxGroups() {
         const std::size_t count = groupBegin.size() - 1;
@@ -291,6 +382,26 @@ struct TreeBuilder {
         }
     }
 
+    // A leaf's distinct corners, numbered in the order its triangles use them.
+    void numberCorners(std::uint32_t leaf, TriangleTree::Node& node) {
+        if (leafOf.empty()) leafOf.assign(mesh.positions.size(), ~0u), localOf.resize(mesh.positions.size());
+        node.firstVertex = static_cast<std::uint32_t>(tree.vertices.size());
+        for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
+            std::array<std::uint8_t, 3>& local = tree.corners.emplace_back();
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t v = mesh.indices[3 * std::size_t{tree.order[i]} + k];
+                if (leafOf[v] != leaf) {
+                    leafOf[v] = leaf;
+                    localOf[v] = static_cast<std::uint32_t>(tree.vertices.size()) - node.firstVertex;
+                    tree.vertices.push_back(v);
+                }
+                local[k] = static_cast<std::uint8_t>(localOf[v]);
+            }
+        }
+        node.vertexCount = static_cast<std::uint32_t>(tree.vertices.size()) - node.firstVertex;
+        FREECUT_ASSERT(node.vertexCount <= 256, "a leaf of at most kMaxLeafTriangles numbers its corners in a byte");
+    }
+
     // A node's box: its groups' at a leaf, its children's union above.
     void build(std::uint32_t begin, std::uint32_t end) {
         const auto index = static_cast<std::uint32_t>(tree.nodes.size());
@@ -304,6 +415,7 @@ struct TreeBuilder {
                 tree.order.insert(tree.order.end(), groupTriangles.begin() + groupBegin[g], groupTriangles.begin() + groupBegin[g + 1]);
             }
             node.count = static_cast<std::uint32_t>(tree.order.size()) - node.first;
+            numberCorners(index, node);
             tree.nodes[index] = node;
             return;
         }
@@ -331,13 +443,29 @@ struct TreeBuilder {
     }
 };
 
+// The groups cut into runs of at most `most` triangles, when one has more.
+std::vector<std::uint32_t> limitGroups(const std::vector<std::uint32_t>& groupBegin, std::uint32_t most) {
+    std::vector<std::uint32_t> limited{0};
+    for (std::size_t g = 0; g + 1 < groupBegin.size(); ++g) {
+        for (std::uint32_t begin = groupBegin[g]; begin < groupBegin[g + 1]; begin += most) {
+            limited.push_back(std::min(groupBegin[g + 1], begin + most));
+        }
+    }
+    return limited;
+}
+
 TriangleTree buildTree(const Mesh& mesh, const std::vector<std::uint32_t>& groupBegin,
                        const std::vector<std::uint32_t>& groupTriangles, std::uint32_t perLeaf) {
     TriangleTree tree;
     if (mesh.empty() || groupBegin.size() < 2) return tree;
-    TreeBuilder builder{mesh, groupBegin, groupTriangles, perLeaf, tree, {}, {}, {}, {}};
+    const std::uint32_t most = std::max<std::uint32_t>(1, TriangleTree::kMaxLeafTriangles / perLeaf);
+    bool tooLarge = false;
+    for (std::size_t g = 0; g + 1 < groupBegin.size(); ++g) tooLarge = tooLarge || groupBegin[g + 1] - groupBegin[g] > most;
+    const std::vector<std::uint32_t> limited = tooLarge ? limitGroups(groupBegin, most) : std::vector<std::uint32_t>{};
+    TreeBuilder builder{mesh, tooLarge ? limited : groupBegin, groupTriangles, perLeaf, tree, {}, {}, {}, {}, {}, {}};
     builder.boxGroups();
     tree.order.reserve(mesh.triangleCount());
+    tree.corners.reserve(mesh.triangleCount());
     tree.nodes.reserve(2 * (builder.groups.size() / perLeaf + 1));
     builder.build(0, static_cast<std::uint32_t>(builder.groups.size()));
     return tree;
@@ -381,25 +509,29 @@ void collectCandidates(const Mesh& mesh, const SurfaceImage& image, const Triang
     stack[top++] = root;
     std::vector<std::uint32_t> leaves;  // the image pieces near the node being tested
     leaves.reserve(image.spanCount() * kPiecesPerSpan);
+    ImageBox nearBox;                         // their union
+    std::array<CornerImage, 256> corners;     // a leaf's distinct corners (TriangleTree::kMaxLeafTriangles)
     while (top > 0) {
         const std::uint32_t index = stack[--top];
         const TriangleTree::Node& node = tree.nodes[index];
-        const BoxVerdict verdict = boxMayHoldCandidates(image, node.min, node.max, node.count > 0 ? &leaves : nullptr);
+        const BoxVerdict verdict =
+            boxMayHoldCandidates(image, node.min, node.max, node.count > 0 ? &leaves : nullptr, &nearBox);
         if (verdict == BoxVerdict::None) continue;
         if (node.count == 0) {
             stack[top++] = node.first;
             stack[top++] = index + 1;
             continue;
         }
-        // A leaf's triangles are tested against the few image pieces near it, not the whole image tree.
+        // A leaf's triangles are tested against the few image pieces near
+        // it, not the whole image tree, each corner projected once.
         const std::vector<std::uint32_t>* near = verdict == BoxVerdict::Some ? &leaves : nullptr;
+        for (std::uint32_t k = 0; k < node.vertexCount; ++k) {
+            const glm::dvec3& p = mesh.positions[tree.vertices[node.firstVertex + k]];
+            corners[k] = near != nullptr ? cornerImage(image, p, nearBox) : cornerImage(image, p);
+        }
         for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
-            const std::uint32_t t = tree.order[i];
-            const std::uint32_t* c = &mesh.indices[3 * std::size_t{t}];
-            if (isCandidate(image, cornerImage(image, mesh.positions[c[0]]), cornerImage(image, mesh.positions[c[1]]),
-                            cornerImage(image, mesh.positions[c[2]]), near)) {
-                out.push_back(t);
-            }
+            const std::array<std::uint8_t, 3>& c = tree.corners[i];
+            if (isCandidate(image, corners[c[0]], corners[c[1]], corners[c[2]], near)) out.push_back(tree.order[i]);
         }
     }
 }

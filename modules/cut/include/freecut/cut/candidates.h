@@ -12,6 +12,7 @@
 // one of them. The same index tells the intersection stage which spans an
 // edge can cross, so an edge never solves a span it cannot touch.
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -30,6 +31,12 @@ struct ImageBox {
     void expand(const ImageBox& b);
     [[nodiscard]] bool overlaps(const ImageBox& b) const {
         return min.x <= b.max.x && b.min.x <= max.x && min.y <= b.max.y && b.min.y <= max.y;
+    }
+    /// Which sides of this box `p` lies beyond (bits: left, right, below,
+    /// above): boxes of points that share a bit do not overlap it.
+    [[nodiscard]] std::uint8_t outcode(const glm::dvec2& p) const {
+        return static_cast<std::uint8_t>((p.x < min.x ? 1 : 0) | (p.x > max.x ? 2 : 0) | (p.y < min.y ? 4 : 0) |
+                                         (p.y > max.y ? 8 : 0));
     }
 };
 
@@ -53,10 +60,11 @@ public:
     /// Indices of the spans whose image may overlap `box`, increasing, appended to `spans`.
     void spansOverlapping(const ImageBox& box, std::vector<std::uint32_t>& spans) const;
     /// The pieces of the image (leaves) that overlap `box`, in curve order,
-    /// in place of `leaves`' contents. A caller testing many boxes that lie
-    /// inside `box` scans these with overlapsAnyOf instead of walking the
-    /// tree for each. Precondition: !unbounded().
-    void leavesOverlapping(const ImageBox& box, std::vector<std::uint32_t>& leaves) const;
+    /// in place of `leaves`' contents; returns the union of their boxes. A
+    /// caller testing many boxes that lie inside `box` scans these with
+    /// overlapsAnyOf instead of walking the tree for each (and a box beyond
+    /// the union's outcode overlaps none). Precondition: !unbounded().
+    ImageBox leavesOverlapping(const ImageBox& box, std::vector<std::uint32_t>& leaves) const;
     /// overlapsAny(box) for a box inside the one `leaves` was found for.
     [[nodiscard]] bool overlapsAnyOf(const ImageBox& box, const std::vector<std::uint32_t>& leaves) const;
     [[nodiscard]] std::size_t spanCount() const { return spanCount_; }
@@ -68,6 +76,9 @@ private:
         std::uint32_t leaf = ~0u;  ///< leaf: index into leafSpan_
     };
     std::uint32_t build(std::uint32_t begin, std::uint32_t end);
+    void buildGrid();
+    /// The cells a coordinate range covers along one axis (axis 0: x, 1: y).
+    void cellRange(int axis, double low, double high, int& first, int& last) const;
     template <typename Visit>
     void forEachOverlappingLeaf(const ImageBox& query, Visit&& visit) const;
 
@@ -79,6 +90,14 @@ private:
     std::vector<ImageBox> leafBoxes_;
     std::vector<std::uint32_t> leafSpan_;
     std::vector<Node> nodes_;
+    /// A uniform grid over the image's box: per cell, a bit per leaf whose
+    /// box reaches into it, so that a small query (an edge's box) reads a
+    /// cell or two instead of walking the tree. Empty when there are too
+    /// many leaves for it.
+    int gridSize_ = 0;                ///< cells along each axis
+    std::size_t gridWords_ = 0;       ///< 64-bit words per cell
+    glm::dvec2 gridScale_{0.0};       ///< cells per unit along x, y
+    std::vector<std::uint64_t> grid_;  ///< cell (x + y * gridSize_) at word gridWords_ * cell
 };
 
 struct CandidateResult {
@@ -87,15 +106,27 @@ struct CandidateResult {
 
 /// A bounding-box tree over a mesh's triangles, built once per mesh
 /// (prepareMesh), so that a cut tests the few boxes near the surface's image
-/// instead of every vertex. 4 bytes per triangle and a node (56 bytes) per leaf and inner node.
+/// instead of every vertex. Each leaf lists its triangles' distinct corners,
+/// so that a cut projects a vertex once per leaf, not once per triangle
+/// around it (about 6). About 9 bytes per triangle and a node (64 bytes) per
+/// leaf and inner node.
 struct TriangleTree {
     struct Node {
         glm::dvec3 min{0.0}, max{0.0};
         std::uint32_t first = 0;  ///< leaf: first index into `order`; inner: the right child (the left is next)
         std::uint32_t count = 0;  ///< leaf: how many triangles; 0 for an inner node
+        std::uint32_t firstVertex = 0;  ///< leaf: first index into `vertices`
+        std::uint32_t vertexCount = 0;  ///< leaf: how many distinct corners its triangles have
     };
+    /// A leaf holds at most this many triangles, so that its distinct corners
+    /// are numbered by a byte (a larger group is split into leaves of this size).
+    static constexpr std::uint32_t kMaxLeafTriangles = 85;
     std::vector<Node> nodes;            ///< depth first; node 0 is the root (none for an empty mesh)
     std::vector<std::uint32_t> order;   ///< triangles, each leaf's contiguous
+    std::vector<std::uint32_t> vertices;  ///< mesh vertex ids, each leaf's distinct corners contiguous
+    /// Per entry of `order`, its three corners (mesh.indices order) as
+    /// offsets into its leaf's range of `vertices`.
+    std::vector<std::array<std::uint8_t, 3>> corners;
 };
 /// Precondition: checkMeshData(mesh) == None.
 [[nodiscard]] TriangleTree buildTriangleTree(const Mesh& mesh);
