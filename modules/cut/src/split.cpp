@@ -823,17 +823,31 @@ private:
         inputLoopTriangles_ = static_cast<std::uint32_t>(
             std::lower_bound(loopTriangles_.begin(), loopTriangles_.end(), inputTriangles_) - loopTriangles_.begin());
         localCount_ = inputLoopTriangles_ + (triangleCount_ - inputTriangles_);
-        // A new triangle's loopTriangles_ index (the new ones there are a subsequence of them).
-        std::vector<std::int64_t> loopIndex(triangleCount_ - inputTriangles_, -1);
-        for (std::uint32_t i = inputLoopTriangles_; i < loopTriangles_.size(); ++i) loopIndex[loopTriangles_[i] - inputTriangles_] = i;
+    }
+
+    // Local triangles sharing a topological id joined, through a table of
+    // each id's first local triangle (a sort of their corners by id cost
+    // bunny-8k 0.35 M instructions); at an input vertex off the loops, the
+    // first is also joined with every triangle around it.
+    template <typename UniteAround>
+    void uniteLocalTriangles(detail::UnionFind& nodes, std::uint32_t patches, const UniteAround& uniteAround) const {
+        std::vector<std::uint32_t> firstAt(topologyCount_, ~0u);
+        std::size_t next = inputLoopTriangles_;  // the new triangles are visited in the order loopTriangles_ has them
         for (std::uint32_t local = 0; local < localCount_; ++local) {
             const std::uint32_t t = localTriangle(local);
-            const std::int64_t onLoop = local < inputLoopTriangles_ ? std::int64_t{local} : loopIndex[t - inputTriangles_];
+            const std::int64_t onLoop = local < inputLoopTriangles_ ? std::int64_t{local} : loopIndexOf(t, next);
+            const std::uint32_t node = patches + local;
             for (int k = 0; k < 3; ++k) {
-                localCorners_.push_back((static_cast<std::uint64_t>(topologyOf(t, k, onLoop)) << 32) | local);
+                const std::uint32_t id = topologyOf(t, k, onLoop);
+                std::uint32_t& first = firstAt[id];
+                if (first != ~0u) {
+                    nodes.unite(first, node);
+                    continue;
+                }
+                first = node;
+                if (id < inputWelded_ && !onLoop_[id]) uniteAround(id, node);
             }
         }
-        detail::radixSort(localCorners_, sortScratch_);
     }
 
     // Node of an input triangle in the union-find: its patch while the patch
@@ -919,17 +933,7 @@ private:
                 }
             }
         }
-        // Local triangles sharing an id; at an input vertex off the loops, with every triangle around it.
-        for (std::size_t i = 0; i < localCorners_.size();) {
-            const auto id = static_cast<std::uint32_t>(localCorners_[i] >> 32);
-            const std::uint32_t node = patches + static_cast<std::uint32_t>(localCorners_[i]);
-            std::size_t end = i + 1;
-            for (; end < localCorners_.size() && (localCorners_[end] >> 32) == id; ++end) {
-                nodes.unite(node, patches + static_cast<std::uint32_t>(localCorners_[end]));
-            }
-            if (id < inputWelded_ && !onLoop_[id]) uniteAround(id, node);
-            i = end;
-        }
+        uniteLocalTriangles(nodes, patches, uniteAround);
         // One piece per set; its triangles: clean patches whole, local and dirty-patch triangles one each.
         pieceOfNode_.assign(slotBase + slots, ~0u);
         std::vector<std::uint32_t> pieceOfRoot(slotBase + slots, ~0u);
@@ -968,7 +972,6 @@ private:
             }
         }
         dirty_ = std::move(dirty);
-        std::vector<std::uint64_t>().swap(localCorners_);
     }
 
     // What only the fans and the labels needed, freed before the pieces are
@@ -1397,7 +1400,6 @@ private:
     std::uint32_t topologyCount_ = 0;
     std::uint32_t inputLoopTriangles_ = 0;        // loopTriangles_ of the input (they come first there)
     std::uint32_t localCount_ = 0;
-    std::vector<std::uint64_t> localCorners_;     // (topological id << 32 | local index), sorted
     std::vector<std::uint32_t> slotOffset_;       // per patch: its first slot if dirty, ~0u if clean
     std::vector<std::uint32_t> slotNode_;         // per slot of a dirty patch: its triangle's node (~0u: replaced)
     std::vector<std::uint32_t> pieceOfNode_;
@@ -1418,8 +1420,10 @@ private:
 
 /// Triangles per patch of SplitTopology: small enough that the patches a cut
 /// touches are few triangles in all, large enough that the patch graph is
-/// small against the mesh (a slot index fits a byte).
-constexpr std::size_t kPatchTriangles = 64;
+/// small against the mesh (a slot index fits a byte). Against 64, 32 takes
+/// bunny-8k's freeform cut from 9.95 to 9.70 M instructions and dragon-100k's
+/// from 42.7 to 41.7 M (armadillo +0.1 M); 16 gains nothing more.
+constexpr std::size_t kPatchTriangles = 32;
 
 SplitTopology splitTopology(const Mesh& mesh, const Welding& welding, const BoundingBox& box) {
     SplitTopology topology;
