@@ -259,8 +259,8 @@ bool generatorInside(const RuledSurface& surface, double u, const TriangleFrame&
         if (!(orientation * orientation > slackScale * squared[k] * squared[next])) continue;
         if (orientation > 0.0) ++positive;
         if (orientation < 0.0) ++negative;
+        if (positive > 0 && negative > 0) return false;  // outside whatever the third edge says
     }
-    if (positive > 0 && negative > 0) return false;
     if (surface.kind == SurfaceKind::Cone) {
         const glm::dvec3 toCorner = tri.corner[0] - o;
         const double offset = glm::dot(toCorner, tri.normal);

@@ -170,6 +170,7 @@ std::vector<LineHit> intersectLine(const RuledSurface& surface, const glm::dvec3
 
 void intersectLineSpans(const RuledSurface& surface, const glm::dvec3& p, const glm::dvec3& d,
                         const std::vector<std::uint32_t>& spans, std::vector<LineHit>& hits) {
+    if (spans.empty()) return;  // most candidate edges: no plane to set up
     const PlaneCurveSetup plane = planeThroughLine(surface, p, d);
     if (!plane.valid) return;
     for (std::uint32_t i : spans) crossSpan(surface, i, p, d, plane.normal, hits);
