@@ -330,6 +330,17 @@ TEST(BadInput, SelfIntersectingStrokeOverTheMeshIsRefused) {
     expectRefused(box, loopedStroke({0.0, -0.2}), CutStatus::SelfIntersectingStroke);
 }
 
+// On a mesh large enough to be cut by both threads, the first caps are
+// started beside the split and wait for its boundary; the split refuses the
+// stroke before it has one, and the caps are cancelled, not waited for.
+TEST(BadInput, SelfIntersectingStrokeOverALargeMeshIsRefusedWhileItsCapsWait) {
+    const Mesh box = test::makeBox(glm::dvec3(-1.0), glm::dvec3(1.0), 16);
+    ASSERT_GE(box.triangleCount(), 1024u);
+    for (int round = 0; round < 20; ++round) {
+        expectRefused(box, loopedStroke({0.0, -0.2}), CutStatus::SelfIntersectingStroke);
+    }
+}
+
 TEST(BadInput, SelfIntersectingStrokeOutsideTheMeshCuts) {
     const Mesh box = test::makeBox(glm::dvec3(-1.0), glm::dvec3(1.0), 3);
     expectValidCut(box, loopedStroke({-2.6, -0.4}), "loop left of the box");

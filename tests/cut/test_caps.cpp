@@ -2,7 +2,9 @@
 // several regions, and what the resolution changes.
 
 #include <cmath>
+#include <future>
 #include <numbers>
+#include <thread>
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
@@ -210,6 +212,55 @@ TEST(Caps, HollowShellHalvesAreJoinedByTheirAnnulusCaps) {
 // turn, the triangulation joins three nearly collinear ones of them; with
 // CapOptions::degenerateArea the turn's centre becomes a Steiner point and
 // no cap triangle is below that area.
+// A square loop on a plane, counter-clockwise in Ω, with its outward normals.
+struct SquareLoop {
+    RuledSurface plane = planeSurface({0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {0.0, 1.0, 0.0});
+    LoopGeometry loops;
+    std::vector<std::vector<glm::dvec3>> outward{1};
+    SquareLoop() {
+        const std::vector<glm::dvec2> corners{{0.1, 0.1}, {0.9, 0.1}, {0.9, 0.9}, {0.1, 0.9}};
+        loops.parameters.push_back(corners);
+        loops.points.emplace_back();
+        for (std::size_t i = 0; i < corners.size(); ++i) {
+            loops.points[0].push_back(plane.point(corners[i].x, corners[i].y));
+            const glm::dvec2 along = corners[(i + 1) % corners.size()] - corners[i];
+            outward[0].push_back(plane.point(along.y, -along.x) - plane.point(0.0, 0.0));
+        }
+    }
+};
+
+// The cut builds its caps beside the split and gives them the mesh's side
+// late, from another thread: the caps are the same as when it is given at
+// once, the side is asked for once, and a side never given cancels them.
+TEST(Caps, MeshSideGivenLateGivesTheSameCapsAndNoneCancelsThem) {
+    const SquareLoop square;
+    CapOptions options;
+    options.resolution = 8;
+    const CapResult direct = buildCaps(square.plane, square.loops, square.outward, {}, options);
+    ASSERT_EQ(direct.status, CapStatus::Ok) << direct.message;
+    ASSERT_GT(direct.cap.gridVertices, 0u);
+
+    const std::vector<std::array<std::uint32_t, 2>> noEdges;
+    std::promise<void> given;
+    std::shared_future<void> ready = given.get_future().share();
+    int asked = 0;
+    std::thread giver([&] { given.set_value(); });
+    const CapResult late = buildCaps(square.plane, square.loops, [&] {
+        ++asked;
+        ready.wait();
+        return CapMeshSide{&square.outward, &noEdges};
+    }, options);
+    giver.join();
+    ASSERT_EQ(late.status, CapStatus::Ok) << late.message;
+    EXPECT_EQ(asked, 1);
+    EXPECT_EQ(late.cap.positions, direct.cap.positions);
+    EXPECT_EQ(late.cap.triangles, direct.cap.triangles);
+
+    const CapResult cancelled = buildCaps(square.plane, square.loops, [] { return CapMeshSide{}; }, options);
+    EXPECT_EQ(cancelled.status, CapStatus::Cancelled);
+    EXPECT_TRUE(cancelled.cap.triangles.empty());
+}
+
 TEST(Caps, TightTurnOfTheLoopGetsASteinerPointInsteadOfSlivers) {
     const RuledSurface plane = planeSurface({0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {0.0, 1.0, 0.0});
     const double radius = 1e-7;

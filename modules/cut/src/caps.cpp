@@ -325,15 +325,24 @@ public:
     CapBuilder(const RuledSurface& surface, const LoopGeometry& loops, const CapOptions& options)
         : surface_(surface), loops_(loops), options_(options), scale_(domainScale(surface, loops)) {}
 
-    CapResult build(const std::vector<std::vector<glm::dvec3>>& segmentNormals,
-                    const std::vector<std::array<std::uint32_t, 2>>& pieceEdges) {
+    CapResult build(const CapMeshSideSource& meshSide) {
         CapResult result;
         addLoopVertices();
         addGridVertices();
         std::optional<EdgeFaces> edgeFaces;
+        CapMeshSide side;
         for (int pass = 0; pass < kTriangulationPasses; ++pass) {
             std::vector<glm::dvec2> planar;
             if (!triangulate(planar, result)) return result;
+            if (pass == 0) {
+                side = meshSide();
+                if (side.segmentNormals == nullptr || side.pieceEdges == nullptr) {
+                    result.status = CapStatus::Cancelled;
+                    result.message = "the caps were cancelled: the split gave no boundary";
+                    return result;
+                }
+            }
+            const std::vector<std::array<std::uint32_t, 2>>& pieceEdges = *side.pieceEdges;
             edgeFaces.emplace(cap_.triangles, cap_.positions.size());
             for (std::uint32_t c = 0; c < constraintKeys_.size(); ++c) edgeFaces->markConstraint(constraintKeys_[c].key, c);
             flipAwayFrom(pieceEdges, planar, *edgeFaces);
@@ -345,7 +354,7 @@ public:
             cap_.triangles.clear();
         }
         findRegions(*edgeFaces);
-        if (!insideAgreesWithMesh(segmentNormals)) {
+        if (!insideAgreesWithMesh(*side.segmentNormals)) {
             result.status = CapStatus::InsideMismatch;
             result.message = "the loops' inside (even-odd) disagrees with the mesh's normals";
             return result;
@@ -713,8 +722,13 @@ private:
 CapResult buildCaps(const RuledSurface& surface, const LoopGeometry& loops,
                     const std::vector<std::vector<glm::dvec3>>& segmentNormals,
                     const std::vector<std::array<std::uint32_t, 2>>& pieceEdges, const CapOptions& options) {
+    return buildCaps(surface, loops, [&] { return CapMeshSide{&segmentNormals, &pieceEdges}; }, options);
+}
+
+CapResult buildCaps(const RuledSurface& surface, const LoopGeometry& loops, const CapMeshSideSource& meshSide,
+                    const CapOptions& options) {
     CapBuilder builder(surface, loops, options);
-    return builder.build(segmentNormals, pieceEdges);
+    return builder.build(meshSide);
 }
 
 }  // namespace freecut

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
 
 #include <glm/geometric.hpp>
 
@@ -48,13 +51,80 @@ CutResult failure(CutResult result, CutStatus status, std::string message) {
     return result;
 }
 
+/// The crossed triangles' count and total area, as the split reports them
+/// (SplitBoundary::splitTriangles, splitArea: the same sum in the same
+/// order), read off the paths: the cap grid's spacing needs them before
+/// the split has run.
+struct CrossedTriangles {
+    std::size_t count = 0;
+    double area = 0.0;
+};
+CrossedTriangles crossedTriangles(const Mesh& mesh, const CutPaths& paths) {
+    CrossedTriangles crossed;
+    for (std::size_t c = 0; c < paths.chords.size(); ++c) {
+        if (c > 0 && paths.chords[c].triangle == paths.chords[c - 1].triangle) continue;
+        ++crossed.count;
+        crossed.area += triangleArea(mesh, paths.chords[c].triangle);
+    }
+    return crossed;
+}
+
 // The side of an equilateral triangle with the mean area of the crossed
 // triangles: cap triangles come out about as large as the mesh's at the cut.
-double typicalEdgeLength(const SplitBoundary& boundary) {
-    if (boundary.splitTriangles == 0) return 0.0;
-    const double meanArea = boundary.splitArea / double(boundary.splitTriangles);
+double typicalEdgeLength(const CrossedTriangles& crossed) {
+    if (crossed.count == 0) return 0.0;
+    const double meanArea = crossed.area / double(crossed.count);
     return std::sqrt(4.0 * meanArea / std::sqrt(3.0));
 }
+
+/// The split's boundary handed to the first caps, which are built beside
+/// the split and wait for it only after their first triangulation: given by
+/// the split, or cancelled when the split ends without one (a failed
+/// subdivision), so that the caps' task never waits for nothing.
+class BoundaryHandoff {
+public:
+    void give(const SplitBoundary& boundary) {
+        {
+            const std::lock_guard<std::mutex> lock(mutex_);
+            boundary_ = boundary;  // a copy: the split's result moves on
+            state_ = State::Given;
+        }
+        changed_.notify_all();
+    }
+    void cancel() {
+        {
+            const std::lock_guard<std::mutex> lock(mutex_);
+            if (state_ == State::Waiting) state_ = State::Cancelled;
+        }
+        changed_.notify_all();
+    }
+    /// Blocks until given or cancelled; the milliseconds it waited are added to `waitedMs`.
+    CapMeshSide wait(double& waitedMs) {
+        const Clock::time_point start = Clock::now();
+        std::unique_lock<std::mutex> lock(mutex_);
+        changed_.wait(lock, [this] { return state_ != State::Waiting; });
+        waitedMs += millisecondsSince(start);
+        if (state_ != State::Given) return {};
+        return {&boundary_.loopSegmentNormals, &boundary_.loopPointEdges};
+    }
+
+private:
+    enum class State { Waiting, Given, Cancelled };
+    std::mutex mutex_;
+    std::condition_variable changed_;
+    State state_ = State::Waiting;
+    SplitBoundary boundary_;
+};
+
+/// Cancels a handoff when it goes out of scope, before the caps' task
+/// group it is declared after is waited for (an exception in the split).
+struct CancelOnExit {
+    explicit CancelOnExit(BoundaryHandoff& h) : handoff(h) {}
+    BoundaryHandoff& handoff;
+    CancelOnExit(const CancelOnExit&) = delete;
+    CancelOnExit& operator=(const CancelOnExit&) = delete;
+    ~CancelOnExit() { handoff.cancel(); }
+};
 
 // Every cap triangle is created twice, once for the piece on each side.
 std::size_t countDegenerateCapTriangles(const Cap& cap, double threshold) {
@@ -144,29 +214,41 @@ enum class SeamOutcome { Closed, Open, Failed };
 constexpr std::size_t kParallelMinTriangles = 1024;
 
 /// The caps at grid level `level` (each level's grid twice as fine as the
-/// last), with the milliseconds they took; the merge tries of one level
-/// share them. Reads its arguments only, so it runs beside the split.
+/// last), with the milliseconds they took (not counting any wait for the
+/// mesh's side); the merge tries of one level share them. Reads its
+/// arguments only, so it runs beside the split.
 struct TimedCaps {
     CapResult caps;
     double ms = 0.0;
 };
-TimedCaps capsAtLevel(const RuledSurface& surface, const LoopGeometry& loops, const SplitBoundary& boundary,
-                      const BoundingBox& box, const CutOptions& options, int level) {
+TimedCaps capsAtLevel(const RuledSurface& surface, const LoopGeometry& loops, const CrossedTriangles& crossed,
+                      const std::function<CapMeshSide(double& waitedMs)>& meshSide, const BoundingBox& box,
+                      const CutOptions& options, int level) {
     const Clock::time_point stage = Clock::now();
     CapOptions capOptions;
     const double finer = std::ldexp(1.0, -level);
     capOptions.resolution = options.capResolution > 0 ? (options.capResolution << level) : 0;
     capOptions.uvScale = options.capUvScale;
-    capOptions.automaticSpacing = typicalEdgeLength(boundary) * finer;
+    capOptions.automaticSpacing = typicalEdgeLength(crossed) * finer;
     // The bending spacing grows as the square root of the tolerance: a
     // quarter of it halves the spacing on a retry, as for automaticSpacing.
     capOptions.chordTolerance = options.chordTolerance * box.diagonal() * finer * finer;
     capOptions.degenerateArea = degenerateAreaThreshold(box);
     // Only on the retries: every cut the first grid closes keeps its caps.
     if (level > 0) capOptions.flatTolerance = capOptions.chordTolerance;
-    TimedCaps timed{buildCaps(surface, loops, boundary.loopSegmentNormals, boundary.loopPointEdges, capOptions), 0.0};
-    timed.ms = millisecondsSince(stage);
+    double waitedMs = 0.0;
+    TimedCaps timed{buildCaps(surface, loops, [&] { return meshSide(waitedMs); }, capOptions), 0.0};
+    timed.ms = millisecondsSince(stage) - waitedMs;
     return timed;
+}
+
+/// The caps of a retry, from a split that is done.
+TimedCaps capsAtLevel(const RuledSurface& surface, const LoopGeometry& loops, const SplitBoundary& boundary,
+                      const BoundingBox& box, const CutOptions& options, int level) {
+    const CrossedTriangles crossed{boundary.splitTriangles, boundary.splitArea};
+    return capsAtLevel(surface, loops, crossed,
+                       [&](double&) { return CapMeshSide{&boundary.loopSegmentNormals, &boundary.loopPointEdges}; }, box,
+                       options, level);
 }
 
 /// The caps' statistics in the result (the split's are there already).
@@ -295,21 +377,25 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
     stage = Clock::now();
     PieceRoom room;
     if (options.caps) room = {kCapVerticesPerCutTriangle, kCapTrianglesPerCutTriangle};
-    // The first grid's caps are built beside the rest of the split, from
-    // their own copy of its boundary (the split goes on changing its result).
-    SplitBoundary capBoundary;
+    // The first grid's caps are built beside the split, from the start:
+    // their vertices and first triangulation need only the loops, the rest
+    // waits for the split's boundary (BoundaryHandoff).
     TimedCaps caps;
+    BoundaryHandoff handoff;
     detail::TaskGroup capsTask(parallel);
-    SplitBoundaryCallback startCaps;
+    const CancelOnExit cancelOnExit{handoff};
+    SplitBoundaryCallback giveBoundary;
     if (options.caps) {
-        startCaps = [&](const SplitBoundary& boundary) {
-            capBoundary = boundary;
-            capsTask.run([&] { caps = capsAtLevel(surface, loops, capBoundary, box, options, 0); });
-        };
+        capsTask.run([&, crossed = crossedTriangles(mesh, paths)] {
+            caps = capsAtLevel(surface, loops, crossed, [&](double& waitedMs) { return handoff.wait(waitedMs); }, box,
+                               options, 0);
+        });
+        giveBoundary = [&](const SplitBoundary& boundary) { handoff.give(boundary); };
     }
     const double degenerateArea = degenerateAreaThreshold(box);
-    SplitResult split = splitMesh(mesh, welding, prepared.topology, paths, degenerateArea, room, startCaps, parallel);
+    SplitResult split = splitMesh(mesh, welding, prepared.topology, paths, degenerateArea, room, giveBoundary, parallel);
     result.stats.ms.split = millisecondsSince(stage);
+    handoff.cancel();  // a failed split gave none
     capsTask.wait();
     if (split.status == SplitStatus::SelfIntersecting) {
         return failure(std::move(result), CutStatus::SelfIntersectingStroke,

@@ -15,6 +15,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,7 @@ enum class CapStatus {
     Ok,
     TriangulationFailed,  ///< loops touch or cross in Ω (the triangulation would need new vertices)
     InsideMismatch,       ///< the even-odd regions disagree with the mesh's normals
+    Cancelled,            ///< the mesh's side never came (CapMeshSideSource gave none): nothing built
 };
 
 /// All cap regions of one cut, as one vertex pool.
@@ -109,5 +111,21 @@ struct CapResult {
                                   const std::vector<std::vector<glm::dvec3>>& segmentNormals,
                                   const std::vector<std::array<std::uint32_t, 2>>& pieceEdges,
                                   const CapOptions& options = {});
+
+/// The mesh's side of the caps, as buildCaps takes it: segmentNormals and
+/// pieceEdges (both null: there is none).
+struct CapMeshSide {
+    const std::vector<std::vector<glm::dvec3>>* segmentNormals = nullptr;
+    const std::vector<std::array<std::uint32_t, 2>>* pieceEdges = nullptr;
+};
+/// Gives the mesh's side when the caps need it; it may block until the
+/// split has made it (the cut builds its caps beside the split this way).
+using CapMeshSideSource = std::function<CapMeshSide()>;
+
+/// The same caps, with the mesh's side asked for (once, on the calling
+/// thread) only after the cap vertices are placed and first triangulated,
+/// which need nothing of the mesh. A side with null members: Cancelled.
+[[nodiscard]] CapResult buildCaps(const RuledSurface& surface, const LoopGeometry& loops,
+                                  const CapMeshSideSource& meshSide, const CapOptions& options = {});
 
 }  // namespace freecut
