@@ -905,12 +905,27 @@ private:
                 if (n != ~0u) nodes.unite(node, n);
             }
         };
-        // Clean patches with their clean neighbours.
-        for (std::uint32_t p = 0; p < patches; ++p) {
-            if (slotOffset_[p] != ~0u) continue;
-            for (std::uint32_t i = topology_.patchNeighbourBegin[p]; i < topology_.patchNeighbourBegin[p + 1]; ++i) {
-                const std::uint32_t q = topology_.patchNeighbours[i];
-                if (slotOffset_[q] == ~0u) nodes.unite(p, q);
+        // Clean patches with their clean neighbours, by a flood over the
+        // patch graph: each patch joins its first patch's set directly (a
+        // union per adjacency cost bunny-8k ~0.2 M instructions).
+        {
+            std::vector<std::uint8_t> seen(patches, 0);
+            std::vector<std::uint32_t> stack;
+            for (std::uint32_t first = 0; first < patches; ++first) {
+                if (slotOffset_[first] != ~0u || seen[first]) continue;
+                seen[first] = 1;
+                stack.assign(1, first);
+                while (!stack.empty()) {
+                    const std::uint32_t p = stack.back();
+                    stack.pop_back();
+                    for (std::uint32_t i = topology_.patchNeighbourBegin[p]; i < topology_.patchNeighbourBegin[p + 1]; ++i) {
+                        const std::uint32_t q = topology_.patchNeighbours[i];
+                        if (slotOffset_[q] != ~0u || seen[q]) continue;
+                        seen[q] = 1;
+                        nodes.attach(q, first);
+                        stack.push_back(q);
+                    }
+                }
             }
         }
         // The other triangles of dirty patches, across their edges (they have

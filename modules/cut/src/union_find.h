@@ -6,6 +6,8 @@
 #include <numeric>
 #include <vector>
 
+#include "freecut/cut/assert.h"
+
 namespace freecut::detail {
 
 class UnionFind {
@@ -25,6 +27,14 @@ public:
             x = parent_[x];
         }
         return x;
+    }
+
+    /// Puts singleton x in root's set (root a set's root): a union known to
+    /// join two sets, without the finds.
+    void attach(std::uint32_t x, std::uint32_t root) {
+        FREECUT_ASSERT(parent_[x] == x && size_[x] == 1 && parent_[root] == root, "attach takes a singleton and a root");
+        parent_[x] = root;
+        ++size_[root];
     }
 
     /// Returns true when a and b were in different sets.
