@@ -52,15 +52,16 @@ const HardCut kHardCuts[] = {
     // before them (crate 7287315 cuts now, as crate 580111; rock 7255571
     // cuts on its first grid at 010d5d3, not bisected among 6104486-1472483).
     // The cube's 32 screen points do not cross, but the cubic
-    // fitted to them does (a small loop at u 0.363-0.373), so three sheets
-    // of the surface cross one triangle and two of them cross there:
-    // SelfIntersectingStroke, by the policy for strokes crossing over the mesh.
+    // fitted to them did (a small loop at u 0.363-0.373), so three sheets
+    // of the surface crossed one triangle: SelfIntersectingStroke. It cuts
+    // since the fit keeps a corner there (stroke_fit.cpp; test_regressions.cpp).
     {"soak_rock_7255571", "rock.glb", "rock_seed_7255571_geometry_failure.json"},
     {"soak_crate_7287315", "crate.glb", "crate_seed_7287315_geometry_failure.json"},
     {"soak_xyz_cube_7250107", "xyz-calibration-cube-20mm.stl", "xyz_cube_seed_7250107_chords_cross.json"},
     // The one failure of seeds 8,000,001-8,249,474: a world stroke whose
-    // curve, seen along its direction, crosses itself (u 0.547 and 0.557)
-    // over the plank: SelfIntersectingStroke, as the policy says.
+    // fitted curve, seen along its direction, crossed itself (u 0.547 and
+    // 0.557) over the plank where its points do not: a fitted loop like the
+    // cube's, which cuts since.
     {"soak_plank_8037099", "plank.glb", "plank_seed_8037099_self_crossing_stroke.json"},
 };
 

@@ -340,3 +340,27 @@ TEST(Regression, CapOfLoopPointsAlongAFaceGetsSteinerPointsOnTheSurface) {
 
 }  // namespace
 }  // namespace freecut
+
+namespace freecut {
+namespace {
+
+// Found by tools/soak (calibration cube seed 7250107, plank seed 8037099,
+// capsule.glb seed 9091002; all SelfIntersectingStroke): the stroke's 32
+// points do not cross themselves seen along the sweep, but the
+// least-squares cubic fitted to them did, a small loop or fold just after a
+// sharp corner (the cube's at u 0.363-0.373, after a 111-degree corner), so
+// three sheets of the ruled surface crossed one triangle. The fit is now
+// split at the corner nearest such a crossing and each stretch fitted alone
+// (stroke_fit.cpp), and the curves cross nowhere the points do not.
+TEST(Regression, FittedLoopAtASharpCornerIsBrokenAtTheCorner) {
+    expectSolidCutOfFile(loadedMesh(test::assetPath("plank.glb")), "plank_seed_8037099_self_crossing_stroke.json",
+                         "plank seed 8037099");
+    expectSolidCutOfFile(loadedMesh(test::assetPath("capsule.glb")), "capsule_seed_9091002_fitted_loop.json",
+                         "capsule seed 9091002");
+    if (!test::sharedMeshesAvailable()) GTEST_SKIP() << "../shared/meshes is absent";
+    expectSolidCutOfFile(loadedMesh(test::sharedMesh("xyz-calibration-cube-20mm.stl")),
+                         "xyz_cube_seed_7250107_chords_cross.json", "xyz cube seed 7250107");
+}
+
+}  // namespace
+}  // namespace freecut

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "curve_support.h"
+#include "random_strokes.h"
 
 #include "freecut/cut/ruled_surface.h"
 #include "freecut/cut/stroke_fit.h"
@@ -283,6 +284,96 @@ TEST(StrokeFit, LineModeAndDegenerateStrokesThroughBuildRuledSurface) {
     EXPECT_EQ(buildRuledSurface(stroke).status, StrokeStatus::DegenerateStroke);
     stroke.world.mode = StrokeMode::Freeform;
     EXPECT_EQ(buildRuledSurface(stroke).status, StrokeStatus::Ok);
+}
+
+/// Proper crossings of the curve with itself (x, y only), found
+/// independently of the fitter: uniform parameter steps, chunks of segments
+/// pruned by their boxes, every segment pair of overlapping chunks tested.
+int selfCrossings(const BSpline& curve) {
+    constexpr int kSegments = 16000;
+    constexpr int kChunk = 50;
+    std::vector<glm::dvec2> p;
+    for (int i = 0; i <= kSegments; ++i) p.emplace_back(evaluate(curve, static_cast<double>(i) / kSegments));
+    const auto side = [](glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); };
+    std::vector<std::pair<glm::dvec2, glm::dvec2>> boxes;
+    for (int c = 0; c < kSegments; c += kChunk) {
+        glm::dvec2 lo = p[c], hi = p[c];
+        for (int i = c; i <= c + kChunk; ++i) lo = glm::min(lo, p[i]), hi = glm::max(hi, p[i]);
+        boxes.emplace_back(lo, hi);
+    }
+    int crossings = 0;
+    for (std::size_t a = 0; a < boxes.size(); ++a) {
+        for (std::size_t b = a; b < boxes.size(); ++b) {
+            if (glm::any(glm::lessThan(boxes[a].second, boxes[b].first)) ||
+                glm::any(glm::lessThan(boxes[b].second, boxes[a].first))) {
+                continue;
+            }
+            for (int i = static_cast<int>(a) * kChunk; i < static_cast<int>(a + 1) * kChunk; ++i) {
+                for (int j = std::max(static_cast<int>(b) * kChunk, i + 2); j < static_cast<int>(b + 1) * kChunk; ++j) {
+                    const double d1 = side(p[i], p[i + 1], p[j]), d2 = side(p[i], p[i + 1], p[j + 1]);
+                    const double d3 = side(p[j], p[j + 1], p[i]), d4 = side(p[j], p[j + 1], p[i + 1]);
+                    crossings += d1 * d2 < 0.0 && d3 * d4 < 0.0 ? 1 : 0;
+                }
+            }
+        }
+    }
+    return crossings;
+}
+
+// Soak strokes (tools/soak; the screen points of a seed do not depend on
+// the mesh) of 32 points with sharp corners that do not cross themselves:
+// three zigzags and a wide wave. The least-squares cubic fitted to them
+// made a small loop within the tolerance just after a corner (7250107: at
+// u 0.363-0.373 after a 111-degree corner; 7007542: a loop 0.03 px across
+// where the curve nearly stops). The fit now keeps such a corner as a
+// corner (a knot of multiplicity 3) and fits the stretches on both sides
+// alone: within the tolerance still, and no crossing.
+TEST(StrokeFit, SharpZigzagCornersMakeNoLoopsThePointsDoNot) {
+    BoundingBox box;
+    box.expand(glm::dvec3(-1.0));
+    box.expand(glm::dvec3(1.0));
+    for (const std::uint64_t seed : {7000111u, 7007542u, 7250107u, 9091002u}) {
+        SCOPED_TRACE(testing::Message() << "soak seed " << seed);
+        const Stroke stroke = test::seededStroke(box, seed);
+        ASSERT_EQ(stroke.kind, Stroke::Kind::Screen);
+        Points points;
+        for (const glm::dvec2& p : stroke.screen.points) points.emplace_back(p.x, p.y, 0.0);
+        BSpline polyline;  // the points themselves, as a degree-1 curve
+        polyline.degree = 1;
+        polyline.control = points;
+        polyline.knots = chordLengthParameters(points);
+        polyline.knots.insert(polyline.knots.begin(), 0.0);
+        polyline.knots.push_back(1.0);
+        ASSERT_EQ(selfCrossings(polyline), 0) << "the points cross themselves";
+
+        const CurveFitResult fit = fitCubicBSpline(points, 1.0, false);
+        expectWithinTolerance(fit, 1.0);
+        EXPECT_EQ(selfCrossings(fit.curve), 0);
+        std::size_t corners = 0;
+        for (std::size_t k = 4; k + 2 < fit.curve.knots.size() - 4; ++k) {
+            corners += fit.curve.knots[k] == fit.curve.knots[k + 1] && fit.curve.knots[k] == fit.curve.knots[k + 2] ? 1 : 0;
+        }
+        EXPECT_GE(corners, 1u) << "a corner is kept";
+        EXPECT_EQ(fit.curve.control.front(), points.front());
+        EXPECT_EQ(fit.curve.control.back(), points.back());
+    }
+}
+
+// The same points swept along another direction: what crosses is decided
+// seen along the sweep (a world stroke's direction), so a world curve in the
+// plane z = 0 swept along z is fitted exactly as the screen stroke.
+TEST(StrokeFit, CrossingsAreSeenAlongTheSweepDirection) {
+    BoundingBox box;
+    box.expand(glm::dvec3(-1.0));
+    box.expand(glm::dvec3(1.0));
+    Points points;
+    for (const glm::dvec2& p : test::seededStroke(box, 7250107u).screen.points) points.emplace_back(p.x, p.y, 0.0);
+    FitOptions flipped;
+    flipped.sweepDirection = glm::dvec3(0.0, 0.0, -2.0);
+    const CurveFitResult screen = fitCubicBSpline(points, 1.0, false);
+    const CurveFitResult swept = fitCubicBSpline(points, 1.0, false, flipped);
+    EXPECT_EQ(screen.curve.knots, swept.curve.knots);
+    EXPECT_EQ(screen.curve.control, swept.curve.control);
 }
 
 TEST(StrokeFit, TwoHundredPointStrokeIsFast) {

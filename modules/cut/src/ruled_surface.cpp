@@ -201,7 +201,9 @@ StrokeSurfaceResult buildFromScreen(const ScreenStroke& stroke, const FitOptions
     for (const glm::dvec2& p : strokePoints(stroke.points, stroke.mode)) {
         pixels.emplace_back(p.x, p.y, 0.0);
     }
-    CurveFitResult fit = fitCubicBSpline(pixels, stroke.tolerancePx, stroke.interpolate, options);
+    FitOptions swept = options;
+    swept.sweepDirection = glm::dvec3(0.0, 0.0, 1.0);  // every view ray is a point of the pixel plane
+    CurveFitResult fit = fitCubicBSpline(pixels, stroke.tolerancePx, stroke.interpolate, swept);
 
     ViewFrame frame;
     makeViewFrame(stroke.camera, frame);
@@ -241,9 +243,11 @@ StrokeSurfaceResult buildFromWorld(const WorldStroke& stroke, const FitOptions& 
     const std::vector<glm::dvec3> points = strokePoints(stroke.curve, stroke.mode);
     const double tolerance =
         stroke.tolerance > 0.0 ? stroke.tolerance : kDefaultWorldToleranceRelative * polylineLength(points);
-    CurveFitResult fit = fitCubicBSpline(points, tolerance, stroke.interpolate, options);
-
     const glm::dvec3 direction = unitVector(stroke.direction);
+    FitOptions swept = options;
+    swept.sweepDirection = direction;  // the curve's crossings that matter are those seen along the sweep
+    CurveFitResult fit = fitCubicBSpline(points, tolerance, stroke.interpolate, swept);
+
     return surfaceFromFit(std::move(fit), [&](BSpline curve) { return makeCylinder(std::move(curve), direction); });
 }
 

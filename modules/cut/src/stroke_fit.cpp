@@ -15,6 +15,7 @@
 #include "freecut/cut/stroke_fit.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -24,6 +25,8 @@
 #include <glm/geometric.hpp>
 
 #include "freecut/cut/assert.h"
+#include "freecut/cut/tolerances.h"
+#include "polyline_crossings.h"
 
 namespace freecut {
 namespace {
@@ -398,6 +401,11 @@ public:
 
     /// The sample parameters after parameter correction.
     [[nodiscard]] const std::vector<double>& parameters() const { return parameters_; }
+    [[nodiscard]] std::vector<double> releaseParameters() { return std::move(parameters_); }
+    /// After run(): the sample farthest from the curve, and whether the
+    /// control point cap stopped the fit.
+    [[nodiscard]] std::size_t worstSample() const { return worstSample_; }
+    [[nodiscard]] bool atCap() const { return curve_.control.size() >= maxControlPoints_; }
 
     CurveFitResult run() {
         while (true) {
@@ -582,7 +590,10 @@ private:
                 spanError_[span] = error;
                 spanWorstParameter_[span] = parameters_[k];
             }
-            maxError = std::max(maxError, error);
+            if (error > maxError) {
+                maxError = error;
+                worstSample_ = k;
+            }
         }
         return maxError;
     }
@@ -693,6 +704,7 @@ private:
     std::vector<bool> basisCurrent_;
     std::vector<double> spanError_;
     std::vector<double> spanWorstParameter_;
+    std::size_t worstSample_ = 0;
 };
 
 /// The coarse samples' corrected parameters, interpolated linearly for the
@@ -709,17 +721,31 @@ std::vector<double> refinedParameters(const std::vector<double>& coarse, std::si
     return fine;
 }
 
+/// A least-squares fit and its samples' corrected parameters on the curve's
+/// [0, 1] (sample k is at arc length k / (samples - 1) of the points).
+struct StretchFit {
+    CurveFitResult fit;
+    std::vector<double> parameters;
+    std::size_t worstSample = 0;  ///< the sample farthest from the curve
+    bool atCap = false;           ///< the control point cap stopped it
+};
+
+StretchFit runFit(ApproximationFit& fit) {
+    CurveFitResult result = fit.run();
+    return {std::move(result), fit.releaseParameters(), fit.worstSample(), fit.atCap()};
+}
+
 /// Least squares with knot insertion, coarse samples first, then all of them.
-CurveFitResult fitWithinTolerance(const Points& points, double tolerance, int maxControlPoints) {
+StretchFit fitWithinTolerance(const Points& points, double tolerance, int maxControlPoints) {
     const SamplingPlan plan = planSampling(polylineLength(points), tolerance);
     Points samples = resampleByArcLength(points, plan.intervals);
     const auto cap = static_cast<std::size_t>(std::max(maxControlPoints, 0));
     const std::vector<double> oneSpan = {0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0};
     if (plan.coarseStride == 1) {
         std::vector<double> parameters = chordLengthParameters(samples);
-        return ApproximationFit(std::move(samples), std::move(parameters), oneSpan, tolerance, cap,
-                                KnotInsertion::WorstSpan)
-            .run();
+        ApproximationFit fit(std::move(samples), std::move(parameters), oneSpan, tolerance, cap,
+                             KnotInsertion::WorstSpan);
+        return runFit(fit);
     }
     Points coarseSamples;
     for (std::size_t k = 0; k < samples.size(); k += plan.coarseStride) {
@@ -730,10 +756,361 @@ CurveFitResult fitWithinTolerance(const Points& points, double tolerance, int ma
                             KnotInsertion::WorstSpan);
     const CurveFitResult coarseFit = coarse.run();
     std::vector<double> parameters = refinedParameters(coarse.parameters(), plan.coarseStride);
-    return ApproximationFit(std::move(samples), std::move(parameters), coarseFit.curve.knots, tolerance, cap,
-                            KnotInsertion::EveryFailingSpan)
-        .run();
+    ApproximationFit fine(std::move(samples), std::move(parameters), coarseFit.curve.knots, tolerance, cap,
+                          KnotInsertion::EveryFailingSpan);
+    return runFit(fine);
 }
+
+// ---------------------------------------------------------------------------
+// Corner breaks.
+//
+// At a sharp corner of the points the least-squares cubic follows the turn
+// with a cluster of very short spans (kMinSamplesPerSpan), and there it can
+// fold back along the stroke or make a small loop while every sample stays
+// within the tolerance: parameter correction lets the samples slide along
+// the curve, so nothing keeps the curve from passing them out of order.
+// Seen along the sweep, such a curve crosses itself where the stroke does
+// not, and so does its ruled surface (the soak's SelfIntersectingStroke on
+// the calibration cube, seed 7250107, just after a 111-degree corner, and
+// on the plank, seed 8037099). Such a fit is split at the sharpest point of
+// the stroke near the crossing; each stretch is fitted alone and the
+// stretches are joined there by a knot of multiplicity 3, so the curve
+// keeps the corner instead of rounding it with a cluster of short spans.
+// The same corner frees a fit that stopped above the tolerance with knots
+// to spare (a span at a corner too short to split: 3.5% of the soak's
+// sharp strokes, up to 2.2 tolerances off). A fit that crosses itself
+// nowhere the points do not and is within the tolerance is returned as it
+// was; one with corners is kept only where it is better.
+
+/// Rounds of breaks: a round breaks at every loop found and in every
+/// stretch above the tolerance, so one or two suffice at corners; the bounds
+/// keep a fit that crosses itself for another reason (the points nearly
+/// touch somewhere) from being cut into many stretches for nothing.
+constexpr int kMaxCornerBreakRounds = 4;
+constexpr std::size_t kMaxCornerBreaks = 16;
+/// The polyline checked for crossings has at most this many segments: eight
+/// per sample at the largest sample count, room for the spans' control
+/// polygons (which bound their arcs) to be longer than the curve.
+constexpr double kMaxCrossingCheckSegments = 8.0 * static_cast<double>(kMaxSampleIntervals);
+/// A piece of the check's polyline whose tangent turns by 90 degrees or more
+/// is halved up to this many times: 1/65536 of a piece, far below the
+/// smallest loop seen (1/45 of one).
+constexpr int kMaxFoldSubdivisions = 16;
+
+/// The plane across the sweep direction, where crossings of the curve are
+/// crossings of its ruled surface.
+class SweepView {
+public:
+    explicit SweepView(const glm::dvec3& sweep) {
+        const double length = glm::length(sweep);
+        const glm::dvec3 axis = length > 0.0 && std::isfinite(length) ? sweep / length : glm::dvec3(0.0, 0.0, 1.0);
+        const glm::dvec3 helper = std::abs(axis.x) < 0.9 ? glm::dvec3(1.0, 0.0, 0.0) : glm::dvec3(0.0, 1.0, 0.0);
+        across_ = glm::normalize(glm::cross(axis, helper));
+        up_ = glm::cross(axis, across_);
+    }
+
+    /// Linear (no origin), so it maps a curve's polynomial coefficients too.
+    [[nodiscard]] glm::dvec2 operator()(const glm::dvec3& p) const {
+        return {glm::dot(p, across_), glm::dot(p, up_)};
+    }
+
+private:
+    glm::dvec3 across_{0.0};
+    glm::dvec3 up_{0.0};
+};
+
+/// Where the curve crosses itself seen along the sweep: two curve parameters.
+struct CurveCrossing {
+    double first = 0.0;
+    double second = 0.0;
+    glm::dvec2 point{0.0};
+};
+
+/// One span of the curve in the plane, as a cubic in its local parameter s.
+struct PlanarSpan {
+    std::array<glm::dvec2, 4> c{};
+
+    [[nodiscard]] glm::dvec2 point(double s) const { return c[0] + s * (c[1] + s * (c[2] + s * c[3])); }
+    [[nodiscard]] glm::dvec2 tangent(double s) const { return c[1] + s * (2.0 * c[2] + 3.0 * s * c[3]); }
+    [[nodiscard]] glm::dvec2 bend(double s) const { return 2.0 * c[2] + 6.0 * s * c[3]; }
+
+    /// Whether the tangent turns by less than 90 degrees over [a, b]: the
+    /// tangent is a quadratic whose Bezier points over [a, b] are h0, h1, h2,
+    /// and it stays in their cone, so pairwise acute is enough. Such a piece
+    /// cannot loop, and a chord stands for it in the crossing check.
+    [[nodiscard]] bool turnsLittle(double a, double b) const {
+        const glm::dvec2 h0 = tangent(a), h2 = tangent(b), h1 = h0 + 0.5 * (b - a) * bend(a);
+        return glm::dot(h0, h1) > 0.0 && glm::dot(h1, h2) > 0.0 && glm::dot(h0, h2) > 0.0;
+    }
+};
+
+/// A polyline through points of the curve in the plane, with their curve parameters.
+struct PlanarPolyline {
+    std::vector<glm::dvec2> points;
+    std::vector<double> parameters;
+};
+
+/// Appends the start of piece [a, b] of a span on [u0, u1], halving a piece
+/// whose tangent turns by 90 degrees or more (up to `depth` times): near a
+/// cusp, a loop far smaller than the spacing (soak: 0.03 px across between
+/// samples 1.4 px apart) then still gets points inside it.
+void appendPiece(const PlanarSpan& span, double u0, double u1, double a, double b, int depth, PlanarPolyline& line) {
+    if (depth > 0 && !span.turnsLittle(a, b)) {
+        const double middle = 0.5 * (a + b);
+        appendPiece(span, u0, u1, a, middle, depth - 1, line);
+        appendPiece(span, u0, u1, middle, b, depth - 1, line);
+        return;
+    }
+    line.points.push_back(span.point(a));
+    line.parameters.push_back(u0 + a * (u1 - u0));
+}
+
+/// The crossings of the curve with itself seen along the sweep, found on a
+/// polyline through points of it about `spacing` apart (each span in pieces
+/// by the length of its control polygon, which bounds its arc; pieces that
+/// turn sharply halved).
+std::vector<CurveCrossing> curveCrossings(const BSpline& curve, const SweepView& view, double spacing) {
+    const std::vector<PolynomialSpan> spans = toPowerBasis(curve);
+    std::vector<PlanarSpan> planar(spans.size());
+    std::vector<double> polygonLength(spans.size());
+    double total = 0.0;
+    for (std::size_t i = 0; i < spans.size(); ++i) {
+        std::array<glm::dvec2, 4>& c = planar[i].c;
+        for (std::size_t k = 0; k < c.size(); ++k) c[k] = view(spans[i].coefficients[k]);
+        const glm::dvec2 b1 = c[0] + c[1] / 3.0, b2 = c[0] + (2.0 * c[1] + c[2]) / 3.0, b3 = c[0] + c[1] + c[2] + c[3];
+        polygonLength[i] = glm::distance(c[0], b1) + glm::distance(b1, b2) + glm::distance(b2, b3);
+        total += polygonLength[i];
+    }
+    spacing = std::max(spacing, total / kMaxCrossingCheckSegments);
+    PlanarPolyline line;
+    const auto expected = static_cast<std::size_t>(total / spacing) + spans.size() + 1;
+    line.points.reserve(expected);
+    line.parameters.reserve(expected);
+    for (std::size_t i = 0; i < spans.size(); ++i) {
+        const double pieces = std::max(1.0, std::ceil(polygonLength[i] / spacing));
+        for (double k = 0.0; k < pieces; k += 1.0) {
+            appendPiece(planar[i], spans[i].u0, spans[i].u1, k / pieces, (k + 1.0) / pieces, kMaxFoldSubdivisions, line);
+        }
+    }
+    line.points.push_back(view(evaluate(curve, domainEnd(curve))));
+    line.parameters.push_back(domainEnd(curve));
+    const auto parameterAt = [&](double position) {
+        const auto i = static_cast<std::size_t>(position);
+        return line.parameters[i] + (position - static_cast<double>(i)) * (line.parameters[i + 1] - line.parameters[i]);
+    };
+    std::vector<CurveCrossing> crossings;
+    for (const detail::PolylineCrossing& c : detail::polylineCrossings(line.points, 2.0 * spacing)) {
+        crossings.push_back({parameterAt(c.first), parameterAt(c.second), c.point});
+    }
+    return crossings;
+}
+
+/// The stretches' fits joined into one curve, with each sample's curve
+/// parameter and arc length along the points.
+struct JoinedFit {
+    CurveFitResult fit;
+    std::vector<double> parameters;
+    std::vector<double> arcs;
+};
+
+class CornerBreakFit {
+public:
+    CornerBreakFit(const Points& points, double tolerance, const FitOptions& options)
+        : points_(points), tolerance_(tolerance), maxControlPoints_(options.maxControlPoints),
+          view_(options.sweepDirection), arcs_(points.size(), 0.0) {
+        for (std::size_t i = 1; i < points_.size(); ++i) arcs_[i] = arcs_[i - 1] + glm::distance(points_[i - 1], points_[i]);
+        spacing_ = arcs_.back() / static_cast<double>(planSampling(arcs_.back(), tolerance_).intervals);
+    }
+
+    CurveFitResult run() {
+        breaks_ = {0, points_.size() - 1};
+        refit();
+        std::vector<CurveCrossing> loops = loopsOf(stretches_.front().fit.curve);
+        if (loops.empty() && !anyStretchImprovable()) {
+            return std::move(stretches_.front().fit);  // the common case: the fit as it was
+        }
+        JoinedFit best = join();
+        for (int round = 0; round < kMaxCornerBreakRounds && addBreaks(loops, best); ++round) {
+            refit();
+            JoinedFit next = join();
+            std::vector<CurveCrossing> nextLoops = loopsOf(next.fit.curve);
+            if (!improves(next, nextLoops.size(), best, loops.size())) break;
+            best = std::move(next);
+            loops = std::move(nextLoops);
+        }
+        return std::move(best.fit);
+    }
+
+private:
+    /// The crossings of the curve with itself that the stroke's points do not have.
+    [[nodiscard]] std::vector<CurveCrossing> loopsOf(const BSpline& curve) {
+        std::vector<CurveCrossing> loops = curveCrossings(curve, view_, kFitCrossingCheckSpacing * spacing_);
+        std::erase_if(loops, [&](const CurveCrossing& c) { return strokeCrossesNear(c.point); });
+        return loops;
+    }
+
+    /// A stretch the fit left above the tolerance with knots to spare: a
+    /// span at a sharp corner too short to split (kMinSamplesPerSpan), which
+    /// a corner there frees.
+    [[nodiscard]] bool improvable(const StretchFit& stretch) const {
+        return stretch.fit.maxError > tolerance_ && !stretch.atCap;
+    }
+    [[nodiscard]] bool anyStretchImprovable() const {
+        return std::any_of(stretches_.begin(), stretches_.end(), [&](const StretchFit& s) { return improvable(s); });
+    }
+
+    /// A fit with breaks replaces one with fewer if it has fewer loops, or
+    /// as many and less error beyond the tolerance, within the control point
+    /// cap: the corners never make a fit worse.
+    [[nodiscard]] bool improves(const JoinedFit& next, std::size_t nextLoops, const JoinedFit& best,
+                                std::size_t bestLoops) const {
+        if (next.fit.curve.control.size() > static_cast<std::size_t>(std::max(maxControlPoints_, kCubic + 1))) {
+            return false;
+        }
+        if (nextLoops != bestLoops) return nextLoops < bestLoops;
+        const auto excess = [&](const JoinedFit& fit) { return std::max(fit.fit.maxError - tolerance_, 0.0); };
+        return excess(next) < excess(best);
+    }
+
+    /// A break at the sharpest corner near every loop and near the worst
+    /// sample of every stretch above the tolerance. False if none was added.
+    bool addBreaks(const std::vector<CurveCrossing>& loops, const JoinedFit& joined) {
+        std::vector<std::size_t> corners;
+        for (const CurveCrossing& loop : loops) {
+            // The samples on both sides of the loop's stretch of the curve.
+            const std::vector<double>& t = joined.parameters;
+            const auto after = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), loop.first) - t.begin());
+            const auto before = static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), loop.second) - t.begin());
+            if (const std::optional<std::size_t> corner =
+                    sharpestCorner(joined.arcs[after > 0 ? after - 1 : 0], joined.arcs[std::min(before, t.size() - 1)])) {
+                corners.push_back(*corner);
+            }
+        }
+        for (std::size_t i = 0; i < stretches_.size(); ++i) {
+            if (!improvable(stretches_[i])) continue;
+            const auto [from, to] = bounds_[i];
+            const double along = static_cast<double>(stretches_[i].worstSample) /
+                                 static_cast<double>(stretches_[i].fit.samples.size() - 1);
+            const double arc = arcs_[from] + along * (arcs_[to] - arcs_[from]);
+            if (const std::optional<std::size_t> corner = sharpestCorner(arc, arc)) corners.push_back(*corner);
+        }
+        bool added = false;
+        for (const std::size_t corner : corners) {
+            if (breaks_.size() - 2 >= kMaxCornerBreaks) break;
+            const auto at = std::lower_bound(breaks_.begin(), breaks_.end(), corner);
+            if (*at == corner) continue;  // two loops at one corner
+            breaks_.insert(at, corner);
+            added = true;
+        }
+        return added;
+    }
+
+    bool strokeCrossesNear(const glm::dvec2& point) {
+        const double reach = kFitCrossingMatchSpacings * spacing_;
+        if (!strokeCrossings_) {
+            std::vector<glm::dvec2> planar;
+            planar.reserve(points_.size());
+            for (const glm::dvec3& p : points_) planar.push_back(view_(p));
+            strokeCrossings_ = detail::polylineCrossings(planar, reach);
+        }
+        return std::any_of(strokeCrossings_->begin(), strokeCrossings_->end(),
+                           [&](const detail::PolylineCrossing& c) { return glm::distance(c.point, point) <= reach; });
+    }
+
+    /// The inner point of the stroke, not a break yet, that turns most from
+    /// the point before the segment holding arc length `fromArc` to the point
+    /// after the segment holding `toArc` (where the fit folds, the samples of
+    /// a whole segment can crowd into a sliver of the curve, so the corner to
+    /// keep can be a segment away from the samples around the loop).
+    [[nodiscard]] std::optional<std::size_t> sharpestCorner(double fromArc, double toArc) const {
+        const std::size_t first = segmentAt(fromArc);
+        const std::size_t last = segmentAt(toArc) + 2;
+        std::optional<std::size_t> corner;
+        double sharpest = -1.0;
+        for (std::size_t v = std::max<std::size_t>(first, 2) - 1; v <= std::min(last, points_.size() - 2); ++v) {
+            if (std::binary_search(breaks_.begin(), breaks_.end(), v)) continue;
+            const glm::dvec2 in = view_(points_[v] - points_[v - 1]), out = view_(points_[v + 1] - points_[v]);
+            const double turn = std::atan2(std::abs(in.x * out.y - in.y * out.x), glm::dot(in, out));
+            if (turn > sharpest) {
+                sharpest = turn;
+                corner = v;
+            }
+        }
+        return corner;
+    }
+
+    /// The segment (index of its first point) holding arc length `arc`.
+    [[nodiscard]] std::size_t segmentAt(double arc) const {
+        const auto next = static_cast<std::size_t>(std::upper_bound(arcs_.begin(), arcs_.end(), arc) - arcs_.begin());
+        return std::clamp<std::size_t>(next, 1, points_.size() - 1) - 1;
+    }
+
+    /// Fits every stretch between breaks that has no fit yet; the control
+    /// point cap is shared by length.
+    void refit() {
+        std::vector<StretchFit> stretches;
+        std::vector<std::pair<std::size_t, std::size_t>> bounds;
+        for (std::size_t i = 0; i + 1 < breaks_.size(); ++i) {
+            const std::pair<std::size_t, std::size_t> stretch{breaks_[i], breaks_[i + 1]};
+            const auto old = std::find(bounds_.begin(), bounds_.end(), stretch);
+            if (old != bounds_.end()) {
+                stretches.push_back(std::move(stretches_[static_cast<std::size_t>(old - bounds_.begin())]));
+            } else {
+                const Points part(points_.begin() + static_cast<std::ptrdiff_t>(stretch.first),
+                                  points_.begin() + static_cast<std::ptrdiff_t>(stretch.second) + 1);
+                const double share = (arcs_[stretch.second] - arcs_[stretch.first]) / arcs_.back();
+                const auto cap = static_cast<int>(std::lround(share * static_cast<double>(maxControlPoints_)));
+                stretches.push_back(fitWithinTolerance(part, tolerance_, std::max(cap, kCubic + 1)));
+            }
+            bounds.push_back(stretch);
+        }
+        stretches_ = std::move(stretches);
+        bounds_ = std::move(bounds);
+    }
+
+    /// The stretches as one curve on [0, 1], each on its share of the
+    /// stroke's length, sharing its end point with the next (both fits
+    /// interpolate the break point exactly).
+    [[nodiscard]] JoinedFit join() const {
+        JoinedFit joined;
+        BSpline& curve = joined.fit.curve;
+        curve.degree = kCubic;
+        curve.knots.assign(kCubic + 1, 0.0);
+        for (std::size_t i = 0; i < stretches_.size(); ++i) {
+            const CurveFitResult& part = stretches_[i].fit;
+            const auto [from, to] = bounds_[i];
+            const bool last = i + 1 == stretches_.size();
+            const double u0 = arcs_[from] / arcs_.back(), u1 = last ? 1.0 : arcs_[to] / arcs_.back();
+            for (std::size_t k = kCubic + 1; k + kCubic + 1 < part.curve.knots.size(); ++k) {
+                curve.knots.push_back(u0 + (u1 - u0) * part.curve.knots[k]);
+            }
+            curve.knots.insert(curve.knots.end(), last ? kCubic + 1 : kCubic, u1);
+            const std::size_t skip = i == 0 ? 0 : 1;  // the break point, already there
+            curve.control.insert(curve.control.end(), part.curve.control.begin() + static_cast<std::ptrdiff_t>(skip),
+                                 part.curve.control.end());
+            const std::size_t samples = part.samples.size();
+            for (std::size_t k = skip; k < samples; ++k) {
+                const double along = static_cast<double>(k) / static_cast<double>(samples - 1);
+                joined.fit.samples.push_back(part.samples[k]);
+                joined.parameters.push_back(u0 + (u1 - u0) * stretches_[i].parameters[k]);
+                joined.arcs.push_back(arcs_[from] + along * (arcs_[to] - arcs_[from]));
+            }
+            joined.fit.maxError = std::max(joined.fit.maxError, part.maxError);
+        }
+        return joined;
+    }
+
+    const Points& points_;
+    double tolerance_;
+    int maxControlPoints_;
+    SweepView view_;
+    std::vector<double> arcs_;  ///< arc length at each point
+    double spacing_ = 0.0;      ///< the whole stroke's sample spacing
+    std::vector<std::size_t> breaks_;
+    std::vector<StretchFit> stretches_;
+    std::vector<std::pair<std::size_t, std::size_t>> bounds_;  ///< each stretch's first and last point
+    std::optional<std::vector<detail::PolylineCrossing>> strokeCrossings_;
+};
 
 [[maybe_unused]] bool allFinite(const Points& points) {
     return std::all_of(points.begin(), points.end(), [](const glm::dvec3& p) {
@@ -777,7 +1154,7 @@ CurveFitResult fitCubicBSpline(const std::vector<glm::dvec3>& points, double tol
         // Only reachable through rounding in a pathological system: an
         // approximation at the tolerance is the closest safe answer.
     }
-    return fitWithinTolerance(distinct, std::max(tolerance, 0.0), options.maxControlPoints);
+    return CornerBreakFit(distinct, std::max(tolerance, 0.0), options).run();
 }
 
 }  // namespace freecut

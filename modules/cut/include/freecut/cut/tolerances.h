@@ -49,6 +49,23 @@ inline constexpr double kCoplanarRelative = 1e-9;
 /// intersection stage resolves anyway.
 inline constexpr double kFlatLoopCosine = 1e-6;
 
+/// The stroke fit looks for crossings of its curve with itself on a polyline
+/// of the curve with points this far apart, as a fraction of the fit's
+/// sample spacing (about the tolerance): the fit resolves no detail finer
+/// than its samples, the loops it makes at sharp corners (soak: 2-30 sample
+/// spacings across) are wider than one, and pieces that turn sharply are
+/// halved further (stroke_fit.cpp), which finds the rare loop at a near-cusp
+/// far smaller than a spacing.
+inline constexpr double kFitCrossingCheckSpacing = 1.0;
+
+/// A crossing of the fitted curve with itself within this many sample
+/// spacings of a crossing of the stroke's own polyline is that crossing, not
+/// a loop of the fit: the fit stays within about 1.5 tolerances of the
+/// points, so where the stroke crosses itself at an angle above about 20
+/// degrees the curve crosses within 8 spacings of the same place. A real
+/// crossing taken for a loop only costs the curve a needless corner.
+inline constexpr double kFitCrossingMatchSpacings = 8.0;
+
 /// Upper bound on extra points inserted along one chord inside a triangle.
 inline constexpr int kMaxChordPointsPerTriangle = 256;
 
