@@ -270,6 +270,7 @@ SeamOutcome mergeAndCheck(const Cap& cap, SplitResult& split, std::size_t loopCo
     MergeOptions mergeOptions;
     if (subtractCoplanar) mergeOptions.planeTolerance = kCoplanarRelative * box.diagonal();
     mergeOptions.degenerateArea = degenerateAreaThreshold(box);
+    mergeOptions.parallel = parallel;
     const Clock::time_point stage = Clock::now();
     MergeResult merged = mergeCaps(std::move(split.pieces), cap, loopCount, mergeOptions);
     result.stats.ms.merge += millisecondsSince(stage);

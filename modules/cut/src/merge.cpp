@@ -12,6 +12,7 @@
 #include "freecut/cut/assert.h"
 #include "freecut/cut/validate.h"
 
+#include "background.h"
 #include "polygon_triangulate.h"
 #include "position_hash.h"
 #include "union_find.h"
@@ -611,17 +612,25 @@ MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::siz
     std::vector<std::size_t> cutCounts(result.pieces.size());
     for (std::size_t m = 0; m < result.pieces.size(); ++m) cutCounts[m] = cutTriangles[m].size();
     std::vector<std::vector<std::uint32_t>> seams = std::move(cutTriangles);
-    for (std::uint32_t p = 0; p < pieces.size(); ++p) {
-        const std::uint32_t m = mergedOf.at(together.find(p));
+    std::vector<std::uint32_t> mergedIndex(pieces.size());  // found before the tasks: find() writes
+    for (std::uint32_t p = 0; p < pieces.size(); ++p) mergedIndex[p] = mergedOf.at(together.find(p));
+    // A merged piece's caps, in the order of its pieces and their uses, then its coincident triangles cancelled.
+    auto finish = [&](std::uint32_t m) {
         MergedPiece& merged = result.pieces[m];
-        for (const CapUse& use : uses[p]) {
-            const std::size_t before = merged.mesh.triangleCount();
-            appendCap(merged.mesh, merged.moments, cap, regions[use.region], use, loopOnlyCaps[m], seams[m]);
-            merged.capTriangles += merged.mesh.triangleCount() - before;
+        for (std::uint32_t p = 0; p < pieces.size(); ++p) {
+            if (mergedIndex[p] != m) continue;
+            for (const CapUse& use : uses[p]) {
+                const std::size_t before = merged.mesh.triangleCount();
+                appendCap(merged.mesh, merged.moments, cap, regions[use.region], use, loopOnlyCaps[m], seams[m]);
+                merged.capTriangles += merged.mesh.triangleCount() - before;
+            }
         }
-    }
-    for (std::size_t m = 0; m < result.pieces.size(); ++m) {
-        cancelCoincidentTriangles(result.pieces[m], cutCounts[m], loopOnlyCaps[m], std::move(seams[m]), options);
+        cancelCoincidentTriangles(merged, cutCounts[m], loopOnlyCaps[m], std::move(seams[m]), options);
+    };
+    {
+        detail::TaskGroup tasks(options.parallel && result.pieces.size() > 1);
+        for (std::uint32_t m = 0; m < result.pieces.size(); ++m) tasks.run([&finish, m] { finish(m); });
+        tasks.wait();
     }
     // A sliver the cut shaved off flat (its faces and its cap cancelled
     // entirely) is no piece; its cancelled area stays counted (on a piece

@@ -1041,7 +1041,7 @@ private:
         };
         for (std::uint32_t p = 0; p < pieceCount_; ++p) allocatePiece(p, sizeOf(p), result.pieces[p]);
         markCutVertices(cutByPiece, cutBegin);
-        numberVertices();
+        numberVertices(parallel);
         {
             detail::TaskGroup tasks(parallel);
             queueCleanPatches(tasks, result);
@@ -1233,28 +1233,47 @@ private:
     // (markCutVertices); none for a vertex no triangle uses. Then each gets
     // its index in its piece (in vertexSlot_, over the piece) and joins the
     // piece's list, in order: two passes, the first counting (a push_back
-    // per vertex cost twice as much).
-    void numberVertices() {
-        std::vector<std::uint32_t> count(pieceCount_, 0);
+    // per vertex cost twice as much), each over the two halves of the
+    // vertices on both threads when parallel (the second half's vertices
+    // follow the first's in each piece).
+    void numberVertices(bool parallel) {
+        const auto vertices = static_cast<std::uint32_t>(vertexSlot_.size());
+        const std::array<std::uint32_t, 3> bounds{0, vertices / 2, vertices};
+        std::array<std::vector<std::uint32_t>, 2> counts;
         const std::uint32_t inputVertices = refined_.inputVertexCount();
-        for (std::uint32_t v = 0; v < vertexSlot_.size(); ++v) {
-            std::uint32_t piece = vertexSlot_[v];
-            if (v < inputVertices) {
-                const std::uint32_t patch = topology_.vertexPatch[v];
-                if (patch != ~0u && slotOffset_[patch] == ~0u) piece = vertexSlot_[v] = pieceOfNode_[patch];
+        auto resolveAndCount = [&](int half) {
+            std::vector<std::uint32_t>& count = counts[half];
+            count.assign(pieceCount_, 0);
+            for (std::uint32_t v = bounds[half]; v < bounds[half + 1]; ++v) {
+                std::uint32_t piece = vertexSlot_[v];
+                if (v < inputVertices) {
+                    const std::uint32_t patch = topology_.vertexPatch[v];
+                    if (patch != ~0u && slotOffset_[patch] == ~0u) piece = vertexSlot_[v] = pieceOfNode_[patch];
+                }
+                if (piece != ~0u) ++count[piece];
             }
-            if (piece != ~0u) ++count[piece];
+        };
+        auto number = [&](int half) {
+            std::vector<std::uint32_t> next(pieceCount_, 0);  // the first half's start at 0, the second's after them
+            if (half == 1) next = counts[0];
+            for (std::uint32_t v = bounds[half]; v < bounds[half + 1]; ++v) {
+                const std::uint32_t piece = vertexSlot_[v];
+                if (piece == ~0u) continue;
+                const std::uint32_t local = next[piece]++;
+                verticesOfPiece_[piece][local] = v;
+                vertexSlot_[v] = local;
+            }
+        };
+        {
+            detail::TaskGroup tasks(parallel);
+            for (int half = 0; half < 2; ++half) tasks.run([&, half] { resolveAndCount(half); });
+            tasks.wait();
         }
         verticesOfPiece_.resize(pieceCount_);
-        for (std::uint32_t p = 0; p < pieceCount_; ++p) verticesOfPiece_[p].resize(count[p]);
-        std::fill(count.begin(), count.end(), 0);
-        for (std::uint32_t v = 0; v < vertexSlot_.size(); ++v) {
-            const std::uint32_t piece = vertexSlot_[v];
-            if (piece == ~0u) continue;
-            const std::uint32_t local = count[piece]++;
-            verticesOfPiece_[piece][local] = v;
-            vertexSlot_[v] = local;
-        }
+        for (std::uint32_t p = 0; p < pieceCount_; ++p) verticesOfPiece_[p].resize(counts[0][p] + counts[1][p]);
+        detail::TaskGroup tasks(parallel);
+        for (int half = 0; half < 2; ++half) tasks.run([&, half] { number(half); });
+        tasks.wait();
     }
 
     // Piece p's vertices' attributes (verticesOfPiece_[p]), with room for

@@ -64,6 +64,9 @@ struct MergeOptions {
     /// World units squared: a subtraction that would make a triangle smaller
     /// than this is not done (cut.cpp: degenerateAreaThreshold).
     double degenerateArea = 0.0;
+    /// Each merged piece takes its caps in a task of its own, on both
+    /// threads (the same pieces; CutOptions::parallel).
+    bool parallel = false;
 };
 
 /// Preconditions: `cap` was built from the loops `pieces` refer to. Pieces
