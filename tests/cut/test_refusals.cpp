@@ -35,9 +35,11 @@ const HardCut kHardCuts[] = {
     // The soak's remaining refusals on 385,274 cuts after the fixes of
     // 2026-12-16 (seeds 200,001-585,274): still refused, never broken, but
     // bob-small 386405 and calibration cube 514017, which cut since flat
-    // loops have no vote on the caps' inside, and crate 580111, which cuts
+    // loops have no vote on the caps' inside, crate 580111, which cuts
     // since the retries put Steiner points where a cap of loop points
-    // leaves the surface (test_regressions.cpp).
+    // leaves the surface, and box-1 508023, a fitted loop inside one
+    // triangle, which cuts since the fit keeps a corner there
+    // (test_regressions.cpp).
     {"soak_bob_small_386405", "bob-small.ply", "bob_small_seed_386405_cap_inside_mismatch.json"},
     {"soak_box1_508023", "box-1", "box1_seed_508023_cap_region_without_piece.json"},
     {"soak_crate_580111", "crate.glb", "crate_seed_580111_geometry_failure.json"},

@@ -345,7 +345,9 @@ namespace freecut {
 namespace {
 
 // Found by tools/soak (calibration cube seed 7250107, plank seed 8037099,
-// capsule.glb seed 9091002; all SelfIntersectingStroke): the stroke's 32
+// capsule.glb seed 9091002: SelfIntersectingStroke; box-1 seed 508023:
+// CapFailure, a cap region with no piece, the loop being inside one
+// triangle, see below): the stroke's 32
 // points do not cross themselves seen along the sweep, but the
 // least-squares cubic fitted to them did, a small loop or fold just after a
 // sharp corner (the cube's at u 0.363-0.373, after a 111-degree corner), so
@@ -357,9 +359,33 @@ TEST(Regression, FittedLoopAtASharpCornerIsBrokenAtTheCorner) {
                          "plank seed 8037099");
     expectSolidCutOfFile(loadedMesh(test::assetPath("capsule.glb")), "capsule_seed_9091002_fitted_loop.json",
                          "capsule seed 9091002");
+    expectSolidCutOfFile(test::makeBox(glm::dvec3(-1.0), glm::dvec3(1.0), 1),
+                         "box1_seed_508023_cap_region_without_piece.json", "box-1 seed 508023");
     if (!test::sharedMeshesAvailable()) GTEST_SKIP() << "../shared/meshes is absent";
     expectSolidCutOfFile(loadedMesh(test::sharedMesh("xyz-calibration-cube-20mm.stl")),
                          "xyz_cube_seed_7250107_chords_cross.json", "xyz cube seed 7250107");
+}
+
+}  // namespace
+}  // namespace freecut
+
+namespace freecut {
+namespace {
+
+// A world stroke over the 12-triangle box whose points do loop, inside one
+// triangle of the top face (and of the bottom one): the cut path in that
+// triangle crosses itself. The split compared only different chords, so the
+// face walk found a region bounded by that chord on both sides and the caps
+// a region with no piece (CapFailure, as box-1 seed 508023 before its fit
+// was mended). A chord crossing itself is a self-crossing stroke over the
+// mesh now, refused as the policy says.
+TEST(Regression, StrokeLoopingInsideOneTriangleIsSelfIntersectingStroke) {
+    const Mesh box = test::makeBox(glm::dvec3(-1.0), glm::dvec3(1.0), 1);
+    const StrokeSurfaceResult surface = buildRuledSurface(strokeFrom("box1_loop_inside_one_triangle.json"));
+    ASSERT_EQ(surface.status, StrokeStatus::Ok);
+    const CutResult result = cutMesh(box, surface.surface);
+    EXPECT_EQ(result.status, CutStatus::SelfIntersectingStroke) << result.message;
+    EXPECT_TRUE(result.pieces.empty());
 }
 
 }  // namespace

@@ -27,7 +27,7 @@ struct CellEntry {
 
 }  // namespace
 
-bool turnsWithinHalfTurn(const std::vector<glm::dvec2>& points) {
+bool turnsWithinHalfTurn(const glm::dvec2* points, const int* indices, std::size_t count) {
     // Each segment's direction as a pseudo-angle (a monotone map of the
     // angle onto [0, 4) that adds 2 for a half turn), unwrapped from segment
     // to segment: its range is below 2 exactly where the turning's is below
@@ -38,8 +38,8 @@ bool turnsWithinHalfTurn(const std::vector<glm::dvec2>& points) {
     };
     double direction = 0.0, turning = 0.0, lowest = 0.0, highest = 0.0;
     bool started = false;
-    for (std::size_t i = 1; i < points.size(); ++i) {
-        const glm::dvec2 d = points[i] - points[i - 1];
+    for (std::size_t i = 1; i < count; ++i) {
+        const glm::dvec2 d = indices != nullptr ? points[indices[i]] - points[indices[i - 1]] : points[i] - points[i - 1];
         if (d.x == 0.0 && d.y == 0.0) continue;  // no direction; the turn is counted across it
         const double next = pseudoAngle(d);
         if (started) {
@@ -53,6 +53,10 @@ bool turnsWithinHalfTurn(const std::vector<glm::dvec2>& points) {
         started = true;
     }
     return highest - lowest < 2.0;
+}
+
+bool turnsWithinHalfTurn(const std::vector<glm::dvec2>& points) {
+    return turnsWithinHalfTurn(points.data(), nullptr, points.size());
 }
 
 std::vector<PolylineCrossing> polylineCrossings(const std::vector<glm::dvec2>& points, double cell) {

@@ -2,6 +2,7 @@
 // Where a polyline in the plane crosses itself (the stroke fit's check that
 // its curve does not loop where the stroke's points do not).
 
+#include <cstddef>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -24,6 +25,9 @@ struct PolylineCrossing {
 /// at the crossing, more than pi (a crossing polyline has such a loop).
 /// Strokes that run on in one general direction (a zigzag, a wave) do.
 [[nodiscard]] bool turnsWithinHalfTurn(const std::vector<glm::dvec2>& points);
+/// The same for the polyline through points[indices[0]], ...,
+/// points[indices[count - 1]] (indices == nullptr: the first `count` points).
+[[nodiscard]] bool turnsWithinHalfTurn(const glm::dvec2* points, const int* indices, std::size_t count);
 
 /// Every pair of non-adjacent segments that cross properly (each segment's
 /// ends strictly on both sides of the other's line: touching and collinear

@@ -11,6 +11,7 @@
 #include "freecut/cut/validate.h"
 #include "background.h"
 #include "polygon_triangulate.h"
+#include "polyline_crossings.h"
 #include "radix_sort.h"
 #include "union_find.h"
 
@@ -288,9 +289,18 @@ public:
         return true;
     }
 
-    /// Two chords crossing each other (other than at shared nodes).
+    /// Two chords crossing each other (other than at shared nodes), or one
+    /// crossing itself: a stroke that loops inside one triangle (without it
+    /// the face walk found a region bounded by one chord on both sides, and
+    /// the caps a region with no piece).
     [[nodiscard]] bool chordsCross() const {
         for (std::uint32_t a = 0; a < chordCount(); ++a) {
+            // Most chords turn within a half turn, and those cannot cross themselves.
+            const int* nodes = chordNodes(a);
+            const auto count = static_cast<std::size_t>(chordNodes(a + 1) - nodes);
+            if (count >= 4 && !detail::turnsWithinHalfTurn(s_.planar.data(), nodes, count) && polylinesCross(a, a)) {
+                return true;
+            }
             for (std::uint32_t b = a + 1; b < chordCount(); ++b) {
                 if (polylinesCross(a, b)) return true;
             }
