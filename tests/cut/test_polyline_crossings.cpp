@@ -77,5 +77,25 @@ TEST(PolylineCrossings, TouchingRetracingAndRepeatedPointsAreNoCrossing) {
     EXPECT_TRUE(turnsWithinHalfTurn({{0.0, 0.0}, {1.0, 0.0}, {1.0, 0.0}, {2.0, 1.0}}));
 }
 
+TEST(PolylineCrossings, SegmentsOfTwoLoopsCrossWhereTheyDo) {
+    // Two unit squares, the second shifted by (0.5, 0.25): two crossings;
+    // segments sharing a point (within one loop) are not compared.
+    const Points points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, 0.25}, {1.5, 0.25}, {1.5, 1.25}, {0.5, 1.25}};
+    std::vector<std::array<std::uint32_t, 2>> segments;
+    for (std::uint32_t loop = 0; loop < 2; ++loop) {
+        for (std::uint32_t i = 0; i < 4; ++i) segments.push_back({4 * loop + i, 4 * loop + (i + 1) % 4});
+    }
+    const std::vector<SegmentCrossing> crossings = segmentCrossings(points, segments, 0.1);
+    ASSERT_EQ(crossings.size(), 2u);
+    EXPECT_EQ(crossings[0].first, 1u);   // x = 1 of the first square
+    EXPECT_EQ(crossings[0].second, 4u);  // y = 0.25 of the second
+    EXPECT_EQ(crossings[0].point, glm::dvec2(1.0, 0.25));
+    EXPECT_EQ(crossings[1].first, 2u);   // y = 1 of the first
+    EXPECT_EQ(crossings[1].second, 7u);  // x = 0.5 of the second
+    EXPECT_EQ(crossings[1].point, glm::dvec2(0.5, 1.0));
+    EXPECT_DOUBLE_EQ(crossings[1].alongFirst, 0.5);
+    EXPECT_DOUBLE_EQ(crossings[1].alongSecond, 0.25);  // from (0.5, 1.25) down
+}
+
 }  // namespace
 }  // namespace freecut::detail

@@ -46,7 +46,8 @@ const HardCut kHardCuts[] = {
     {"soak_xyz_cube_514017", "xyz-calibration-cube-20mm.stl", "xyz_cube_seed_514017_cap_inside_mismatch.json"},
     // From the long soak of the code before those fixes (b4a809e): of its 72
     // saved failures on file meshes these two were still refused after them
-    // (334323 cuts now, as crate 580111).
+    // (334323 cuts now, as crate 580111; 396770 since two loops crossing in
+    // the domain where their curves do not are separated, caps.cpp).
     {"soak_xyz_cube_334323", "xyz-calibration-cube-20mm.stl", "xyz_cube_seed_334323_geometry_failure.json"},
     {"soak_xyz_cube_396770", "xyz-calibration-cube-20mm.stl", "xyz_cube_seed_396770_cap_failure.json"},
     // The soak of seeds 7,000,001-7,308,810 after the flat-lens and

@@ -390,3 +390,29 @@ TEST(Regression, StrokeLoopingInsideOneTriangleIsSelfIntersectingStroke) {
 
 }  // namespace
 }  // namespace freecut
+
+namespace freecut {
+namespace {
+
+// Found by tools/soak (calibration cube, seed 396770; CapFailure): the cut
+// makes two loops, one in the plane of a face of the cube (x = -47.95) and
+// one over the lettering on it, 0.006 away, which the first follows for a
+// while. The second's chord between its points 17 and 18 is 2 units of v
+// long and sags 5e-5 in u past the first loop's point 53 (point 30 of loop
+// 1), so the loops' polylines crossed in Ω where the curves do not, and the
+// cap could not be triangulated. Such a point's domain position is now
+// reflected across the chord to its neighbours' side (caps.cpp; its 3D
+// position stays the loop point).
+TEST(Regression, CalibrationCubeLoopsCrossingInTheDomainAreSeparated) {
+    FREECUT_REQUIRE_SHARED_MESHES();
+    const Mesh cube = loadedMesh(test::sharedMesh("xyz-calibration-cube-20mm.stl"));
+    const StrokeSurfaceResult surface = buildRuledSurface(strokeFrom("xyz_cube_seed_396770_cap_failure.json"));
+    ASSERT_EQ(surface.status, StrokeStatus::Ok);
+    const CutResult result = cutMesh(cube, surface.surface);
+    test::expectValidSolidCut(cube, surface.surface, result, "xyz cube seed 396770");
+    EXPECT_EQ(result.stats.loops, 2u);
+    EXPECT_EQ(result.stats.degenerateFaces, 0u);
+}
+
+}  // namespace
+}  // namespace freecut

@@ -11,6 +11,7 @@
 
 #include "freecut/cut/tolerances.h"
 #include "cdt.h"
+#include "polyline_crossings.h"
 #include "union_find.h"
 
 namespace freecut {
@@ -374,7 +375,7 @@ private:
         input.segments = constraints_;
         detail::CdtResult cdt = detail::triangulateConstrained(input);
         for (int attempt = 0; attempt < kUntangleAttempts && cdt.status == detail::CdtStatus::CrossingSegments; ++attempt) {
-            if (!untangleLocalCrossings(input.points)) break;
+            if (!untangleLocalCrossings(input.points) && !separateCrossingLoops(input.points)) break;
             cdt = detail::triangulateConstrained(input);
         }
         if (cdt.status != detail::CdtStatus::Ok) {
@@ -571,6 +572,58 @@ private:
             }
         }
         return moved;
+    }
+
+    // Two loops whose true curves run closer together than one of them
+    // sags between its points (a cut running 0.006 from a face it follows,
+    // the loop on the face sampled at chords 2 units of v long: calibration
+    // cube soak seed 396770) cross in Ω although the curves do not: a point
+    // of one loop lies across a segment of the other, with both its
+    // neighbours on the near side. Its domain position is reflected across
+    // that segment's line, to its neighbours' side (its 3D position, the
+    // cap's real vertex, stays exact, so the cap stays watertight). Returns
+    // whether anything was moved.
+    bool separateCrossingLoops(std::vector<glm::dvec2>& planar) const {
+        const std::vector<detail::SegmentCrossing> crossings = detail::segmentCrossings(planar, constraints_, 0.0);
+        bool moved = false;
+        for (const detail::SegmentCrossing& crossing : crossings) {
+            for (const auto& [segment, other] : {std::pair(crossing.first, crossing.second),
+                                                 std::pair(crossing.second, crossing.first)}) {
+                for (const std::uint32_t point : constraints_[other]) {
+                    if (const std::optional<glm::dvec2> across = reflectedAcross(planar, point, constraints_[segment])) {
+                        planar[point] = *across;
+                        moved = true;
+                        break;
+                    }
+                }
+            }
+        }
+        return moved;
+    }
+
+    // Loop point p reflected across the line of segment s, when p lies across
+    // s (its foot inside s) from both its loop neighbours.
+    [[nodiscard]] std::optional<glm::dvec2> reflectedAcross(const std::vector<glm::dvec2>& planar, std::uint32_t p,
+                                                            const std::array<std::uint32_t, 2>& s) const {
+        const glm::dvec2 a = planar[s[0]], b = planar[s[1]], d = b - a;
+        const double length2 = glm::dot(d, d);
+        if (!(length2 > 0.0)) return std::nullopt;
+        const double t = glm::dot(planar[p] - a, d) / length2;
+        if (!(t > 0.0 && t < 1.0)) return std::nullopt;
+        const auto sideOf = [&](std::uint32_t q) { return d.x * (planar[q].y - a.y) - d.y * (planar[q].x - a.x); };
+        const auto [previous, next] = loopNeighbours(p);
+        const double here = sideOf(p);
+        if (!(here * sideOf(previous) < 0.0 && here * sideOf(next) < 0.0)) return std::nullopt;
+        const glm::dvec2 foot = a + t * d;
+        return 2.0 * foot - planar[p];
+    }
+
+    [[nodiscard]] std::pair<std::uint32_t, std::uint32_t> loopNeighbours(std::uint32_t p) const {
+        const auto loop = static_cast<std::size_t>(
+            std::upper_bound(cap_.loopOffset.begin(), cap_.loopOffset.end(), p) - cap_.loopOffset.begin() - 1);
+        const std::uint32_t first = cap_.loopOffset[loop];
+        const auto n = static_cast<std::uint32_t>(loops_.points[loop].size());
+        return {first + (p - first + n - 1) % n, first + (p - first + 1) % n};
     }
 
     static bool segmentsCross(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c, const glm::dvec2& d) {

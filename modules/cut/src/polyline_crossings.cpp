@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -59,27 +60,26 @@ bool turnsWithinHalfTurn(const std::vector<glm::dvec2>& points) {
     return turnsWithinHalfTurn(points.data(), nullptr, points.size());
 }
 
-std::vector<PolylineCrossing> polylineCrossings(const std::vector<glm::dvec2>& points, double cell) {
-    std::vector<PolylineCrossing> crossings;
-    if (points.size() < 4 || turnsWithinHalfTurn(points)) return crossings;
-    const std::size_t segments = points.size() - 1;
-    glm::dvec2 lo = points.front();
+std::vector<SegmentCrossing> segmentCrossings(const std::vector<glm::dvec2>& points,
+                                              const std::vector<std::array<std::uint32_t, 2>>& segments, double cell) {
+    std::vector<SegmentCrossing> crossings;
+    if (segments.size() < 2) return crossings;
+    glm::dvec2 lo(std::numeric_limits<double>::infinity());
     double longest = 0.0;
-    for (std::size_t i = 0; i < segments; ++i) {
-        lo = glm::min(lo, points[i + 1]);
-        longest = std::max(longest, glm::distance(points[i], points[i + 1]));
+    for (const auto& [a, b] : segments) {
+        lo = glm::min(lo, glm::min(points[a], points[b]));
+        longest = std::max(longest, glm::distance(points[a], points[b]));
     }
     cell = std::max(cell, longest / kMaxCellsPerSegmentAxis);
     if (!(cell > 0.0) || !std::isfinite(cell)) return crossings;
     const auto cellOf = [&](double x, double origin) { return static_cast<std::uint64_t>((x - origin) / cell); };
     std::vector<CellEntry> entries;
-    entries.reserve(2 * segments);
-    for (std::size_t i = 0; i < segments; ++i) {
-        const glm::dvec2 a = glm::min(points[i], points[i + 1]), b = glm::max(points[i], points[i + 1]);
+    entries.reserve(2 * segments.size());
+    for (std::uint32_t i = 0; i < segments.size(); ++i) {
+        const glm::dvec2 &p = points[segments[i][0]], &q = points[segments[i][1]];
+        const glm::dvec2 a = glm::min(p, q), b = glm::max(p, q);
         for (std::uint64_t x = cellOf(a.x, lo.x); x <= cellOf(b.x, lo.x); ++x) {
-            for (std::uint64_t y = cellOf(a.y, lo.y); y <= cellOf(b.y, lo.y); ++y) {
-                entries.push_back({x << 32 | y, static_cast<std::uint32_t>(i)});
-            }
+            for (std::uint64_t y = cellOf(a.y, lo.y); y <= cellOf(b.y, lo.y); ++y) entries.push_back({x << 32 | y, i});
         }
     }
     std::vector<CellEntry> scratch;
@@ -91,8 +91,10 @@ std::vector<PolylineCrossing> polylineCrossings(const std::vector<glm::dvec2>& p
             for (std::size_t b = a + 1; b < end; ++b) {
                 // Stable sort: the segments of one cell are in increasing order.
                 const std::uint32_t i = entries[a].segment, j = entries[b].segment;
-                if (j <= i + 1) continue;
-                const glm::dvec2 &p = points[i], &q = points[i + 1], &r = points[j], &s = points[j + 1];
+                const auto [i0, i1] = segments[i];
+                const auto [j0, j1] = segments[j];
+                if (i0 == j0 || i0 == j1 || i1 == j0 || i1 == j1) continue;
+                const glm::dvec2 &p = points[i0], &q = points[i1], &r = points[j0], &s = points[j1];
                 const double d1 = side(p, q, r), d2 = side(p, q, s), d3 = side(r, s, p), d4 = side(r, s, q);
                 if (!(d1 * d2 < 0.0 && d3 * d4 < 0.0)) continue;
                 const double along = d3 / (d3 - d4);  // where pq meets rs, as a fraction of pq
@@ -105,14 +107,25 @@ std::vector<PolylineCrossing> polylineCrossings(const std::vector<glm::dvec2>& p
                 const std::uint64_t x = std::clamp(cellOf(point.x, lo.x), cellOf(shared0.x, lo.x), cellOf(shared1.x, lo.x));
                 const std::uint64_t y = std::clamp(cellOf(point.y, lo.y), cellOf(shared0.y, lo.y), cellOf(shared1.y, lo.y));
                 if ((x << 32 | y) != entries[run].cell) continue;
-                crossings.push_back({i + along, j + d1 / (d1 - d2), point});
+                crossings.push_back({i, j, along, d1 / (d1 - d2), point});
             }
         }
         run = end;
     }
-    std::sort(crossings.begin(), crossings.end(), [](const PolylineCrossing& a, const PolylineCrossing& b) {
+    std::sort(crossings.begin(), crossings.end(), [](const SegmentCrossing& a, const SegmentCrossing& b) {
         return a.first != b.first ? a.first < b.first : a.second < b.second;
     });
+    return crossings;
+}
+
+std::vector<PolylineCrossing> polylineCrossings(const std::vector<glm::dvec2>& points, double cell) {
+    std::vector<PolylineCrossing> crossings;
+    if (points.size() < 4 || turnsWithinHalfTurn(points)) return crossings;
+    std::vector<std::array<std::uint32_t, 2>> segments(points.size() - 1);
+    for (std::uint32_t i = 0; i < segments.size(); ++i) segments[i] = {i, i + 1};
+    for (const SegmentCrossing& c : segmentCrossings(points, segments, cell)) {
+        crossings.push_back({c.first + c.alongFirst, c.second + c.alongSecond, c.point});
+    }
     return crossings;
 }
 

@@ -1,8 +1,11 @@
 #pragma once
-// Where a polyline in the plane crosses itself (the stroke fit's check that
-// its curve does not loop where the stroke's points do not).
+// Where segments in the plane cross: the stroke fit's check that its curve
+// does not loop where the stroke's points do not, the split's check of a
+// chord crossing itself, the caps' loops crossing each other in the domain.
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -29,14 +32,27 @@ struct PolylineCrossing {
 /// points[indices[count - 1]] (indices == nullptr: the first `count` points).
 [[nodiscard]] bool turnsWithinHalfTurn(const glm::dvec2* points, const int* indices, std::size_t count);
 
-/// Every pair of non-adjacent segments that cross properly (each segment's
-/// ends strictly on both sides of the other's line: touching and collinear
-/// overlaps are no crossing), sorted by (first, second). Segments are binned
-/// in square cells about `cell` wide (at least a quarter of the longest
-/// segment, so none spans more than a few), and only segments sharing a
-/// cell are compared: linear in the segments for a polyline that does not
-/// pile up in one place. A polyline that turns within a half turn is not
-/// searched at all.
+/// Every pair of segments without a shared end point that cross properly
+/// (each segment's ends strictly on both sides of the other's line: touching
+/// and collinear overlaps are no crossing), sorted by (first, second).
+/// Segments are binned in square cells about `cell` wide (at least a quarter
+/// of the longest segment, so none spans more than a few), and only
+/// segments sharing a cell are compared: linear in the segments where they
+/// do not pile up in one place.
+struct SegmentCrossing {
+    std::uint32_t first = 0;   ///< index into the segments
+    std::uint32_t second = 0;  ///< > first
+    double alongFirst = 0.0;   ///< where, as a fraction of each segment from its first point
+    double alongSecond = 0.0;
+    glm::dvec2 point{0.0};
+};
+[[nodiscard]] std::vector<SegmentCrossing> segmentCrossings(const std::vector<glm::dvec2>& points,
+                                                            const std::vector<std::array<std::uint32_t, 2>>& segments,
+                                                            double cell);
+
+/// The crossings of non-adjacent segments of the polyline (segment i runs
+/// from points[i] to points[i + 1]), as segmentCrossings finds them; none
+/// searched where the polyline turns within a half turn.
 [[nodiscard]] std::vector<PolylineCrossing> polylineCrossings(const std::vector<glm::dvec2>& points, double cell);
 
 }  // namespace freecut::detail
