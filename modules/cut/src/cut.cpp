@@ -378,7 +378,8 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
     stage = Clock::now();
     PieceRoom room;
     if (options.caps) room = {kCapVerticesPerCutTriangle, kCapTrianglesPerCutTriangle};
-    // The first grid's caps are built beside the split, from the start:
+    // The first grid's caps are built beside the split, queued behind its
+    // subdivision of the crossed triangles (which the helper takes first):
     // their vertices and first triangulation need only the loops, the rest
     // waits for the split's boundary (BoundaryHandoff).
     TimedCaps caps;
@@ -386,15 +387,19 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
     detail::TaskGroup capsTask(parallel);
     const CancelOnExit cancelOnExit{handoff};
     SplitBoundaryCallback giveBoundary;
+    std::function<void()> startCaps;
     if (options.caps) {
-        capsTask.run([&, crossed = crossedTriangles(mesh, paths)] {
-            caps = capsAtLevel(surface, loops, crossed, [&](double& waitedMs) { return handoff.wait(waitedMs); }, box,
-                               options, 0);
-        });
+        startCaps = [&, crossed = crossedTriangles(mesh, paths)] {
+            capsTask.run([&, crossed] {
+                caps = capsAtLevel(surface, loops, crossed, [&](double& waitedMs) { return handoff.wait(waitedMs); },
+                                   box, options, 0);
+            });
+        };
         giveBoundary = [&](const SplitBoundary& boundary) { handoff.give(boundary); };
     }
     const double degenerateArea = degenerateAreaThreshold(box);
-    SplitResult split = splitMesh(mesh, welding, prepared.topology, paths, degenerateArea, room, giveBoundary, parallel);
+    SplitResult split =
+        splitMesh(mesh, welding, prepared.topology, paths, degenerateArea, room, giveBoundary, parallel, startCaps);
     result.stats.ms.split = millisecondsSince(stage);
     handoff.cancel();  // a failed split gave none
     capsTask.wait();

@@ -610,7 +610,7 @@ void emitSubdivision(SplitContext& ctx, const Welding& welding, const Subdivisio
 // parallel), then output in order. Returns the first failed triangle's
 // status, as a one-by-one subdivision stopping there would.
 SplitStatus subdivideCrossedTriangles(SplitContext& ctx, const Welding& welding, double degenerateArea, bool parallel,
-                                      SplitResult& result) {
+                                      const std::function<void()>& onQueued, SplitResult& result) {
     const CutPaths& paths = ctx.paths;
     // Each crossed triangle's chords are contiguous: the first of each.
     std::vector<std::uint32_t> firstChord;
@@ -632,6 +632,7 @@ SplitStatus subdivideCrossedTriangles(SplitContext& ctx, const Welding& welding,
                 }
             });
         }
+        if (onQueued) onQueued();
         tasks.wait();
     }
     for (const SubdivisionRun& run : runs) {
@@ -1665,12 +1666,12 @@ SplitTopology splitTopology(const Mesh& mesh, const Welding& welding, const Boun
 
 SplitResult splitMesh(const Mesh& mesh, const Welding& welding, const SplitTopology& topology, const CutPaths& paths,
                       double degenerateArea, const PieceRoom& room, const SplitBoundaryCallback& onBoundary,
-                      bool parallel) {
+                      bool parallel, const std::function<void()>& onSubdivisionQueued) {
     FREECUT_ASSERT(paths.status == CutPathStatus::Ok, "splitMesh needs closed cut paths");
     SplitResult result;
     SplitContext ctx{mesh, paths, RefinedMesh(mesh, welding, paths),
                      std::vector<std::uint8_t>(mesh.triangleCount(), 0), {}, {}, {}, {}};
-    const SplitStatus status = subdivideCrossedTriangles(ctx, welding, degenerateArea, parallel, result);
+    const SplitStatus status = subdivideCrossedTriangles(ctx, welding, degenerateArea, parallel, onSubdivisionQueued, result);
     if (status != SplitStatus::Ok) {
         result = SplitResult{};
         result.status = status;

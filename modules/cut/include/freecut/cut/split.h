@@ -131,9 +131,12 @@ struct PieceRoom {
 /// `onBoundary`, when set, receives result.boundary as soon as it is known
 /// (not at all when the subdivision fails). parallel: the crossed triangles
 /// are subdivided and the pieces built by both threads, in runs and chunks
-/// (the same pieces, bit for bit; CutOptions::parallel).
+/// (the same pieces, bit for bit; CutOptions::parallel). `onSubdivisionQueued`,
+/// when set, is called once the subdivision's tasks are queued and before
+/// they run, so that what a caller queues then is taken after them.
 [[nodiscard]] SplitResult splitMesh(const Mesh& mesh, const Welding& welding, const SplitTopology& topology,
                                     const CutPaths& paths, double degenerateArea, const PieceRoom& room = {},
-                                    const SplitBoundaryCallback& onBoundary = {}, bool parallel = false);
+                                    const SplitBoundaryCallback& onBoundary = {}, bool parallel = false,
+                                    const std::function<void()>& onSubdivisionQueued = {});
 
 }  // namespace freecut
