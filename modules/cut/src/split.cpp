@@ -390,6 +390,7 @@ private:
     // Face walk: with every face on the left of its boundary, the next
     // half-edge at a node is the first one clockwise from the way back.
     bool traceRegions() const {
+        if (traceOneChord()) return true;
         std::vector<HalfEdge>& halfEdges = s_.halfEdges;
         halfEdges.clear();
         for (int i = 0; i < ringSize_; ++i) halfEdges.push_back({i, (i + 1) % ringSize_});
@@ -434,6 +435,70 @@ private:
         return true;
     }
 
+    // The face walk's regions when one chord subdivides the triangle (most
+    // crossed triangles), without the walk: the ring up to the chord's first
+    // end, the chord, the ring on; then the ring between its ends and the
+    // chord back, node for node as the walk gives them. The only choice the
+    // walk makes is at a chord end reached along the ring (the chord or the
+    // ring on): false, for the walk, unless both ends take the chord.
+    bool traceOneChord() const {
+        if (s_.walkChords.size() != 1) return false;
+        const int* chord = chordNodes(s_.walkChords[0]);
+        const auto n = static_cast<int>(chordNodes(s_.walkChords[0] + 1) - chord);
+        const int from = chord[0], to = chord[n - 1];
+        if (from == to || from >= ringSize_ || to >= ringSize_) return false;
+        // Whether the walk, reaching ring node `at` from the node before it, turns into the chord toward `next`.
+        auto takesChord = [&](int at, int next) {
+            const glm::dvec2 back = s_.planar[(at + ringSize_ - 1) % ringSize_] - s_.planar[at];
+            return turnFrom(back, s_.planar[next] - s_.planar[at], false)
+                .before(turnFrom(back, s_.planar[(at + 1) % ringSize_] - s_.planar[at], false));
+        };
+        const int lo = std::min(from, to), hi = std::max(from, to);
+        const int afterLo = from == lo ? chord[1] : chord[n - 2];   // the chord's node next to lo
+        const int afterHi = from == hi ? chord[1] : chord[n - 2];
+        if (!takesChord(lo == 0 ? hi : lo, lo == 0 ? afterHi : afterLo) || !takesChord(lo == 0 ? 0 : hi, lo == 0 ? afterLo : afterHi)) {
+            return false;
+        }
+        // The chord's interior nodes from end `start` to the other.
+        auto interior = [&](int start, std::vector<int>& out) {
+            if (start == from) {
+                for (int i = 1; i + 1 < n; ++i) out.push_back(chord[i]);
+            } else {
+                for (int i = n - 2; i > 0; --i) out.push_back(chord[i]);
+            }
+        };
+        std::vector<int>& nodes = s_.regionNodes;
+        nodes.clear();
+        s_.regionBegin.assign(1, 0);
+        auto close = [&](std::size_t start) {
+            if (nodes.size() - start >= 3) {
+                s_.regionBegin.push_back(static_cast<std::uint32_t>(nodes.size()));
+            } else {
+                nodes.resize(start);
+            }
+        };
+        if (lo != 0) {
+            for (int i = 0; i <= lo; ++i) nodes.push_back(i);
+            interior(lo, nodes);
+            for (int i = hi; i < ringSize_; ++i) nodes.push_back(i);
+            close(0);
+            const std::size_t second = nodes.size();
+            for (int i = lo; i <= hi; ++i) nodes.push_back(i);
+            interior(hi, nodes);
+            close(second);
+        } else {
+            for (int i = 0; i <= hi; ++i) nodes.push_back(i);
+            interior(hi, nodes);
+            close(0);
+            const std::size_t second = nodes.size();
+            for (int i = hi; i < ringSize_; ++i) nodes.push_back(i);
+            nodes.push_back(0);
+            interior(0, nodes);
+            close(second);
+        }
+        return true;
+    }
+
     // How far clockwise a half-edge turns from the way back, ordered without
     // an angle: the turn atan2(y, x) (x = dot(out, back), y = cross(out,
     // back)) taken in (0, 2pi] is in the first half-turn (0, pi] when y > 0
@@ -449,6 +514,16 @@ private:
         }
     };
 
+    static Turn turnFrom(const glm::dvec2& back, const glm::dvec2& out, bool wayBack) {
+        Turn turn{0, glm::dot(out, back), cross2(out, back)};
+        if (wayBack) {
+            turn.rank = 2;
+        } else if (!(turn.y > 0.0 || (turn.y == 0.0 && std::signbit(turn.x)))) {
+            turn.rank = 1;
+        }
+        return turn;
+    }
+
     int nextHalfEdge(int h) const {
         const std::vector<HalfEdge>& halfEdges = s_.halfEdges;
         const int at = halfEdges[h].to;
@@ -458,12 +533,7 @@ private:
         for (int i = s_.outgoingBegin[at]; i < s_.outgoingBegin[at + 1]; ++i) {
             const int candidate = s_.outgoing[i];
             const glm::dvec2 out = s_.planar[halfEdges[candidate].to] - s_.planar[at];
-            Turn turn{0, glm::dot(out, back), cross2(out, back)};
-            if (halfEdges[candidate].to == halfEdges[h].from) {
-                turn.rank = 2;
-            } else if (!(turn.y > 0.0 || (turn.y == 0.0 && std::signbit(turn.x)))) {
-                turn.rank = 1;
-            }
+            const Turn turn = turnFrom(back, out, halfEdges[candidate].to == halfEdges[h].from);
             if (best < 0 || turn.before(bestTurn)) {
                 best = candidate;
                 bestTurn = turn;
