@@ -242,9 +242,25 @@ struct TriangleFrame {
     std::uint32_t welded[3]{};
 };
 
-// Does the generator at u pass through the triangle (and, for a cone, in front of the apex)?
-bool generatorInside(const RuledSurface& surface, double u, const TriangleFrame& tri) {
-    const glm::dvec3 c = surface.curvePoint(u);
+// The span of the last lookup, tried first: the tracer's lookups for one
+// triangle lie close together in u. The same index as spanIndexAt.
+class SpanCursor {
+public:
+    explicit SpanCursor(const std::vector<PolynomialSpan>& spans) : spans_(spans) {}
+    std::size_t at(double u) {
+        const bool startsBefore = last_ == 0 || spans_[last_].u0 <= u;
+        const bool nextStartsAfter = last_ + 1 == spans_.size() || u < spans_[last_ + 1].u0;
+        if (!(startsBefore && nextStartsAfter)) last_ = spanIndexAt(spans_, u);
+        return last_;
+    }
+
+private:
+    const std::vector<PolynomialSpan>& spans_;
+    std::size_t last_ = 0;
+};
+
+// Does the generator through c = C(u) pass through the triangle (and, for a cone, in front of the apex)?
+bool generatorInside(const RuledSurface& surface, const glm::dvec3& c, const TriangleFrame& tri) {
     const glm::dvec3 o = surface.generatorOrigin(c);
     const glm::dvec3 g = surface.generatorDirection(c);
     int positive = 0, negative = 0;
@@ -287,8 +303,9 @@ struct GeneratorHit {
     [[nodiscard]] glm::dvec3 at(double v) const { return origin + v * direction; }
 };
 
-bool generatorOnPlane(const RuledSurface& surface, double u, const TriangleFrame& tri, GeneratorHit& out) {
-    const glm::dvec3 c = surface.curvePoint(u);
+// c = C(u).
+bool generatorOnPlane(const RuledSurface& surface, double u, const glm::dvec3& c, const TriangleFrame& tri,
+                      GeneratorHit& out) {
     out.origin = surface.generatorOrigin(c);
     out.direction = surface.generatorDirection(c);
     const double facing = glm::dot(out.direction, tri.normal);
@@ -320,7 +337,7 @@ class PathTracer {
 public:
     PathTracer(const Mesh& mesh, const Welding& welding, const RuledSurface& surface, const CutPathOptions& options,
                CutPaths& paths)
-        : mesh_(mesh), welding_(welding), surface_(surface), options_(options), paths_(paths) {
+        : mesh_(mesh), welding_(welding), surface_(surface), options_(options), paths_(paths), spans_(surface.spans) {
         events_.reserve(kTypicalEvents);
         unique_.reserve(kTypicalEvents);
         if (surface.kind == SurfaceKind::Cylinder) {
@@ -341,11 +358,10 @@ public:
         collectEvents(tri, table);
         const double uStart = domainStart(surface_.curve), uEnd = domainEnd(surface_.curve);
         if (events_.empty()) {
-            if (generatorInside(surface_, 0.5 * (uStart + uEnd), tri)) paths_.status = CutPathStatus::OpenPath;
+            if (insideAt(0.5 * (uStart + uEnd), tri)) paths_.status = CutPathStatus::OpenPath;
             return;
         }
-        if (generatorInside(surface_, 0.5 * (uStart + events_.front().u), tri) ||
-            generatorInside(surface_, 0.5 * (events_.back().u + uEnd), tri)) {
+        if (insideAt(0.5 * (uStart + events_.front().u), tri) || insideAt(0.5 * (events_.back().u + uEnd), tri)) {
             paths_.status = CutPathStatus::OpenPath;
             return;
         }
@@ -353,12 +369,20 @@ public:
             const Event& a = events_[i];
             const Event& b = events_[i + 1];
             if (a.node == b.node) continue;
-            if (!generatorInside(surface_, 0.5 * (a.u + b.u), tri)) continue;
+            if (!insideAt(0.5 * (a.u + b.u), tri)) continue;
             addChord(t, tri, a, b);
         }
     }
 
 private:
+    [[nodiscard]] glm::dvec3 curveAt(double u) const { return surface_.curvePointInSpan(spans_.at(u), u); }
+    [[nodiscard]] bool insideAt(double u, const TriangleFrame& tri) const {
+        return generatorInside(surface_, curveAt(u), tri);
+    }
+    [[nodiscard]] bool onPlaneAt(double u, const TriangleFrame& tri, GeneratorHit& hit) const {
+        return generatorOnPlane(surface_, u, curveAt(u), tri, hit);
+    }
+
     void collectEvents(const TriangleFrame& tri, const EdgeCrossingTable& table) {
         events_.clear();
         for (int k = 0; k < 3; ++k) {
@@ -431,8 +455,8 @@ private:
         if (spanBending_.empty() || !options_.boundStraightChords) return false;  // a cone: no such bound here
         const double low = std::min(ua, ub), high = std::max(ua, ub);
         double bending = 0.0;
-        const std::size_t last = spanIndexAt(surface_.spans, high);
-        for (std::size_t i = spanIndexAt(surface_.spans, low); i <= last; ++i) bending = std::max(bending, spanBending_[i]);
+        const std::size_t last = spans_.at(high);
+        for (std::size_t i = spans_.at(low); i <= last; ++i) bending = std::max(bending, spanBending_[i]);
         const double normalLength = glm::length(tri.normal), directionLength = glm::length(surface_.direction);
         const double facing = std::abs(glm::dot(tri.normal, surface_.direction));
         if (!(facing > 0.0)) return false;
@@ -451,7 +475,7 @@ private:
     // loops in (u, v), where a grazing cut's straight pieces could cross.
     [[nodiscard]] bool strays(const TriangleFrame& tri, double u, const ChordEnd& a, const ChordEnd& b) const {
         GeneratorHit hit;
-        return generatorOnPlane(surface_, u, tri, hit) && deviates(hit, a, b);
+        return onPlaneAt(u, tri, hit) && deviates(hit, a, b);
     }
 
     [[nodiscard]] bool deviates(const GeneratorHit& g, const ChordEnd& a, const ChordEnd& b) const {
@@ -470,7 +494,7 @@ private:
         if (!(b.u != a.u)) return;
         const double um = 0.5 * (a.u + b.u);
         GeneratorHit mid;
-        if (!generatorOnPlane(surface_, um, tri, mid)) return;
+        if (!onPlaneAt(um, tri, mid)) return;
         bool needsSplit = deviates(mid, a, b);
         if (!needsSplit && depth == 0) {
             needsSplit = strays(tri, a.u + 0.25 * (b.u - a.u), a, b) || strays(tri, a.u + 0.75 * (b.u - a.u), a, b);
@@ -503,6 +527,7 @@ private:
     std::vector<Event> unique_;  // scratch of collectEvents, kept between triangles
     std::size_t chordInteriorBegin_ = 0;
     std::unordered_map<std::uint32_t, std::size_t> snappedIndex_;  // welded id -> index in paths_.snappedVertices
+    mutable SpanCursor spans_;
     std::vector<double> spanBending_;  // cylinder only: per span, the largest |C''| (per unit u squared)
 };
 

@@ -265,8 +265,10 @@ const PolynomialSpan& spanAt(const std::vector<PolynomialSpan>& spans, double u)
 
 }  // namespace
 
-glm::dvec3 RuledSurface::curvePoint(double u) const {
-    const PolynomialSpan& span = spanAt(spans, u);
+glm::dvec3 RuledSurface::curvePoint(double u) const { return curvePointInSpan(spanIndexAt(spans, u), u); }
+
+glm::dvec3 RuledSurface::curvePointInSpan(std::size_t index, double u) const {
+    const PolynomialSpan& span = spans[index];
     return evaluateSpan(span, std::clamp((u - span.u0) / (span.u1 - span.u0), 0.0, 1.0));
 }
 

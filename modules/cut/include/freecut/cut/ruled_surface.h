@@ -39,6 +39,8 @@ struct RuledSurface {
     /// C(u) and C'(u) from the power basis (cheaper than de Boor; same values
     /// to rounding). Precondition: spans filled; u is clamped to the domain.
     [[nodiscard]] glm::dvec3 curvePoint(double u) const;
+    /// curvePoint(u) when u's span is known: span == spanIndexAt(spans, u).
+    [[nodiscard]] glm::dvec3 curvePointInSpan(std::size_t span, double u) const;
     [[nodiscard]] glm::dvec3 curveDerivative(double u) const;
     /// dR/du x dR/dv (not normalised). Zero where the surface is singular (cone apex).
     [[nodiscard]] glm::dvec3 normal(double u, double v) const;
