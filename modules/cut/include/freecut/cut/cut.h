@@ -67,9 +67,11 @@ struct CutOptions {
     /// Share the cut's work with the module's helper thread (one thread for
     /// the whole process, started by the first cut that uses it and joined
     /// at exit): the candidates by subtree, the edges' crossings on large
-    /// cuts, the caps while the split separates the pieces, the pieces one
-    /// task each, their seam checks. The helper looks for work for 200 us
-    /// after its last task before it sleeps.
+    /// cuts, the subdivision of the crossed triangles in runs, the caps from
+    /// the end of the subdivision on (beside the rest of the split), the
+    /// pieces' triangles and vertices in chunks, the merge and the seam
+    /// checks by piece. The helper looks for work for 200 us after its last
+    /// task before it sleeps.
     /// The helper takes tasks while it is free and this thread runs the
     /// rest, so a cut never waits for a helper busy with another thread's
     /// cut. The pieces are the same bit for bit either way. Meshes under
