@@ -108,8 +108,8 @@ struct CandidateResult {
 /// (prepareMesh), so that a cut tests the few boxes near the surface's image
 /// instead of every vertex. Each leaf lists its triangles' distinct corners,
 /// so that a cut projects a vertex once per leaf, not once per triangle
-/// around it (about 6). About 9 bytes per triangle and a node (64 bytes) per
-/// leaf and inner node.
+/// around it (about 6). About 11 bytes per triangle and a node (64 bytes)
+/// per leaf and inner node (17.8 bytes per triangle in all on bunny-8k).
 struct TriangleTree {
     struct Node {
         glm::dvec3 min{0.0}, max{0.0};
