@@ -322,17 +322,19 @@ int selfCrossings(const BSpline& curve) {
 
 // Soak strokes (tools/soak; the screen points of a seed do not depend on
 // the mesh) of 32 points with sharp corners that do not cross themselves:
-// three zigzags and a wide wave. The least-squares cubic fitted to them
-// made a small loop within the tolerance just after a corner (7250107: at
-// u 0.363-0.373 after a 111-degree corner; 7007542: a loop 0.03 px across
-// where the curve nearly stops). The fit now keeps such a corner as a
-// corner (a knot of multiplicity 3) and fits the stretches on both sides
-// alone: within the tolerance still, and no crossing.
+// zigzags (7007542, 9091002) and wide waves, whose 32 points turn sharply
+// at the crests. The least-squares cubic fitted to them made a small loop
+// within the tolerance just after a corner (7250107: at u 0.363-0.373 after
+// a 111-degree corner; 7007542: a loop 0.03 px across where the curve
+// nearly stops), or stopped above the tolerance, a span at a corner too
+// short to split (7000499: 1.28 px, 7001731: 1.49 px). The fit now keeps
+// such a corner as a corner (a knot of multiplicity 3) and fits the
+// stretches on both sides alone: within the tolerance, and no crossing.
 TEST(StrokeFit, SharpZigzagCornersMakeNoLoopsThePointsDoNot) {
     BoundingBox box;
     box.expand(glm::dvec3(-1.0));
     box.expand(glm::dvec3(1.0));
-    for (const std::uint64_t seed : {7000111u, 7007542u, 7250107u, 9091002u}) {
+    for (const std::uint64_t seed : {7000111u, 7000499u, 7001731u, 7007542u, 7250107u, 9091002u}) {
         SCOPED_TRACE(testing::Message() << "soak seed " << seed);
         const Stroke stroke = test::seededStroke(box, seed);
         ASSERT_EQ(stroke.kind, Stroke::Kind::Screen);

@@ -780,12 +780,14 @@ StretchFit fitWithinTolerance(const Points& points, double tolerance, int maxCon
 // to spare (a span at a corner too short to split: 3.5% of the soak's
 // sharp strokes, up to 2.2 tolerances off). A fit that crosses itself
 // nowhere the points do not and is within the tolerance is returned as it
-// was; one with corners is kept only where it is better.
+// was; of the fits with corners the best is kept if it is better.
 
 /// Rounds of breaks: a round breaks at every loop found and in every
-/// stretch above the tolerance, so one or two suffice at corners; the bounds
-/// keep a fit that crosses itself for another reason (the points nearly
-/// touch somewhere) from being cut into many stretches for nothing.
+/// stretch above the tolerance. A stretch refitted after a break is sampled
+/// anew and can fail elsewhere, which the next round mends, so the best fit
+/// of all rounds is kept (a soak stroke above the tolerance needs up to
+/// three). The bounds keep a fit that crosses itself for another reason (the
+/// points nearly touch somewhere) from being cut into many stretches.
 constexpr int kMaxCornerBreakRounds = 4;
 constexpr std::size_t kMaxCornerBreaks = 16;
 /// The polyline checked for crossings has at most this many segments: eight
@@ -929,13 +931,18 @@ public:
         if (loops.empty() && !anyStretchImprovable()) {
             return std::move(stretches_.front().fit);  // the common case: the fit as it was
         }
-        JoinedFit best = join();
-        for (int round = 0; round < kMaxCornerBreakRounds && addBreaks(loops, best); ++round) {
+        JoinedFit current = join();
+        JoinedFit best = current;
+        std::size_t bestLoops = loops.size();
+        for (int round = 0; round < kMaxCornerBreakRounds && addBreaks(loops, current); ++round) {
             refit();
             JoinedFit next = join();
             std::vector<CurveCrossing> nextLoops = loopsOf(next.fit.curve);
-            if (!improves(next, nextLoops.size(), best, loops.size())) break;
-            best = std::move(next);
+            if (improves(next, nextLoops.size(), best, bestLoops)) {
+                best = next;
+                bestLoops = nextLoops.size();
+            }
+            current = std::move(next);
             loops = std::move(nextLoops);
         }
         return std::move(best.fit);
