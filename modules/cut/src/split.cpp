@@ -746,8 +746,7 @@ public:
         indexLocalTriangles();
         labelPieces();
         releaseLabelling();
-        buildPieces(room, parallel, result);
-        attachLoops(paths, result);
+        buildPieces(paths, room, parallel, result);
     }
 
 private:
@@ -1096,7 +1095,7 @@ private:
     // then the new ones), found by one pass over the vertices; the pieces'
     // triangles are gathered and renumbered by a task per piece (disjoint
     // elements everywhere), on both threads when parallel.
-    void buildPieces(const PieceRoom& room, bool parallel, SplitResult& result) {
+    void buildPieces(const CutPaths& paths, const PieceRoom& room, bool parallel, SplitResult& result) {
         result.pieces.resize(pieceCount_);
         bool anyInterior = std::any_of(newMaterials_.begin(), newMaterials_.end(),
                                        [](MaterialSlot m) { return m != MaterialSlot::Surface; });
@@ -1130,6 +1129,7 @@ private:
                 tasks.run([&, p] { gatherOthers(p, sizeOf(p), result.pieces[p]); });
                 queueVertices(tasks, p, sizeOf(p), result.pieces[p].mesh);
             }
+            tasks.run([&] { attachLoops(paths, result.pieces); });  // their loops: only the pieces' `loops`
             tasks.wait();
         }
         std::vector<std::vector<std::uint32_t>>().swap(verticesOfPiece_);
@@ -1137,12 +1137,8 @@ private:
         std::vector<std::uint32_t> order(pieceCount_);
         std::iota(order.begin(), order.end(), 0u);
         std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return firstOfPiece_[a] < firstOfPiece_[b]; });
-        rank_.assign(pieceCount_, 0);
         std::vector<SplitPiece> ordered(pieceCount_);
-        for (std::uint32_t i = 0; i < pieceCount_; ++i) {
-            rank_[order[i]] = i;
-            ordered[i] = std::move(result.pieces[order[i]]);
-        }
+        for (std::uint32_t i = 0; i < pieceCount_; ++i) ordered[i] = std::move(result.pieces[order[i]]);
         result.pieces = std::move(ordered);
     }
 
@@ -1453,8 +1449,9 @@ private:
         edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
     }
 
-    // For every loop and each side of it: the piece on that side and its vertex per node.
-    void attachLoops(const CutPaths& paths, SplitResult& result) {
+    // For every loop and each side of it: the piece on that side (pieces as
+    // labelled, before they are put in order) and its vertex per node.
+    void attachLoops(const CutPaths& paths, std::vector<SplitPiece>& pieces) const {
         for (std::uint32_t l = 0; l < paths.loops.size(); ++l) {
             const std::vector<PathNode>& nodes = paths.loops[l].nodes;
             const std::size_t n = nodes.size();
@@ -1473,7 +1470,7 @@ private:
                     const bool forward = it->from() == wa;
                     const int side = forward ? 0 : 1;
                     const int cornerA = forward ? it->corner : (it->corner + 1) % 3;
-                    const std::int64_t p = rank_[pieceOf(t, it->localTriangle)];
+                    const std::int64_t p = pieceOf(t, it->localTriangle);
                     if (piece[side] < 0) piece[side] = p;
                     if (piece[side] != p) consistent = false;
                     sides[side].vertices.push_back(loopCorners_[3 * it->localTriangle + cornerA]);
@@ -1485,7 +1482,7 @@ private:
                 loop.loop = l;
                 loop.side = static_cast<std::uint8_t>(side);
                 for (std::uint32_t v : sides[side].vertices) loop.vertices.push_back(vertexSlot_[v]);
-                result.pieces[piece[side]].loops.push_back(std::move(loop));
+                pieces[piece[side]].loops.push_back(std::move(loop));
             }
         }
     }
@@ -1518,7 +1515,6 @@ private:
     std::vector<std::uint32_t> slotOffset_;       // per patch: its first slot if dirty, ~0u if clean
     std::vector<std::uint32_t> slotNode_;         // per slot of a dirty patch: its triangle's node (~0u: replaced)
     std::vector<std::uint32_t> pieceOfNode_;
-    std::vector<std::uint32_t> rank_;             // per piece as labelled: its place in the result
     std::size_t pieceCount_ = 0;
     std::vector<std::uint32_t> vertexSlot_;       // per refined vertex: its piece, then its index there
     std::vector<std::vector<std::uint32_t>> verticesOfPiece_;  // per piece: its vertices, increasing (numberVertices)
