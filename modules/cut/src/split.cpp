@@ -762,7 +762,6 @@ private:
         }
     };
 
-    [[nodiscard]] bool isMarked(std::uint64_t key) const { return std::binary_search(marked_.begin(), marked_.end(), key); }
     /// Corner k of triangle t as made (before the separator clones any vertex).
     [[nodiscard]] std::uint32_t madeCorner(std::uint32_t t, int k) const {
         return t < inputTriangles_ ? input_.indices[3 * t + k] : newIndices_[3 * (t - inputTriangles_) + k];
@@ -834,6 +833,12 @@ private:
     void splitFans() {
         detail::UnionFind& corners = unionFind_;
         corners.reset(3 * loopTriangles_.size());
+        // Fan edges and marked edges are both sorted by key: walked together.
+        auto marked = marked_.begin();
+        auto isMarked = [&](std::uint64_t key) {
+            while (marked != marked_.end() && *marked < key) ++marked;
+            return marked != marked_.end() && *marked == key;
+        };
         for (std::size_t i = 0; i + 1 < fanEdges_.size(); ++i) {
             const FanEdge& e1 = fanEdges_[i];
             const FanEdge& e2 = fanEdges_[i + 1];
