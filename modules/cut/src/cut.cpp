@@ -51,10 +51,8 @@ CutResult failure(CutResult result, CutStatus status, std::string message) {
     return result;
 }
 
-/// The crossed triangles' count and total area, as the split reports them
-/// (SplitBoundary::splitTriangles, splitArea: the same sum in the same
-/// order), read off the paths: the cap grid's spacing needs them before
-/// the split has run.
+/// The crossed triangles' count and total area, read off the paths: the
+/// cap grid's spacing needs them before the split has run.
 struct CrossedTriangles {
     std::size_t count = 0;
     double area = 0.0;
@@ -243,9 +241,8 @@ TimedCaps capsAtLevel(const RuledSurface& surface, const LoopGeometry& loops, co
 }
 
 /// The caps of a retry, from a split that is done.
-TimedCaps capsAtLevel(const RuledSurface& surface, const LoopGeometry& loops, const SplitBoundary& boundary,
-                      const BoundingBox& box, const CutOptions& options, int level) {
-    const CrossedTriangles crossed{boundary.splitTriangles, boundary.splitArea};
+TimedCaps capsAtLevel(const RuledSurface& surface, const LoopGeometry& loops, const CrossedTriangles& crossed,
+                      const SplitBoundary& boundary, const BoundingBox& box, const CutOptions& options, int level) {
     return capsAtLevel(surface, loops, crossed,
                        [&](double&) { return CapMeshSide{&boundary.loopSegmentNormals, &boundary.loopPointEdges}; }, box,
                        options, level);
@@ -382,6 +379,7 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
     // subdivision of the crossed triangles (which the helper takes first):
     // their vertices and first triangulation need only the loops, the rest
     // waits for the split's boundary (BoundaryHandoff).
+    const CrossedTriangles crossed = options.caps ? crossedTriangles(mesh, paths) : CrossedTriangles{};
     TimedCaps caps;
     BoundaryHandoff handoff;
     detail::TaskGroup capsTask(parallel);
@@ -389,8 +387,8 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
     SplitBoundaryCallback giveBoundary;
     std::function<void()> startCaps;
     if (options.caps) {
-        startCaps = [&, crossed = crossedTriangles(mesh, paths)] {
-            capsTask.run([&, crossed] {
+        startCaps = [&] {
+            capsTask.run([&] {
                 caps = capsAtLevel(surface, loops, crossed, [&](double& waitedMs) { return handoff.wait(waitedMs); },
                                    box, options, 0);
             });
@@ -420,7 +418,7 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
         for (int attempt = 0;; ++attempt) {
             if (attempt > 0) split = splitMesh(mesh, welding, prepared.topology, paths, degenerateArea, room, {}, parallel);
             if (attempt % kMergeTries == 0) {
-                if (attempt > 0) caps = capsAtLevel(surface, loops, split.boundary, box, options, attempt / kMergeTries);
+                if (attempt > 0) caps = capsAtLevel(surface, loops, crossed, split.boundary, box, options, attempt / kMergeTries);
                 recordCaps(caps, split, box, result);
                 if (caps.caps.status != CapStatus::Ok) {
                     return failure(std::move(result), CutStatus::CapFailure, caps.caps.message);

@@ -635,11 +635,11 @@ std::uint32_t outputVertex(SplitContext& ctx, const Welding& welding, const std:
     return 0;
 }
 
-// The vertices, triangles and marked edges of run's triangle i, whose
-// elements begin at `from` (the previous triangle's ends).
+// The vertices, triangles and marked edges of run's triangle i.
 void emitSubdivision(SplitContext& ctx, const Welding& welding, const SubdivisionRun& run, std::size_t i,
-                     const SubdivisionRun::Triangle& from, double degenerateArea, SplitResult& result) {
+                     double degenerateArea, SplitResult& result) {
     const SubdivisionRun::Triangle& record = run.triangles[i];
+    const SubdivisionRun::Triangle from = i == 0 ? SubdivisionRun::Triangle{} : run.triangles[i - 1];  // where its elements begin
     const std::uint32_t t = record.triangle;
     const std::uint32_t stored[3] = {ctx.input.indices[3 * std::size_t{t}], ctx.input.indices[3 * std::size_t{t} + 1],
                                      ctx.input.indices[3 * std::size_t{t} + 2]};
@@ -671,7 +671,6 @@ void emitSubdivision(SplitContext& ctx, const Welding& welding, const Subdivisio
         chordStart = run.chordEnds[c];
     }
     ctx.replaced[t] = 1;
-    result.boundary.splitArea += triangleArea(ctx.input, t);
     result.newTriangles += record.triangleEnd - from.triangleEnd;
     ++result.boundary.splitTriangles;
 }
@@ -708,8 +707,7 @@ SplitStatus subdivideCrossedTriangles(SplitContext& ctx, const Welding& welding,
     for (const SubdivisionRun& run : runs) {
         for (std::size_t i = 0; i < run.triangles.size(); ++i) {
             if (run.triangles[i].status != SplitStatus::Ok) return run.triangles[i].status;
-            emitSubdivision(ctx, welding, run, i, i == 0 ? SubdivisionRun::Triangle{} : run.triangles[i - 1],
-                            degenerateArea, result);
+            emitSubdivision(ctx, welding, run, i, degenerateArea, result);
         }
     }
     return SplitStatus::Ok;
@@ -1095,11 +1093,10 @@ private:
 
     // Every vertex belongs to exactly one piece (vertices on a cut were given
     // one copy per side), so one array serves all pieces: first each vertex's
-    // piece, marked by the piece's triangles, then its index in that piece.
+    // piece (markCutVertices, numberVertices), then its index in that piece.
     // A piece's vertices are the refined mesh's in their order (the input's,
-    // then the new ones), found by one pass over the vertices; the pieces'
-    // triangles are gathered and renumbered by a task per piece (disjoint
-    // elements everywhere), on both threads when parallel.
+    // then the new ones); its triangles are gathered already renumbered, in
+    // chunks (disjoint elements everywhere), on both threads when parallel.
     void buildPieces(const CutPaths& paths, const PieceRoom& room, bool parallel, SplitResult& result) {
         result.pieces.resize(pieceCount_);
         bool anyInterior = std::any_of(newMaterials_.begin(), newMaterials_.end(),
@@ -1255,7 +1252,8 @@ private:
 
     // Piece p's other triangles after its clean patches: its triangles of
     // dirty patches, then its local ones (the input's on a loop, then the
-    // new ones in order).
+    // new ones in order). Their volume moments are added to its clean
+    // patches' in that order (the same sums whichever thread adds them).
     void gatherOthers(std::uint32_t p, const PieceSize& size, SplitPiece& piece) {
         Mesh& mesh = piece.mesh;
         std::uint32_t triangles = cleanTrianglesOfPiece_[p];
@@ -1263,6 +1261,7 @@ private:
             const std::uint32_t local = triangles++;
             copyCorners(corners, mesh.indices.data() + 3 * std::size_t{local});
             if (size.materials) mesh.materials[local] = materialOf(t);
+            piece.moments += momentsOf(t);
             return local;
         };
         const auto patches = static_cast<std::uint32_t>(slotOffset_.size());
@@ -1285,30 +1284,11 @@ private:
             piece.cutTriangles.push_back(add(t, corners));
         }
         FREECUT_ASSERT(triangles == trianglesOfPiece_[p], "every triangle of a piece is written once");
-        addMoments(p, size, piece.moments);
     }
 
     [[nodiscard]] VolumeMoments momentsOf(std::uint32_t t) const {
         const std::uint32_t a = madeCorner(t, 0), b = madeCorner(t, 1), c = madeCorner(t, 2);
         return triangleMoments(refined_.position(a), refined_.position(b), refined_.position(c), topology_.momentReference);
-    }
-
-    // The moments of piece p's triangles outside clean patches added to its
-    // clean patches' (`moments`), local triangles first, then those of dirty
-    // patches, each set in its order: the same sums whichever thread adds them.
-    void addMoments(std::uint32_t p, const PieceSize& size, VolumeMoments& moments) const {
-        const auto patches = static_cast<std::uint32_t>(slotOffset_.size());
-        for (std::uint32_t l = 0; l < inputLoopTriangles_; ++l) {
-            if (pieceOfNode_[patches + l] == p) moments += momentsOf(loopTriangles_[l]);
-        }
-        for (const CutTriangle* cut = size.cutFirst; cut != size.cutLast; ++cut) moments += momentsOf(cut->triangle);
-        const std::uint32_t slotBase = patches + localCount_;
-        for (std::uint32_t patch : dirty_) {
-            for (std::uint32_t i = topology_.patchBegin[patch]; i < topology_.patchBegin[patch + 1]; ++i) {
-                const std::uint32_t node = slotNode_[slotOffset_[patch] + (i - topology_.patchBegin[patch])];
-                if (node != ~0u && node >= slotBase && pieceOfNode_[node] == p) moments += momentsOf(topology_.patchTriangles[i]);
-            }
-        }
     }
 
     // Every vertex's piece: a clean patch's (vertexPatch) or as marked

@@ -52,7 +52,6 @@ struct SplitPiece {
 /// can build the caps beside the rest of the split (splitMesh's onBoundary).
 struct SplitBoundary {
     std::size_t splitTriangles = 0;  ///< input triangles that were subdivided
-    double splitArea = 0.0;          ///< their total area
     /// Per loop, per segment (node i to i+1): the mesh's normal there (the
     /// side-0 triangle's, not normalised), for the caps' inside check; zero
     /// where the segment is not an edge of exactly two triangles.
