@@ -213,12 +213,13 @@ TEST(Caps, HollowShellHalvesAreJoinedByTheirAnnulusCaps) {
 // CapOptions::degenerateArea the turn's centre becomes a Steiner point and
 // no cap triangle is below that area.
 // A square loop on a plane, counter-clockwise in Ω, with its outward normals.
-struct SquareLoop {
+// One loop of `corners` (counter-clockwise in Ω) on the plane z = 0 of
+// planeSurface, with the outward normal of each of its segments.
+struct PlanarLoop {
     RuledSurface plane = planeSurface({0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {0.0, 1.0, 0.0});
     LoopGeometry loops;
     std::vector<std::vector<glm::dvec3>> outward{1};
-    SquareLoop() {
-        const std::vector<glm::dvec2> corners{{0.1, 0.1}, {0.9, 0.1}, {0.9, 0.9}, {0.1, 0.9}};
+    explicit PlanarLoop(const std::vector<glm::dvec2>& corners) {
         loops.parameters.push_back(corners);
         loops.points.emplace_back();
         for (std::size_t i = 0; i < corners.size(); ++i) {
@@ -233,7 +234,7 @@ struct SquareLoop {
 // late, from another thread: the caps are the same as when it is given at
 // once, the side is asked for once, and a side never given cancels them.
 TEST(Caps, MeshSideGivenLateGivesTheSameCapsAndNoneCancelsThem) {
-    const SquareLoop square;
+    const PlanarLoop square({{0.1, 0.1}, {0.9, 0.1}, {0.9, 0.9}, {0.1, 0.9}});
     CapOptions options;
     options.resolution = 8;
     const CapResult direct = buildCaps(square.plane, square.loops, square.outward, {}, options);
@@ -262,7 +263,6 @@ TEST(Caps, MeshSideGivenLateGivesTheSameCapsAndNoneCancelsThem) {
 }
 
 TEST(Caps, TightTurnOfTheLoopGetsASteinerPointInsteadOfSlivers) {
-    const RuledSurface plane = planeSurface({0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {0.0, 1.0, 0.0});
     const double radius = 1e-7;
     std::vector<glm::dvec2> corners{{0.1, 0.1}, {0.9, 0.1}};
     for (int i = 0; i < 14; ++i) {  // the corner at (0.9, 0.9), rounded
@@ -270,15 +270,10 @@ TEST(Caps, TightTurnOfTheLoopGetsASteinerPointInsteadOfSlivers) {
         corners.push_back(glm::dvec2(0.9 - radius, 0.9 - radius) + radius * glm::dvec2(std::cos(angle), std::sin(angle)));
     }
     corners.push_back({0.1, 0.9});
-    LoopGeometry loops;
-    loops.parameters.push_back(corners);
-    loops.points.emplace_back();
-    std::vector<std::vector<glm::dvec3>> outward(1);
-    for (std::size_t i = 0; i < corners.size(); ++i) {
-        loops.points[0].push_back(plane.point(corners[i].x, corners[i].y));
-        const glm::dvec2 along = corners[(i + 1) % corners.size()] - corners[i];
-        outward[0].push_back(plane.point(along.y, -along.x) - plane.point(0.0, 0.0));  // counter-clockwise loop
-    }
+    const PlanarLoop loop(corners);
+    const RuledSurface& plane = loop.plane;
+    const LoopGeometry& loops = loop.loops;
+    const std::vector<std::vector<glm::dvec3>>& outward = loop.outward;
     const double threshold = 1e-16;
     auto smallest = [&](const CapResult& caps) {
         double least = 1.0;
