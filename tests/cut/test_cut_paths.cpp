@@ -2,8 +2,8 @@
 // sampling it where a bound on the cut's bending says no sample could leave
 // the chord tolerance (CutPathOptions::boundStraightChords): the paths must
 // be the same, point for point, as when every chord is sampled. It crosses
-// the edges on both threads when asked (CutPathOptions::parallel): the same
-// crossings in the same order.
+// the edges and traces the triangles on both threads when asked
+// (CutPathOptions::parallel): the same paths, in the same order.
 
 #include <random>
 #include <string>
@@ -12,6 +12,7 @@
 
 #include "freecut/cut/cut.h"
 #include "freecut/cut/tolerances.h"
+#include "cut_checks.h"
 #include "primitives.h"
 #include "random_strokes.h"
 #include "test_support.h"
@@ -71,32 +72,77 @@ TEST(CutPaths, BoundedStraightChordsKeepEveryPointOnAFarUvSphere) {
     expectBoundedChordsKeepEveryPoint(test::makeUVSphere(0.5, 40, 80, glm::dvec3(1e4, -2e4, 3e3)), "far sphere");
 }
 
-TEST(CutPaths, EdgesCrossedOnBothThreadsGiveTheSameCrossingsInTheSameOrder) {
+// Both threads cross the edges and trace the triangles in parts
+// (CutPathOptions::parallel): everything must be as one pass makes it.
+void expectSamePaths(const CutPaths& parallel, const CutPaths& serial, const std::string& label) {
+    ASSERT_EQ(parallel.status, serial.status) << label;
+    ASSERT_EQ(parallel.crossings.size(), serial.crossings.size()) << label;
+    for (std::size_t c = 0; c < serial.crossings.size(); ++c) {
+        EXPECT_EQ(parallel.crossings[c].low, serial.crossings[c].low) << label << " crossing " << c;
+        EXPECT_EQ(parallel.crossings[c].high, serial.crossings[c].high) << label << " crossing " << c;
+        EXPECT_EQ(parallel.crossings[c].hit.point, serial.crossings[c].hit.point) << label << " crossing " << c;
+    }
+    ASSERT_EQ(parallel.chords.size(), serial.chords.size()) << label;
+    for (std::size_t c = 0; c < serial.chords.size(); ++c) {
+        EXPECT_EQ(parallel.chords[c].triangle, serial.chords[c].triangle) << label << " chord " << c;
+        EXPECT_EQ(parallel.chords[c].start, serial.chords[c].start) << label << " chord " << c;
+        EXPECT_EQ(parallel.chords[c].end, serial.chords[c].end) << label << " chord " << c;
+        EXPECT_EQ(parallel.chords[c].interiorBegin, serial.chords[c].interiorBegin) << label << " chord " << c;
+        EXPECT_EQ(parallel.chords[c].interiorEnd, serial.chords[c].interiorEnd) << label << " chord " << c;
+    }
+    ASSERT_EQ(parallel.interior.size(), serial.interior.size()) << label;
+    for (std::size_t p = 0; p < serial.interior.size(); ++p) {
+        EXPECT_EQ(parallel.interior[p].position, serial.interior[p].position) << label << " point " << p;
+        EXPECT_EQ(parallel.interior[p].triangle, serial.interior[p].triangle) << label << " point " << p;
+    }
+    EXPECT_EQ(parallel.snappedVertices, serial.snappedVertices) << label;
+    ASSERT_EQ(parallel.snappedHits.size(), serial.snappedHits.size()) << label;
+    for (std::size_t v = 0; v < serial.snappedHits.size(); ++v) {
+        EXPECT_EQ(parallel.snappedHits[v].u, serial.snappedHits[v].u) << label << " snapped " << v;
+        EXPECT_EQ(parallel.snappedHits[v].v, serial.snappedHits[v].v) << label << " snapped " << v;
+    }
+    ASSERT_EQ(parallel.loops.size(), serial.loops.size()) << label;
+    for (std::size_t l = 0; l < serial.loops.size(); ++l) {
+        EXPECT_EQ(parallel.loops[l].nodes, serial.loops[l].nodes) << label << " loop " << l;
+    }
+    EXPECT_EQ(parallel.candidateEdges, serial.candidateEdges) << label;
+}
+
+TEST(CutPaths, EdgesCrossedAndTrianglesTracedOnBothThreadsGiveTheSamePaths) {
     const Mesh sphere = test::makeIcosphere(1.0, 6);  // 81,920 triangles: cuts of several hundred candidates
     const PreparedMesh prepared = prepareMesh(sphere);
     std::mt19937_64 rng(20261216);
-    const double tolerance = kDefaultChordToleranceRelative * prepared.bbox.diagonal();
-    std::size_t crossings = 0;
+    std::size_t crossings = 0, interior = 0;
     for (int i = 0; i < test::kStrokeShapes * test::kStrokeViews; ++i) {
         const StrokeSurfaceResult surface = buildRuledSurface(test::randomStroke(prepared.bbox, rng, test::cycledSpec(i)));
         ASSERT_EQ(surface.status, StrokeStatus::Ok) << "stroke " << i;
-        const CutPaths serial = tracePaths(sphere, prepared, surface.surface, tolerance, true, false);
-        const CutPaths parallel = tracePaths(sphere, prepared, surface.surface, tolerance, true, true);
-        ASSERT_EQ(parallel.status, serial.status) << "stroke " << i;
-        ASSERT_EQ(parallel.crossings.size(), serial.crossings.size()) << "stroke " << i;
-        for (std::size_t c = 0; c < serial.crossings.size(); ++c) {
-            EXPECT_EQ(parallel.crossings[c].low, serial.crossings[c].low) << "stroke " << i << " crossing " << c;
-            EXPECT_EQ(parallel.crossings[c].high, serial.crossings[c].high) << "stroke " << i << " crossing " << c;
-            EXPECT_EQ(parallel.crossings[c].hit.point, serial.crossings[c].hit.point) << "stroke " << i << " crossing " << c;
+        // The default tolerance, and one a hundred times finer, where chords bend enough to get interior points.
+        for (const double relative : {kDefaultChordToleranceRelative, 0.01 * kDefaultChordToleranceRelative}) {
+            const double tolerance = relative * prepared.bbox.diagonal();
+            const CutPaths serial = tracePaths(sphere, prepared, surface.surface, tolerance, true, false);
+            const CutPaths parallel = tracePaths(sphere, prepared, surface.surface, tolerance, true, true);
+            expectSamePaths(parallel, serial, "stroke " + std::to_string(i) + " tolerance " + std::to_string(relative));
+            crossings += serial.crossings.size();
+            interior += serial.interior.size();
         }
-        ASSERT_EQ(parallel.loops.size(), serial.loops.size()) << "stroke " << i;
-        for (std::size_t l = 0; l < serial.loops.size(); ++l) {
-            ASSERT_EQ(parallel.loops[l].nodes.size(), serial.loops[l].nodes.size()) << "stroke " << i << " loop " << l;
-        }
-        EXPECT_EQ(parallel.candidateEdges, serial.candidateEdges) << "stroke " << i;
-        crossings += serial.crossings.size();
     }
     EXPECT_GT(crossings, 1000u) << "the strokes must cross enough edges to be shared between the threads";
+    EXPECT_GT(interior, 0u) << "some chords must bend (interior points renumbered across the parts)";
+}
+
+TEST(CutPaths, VerticesSnappedOnBothThreadsAreTheOnesOnePassSnaps) {
+    // A plane through a column of the box's vertices: every part of the
+    // candidate list meets snapped vertices, many of them in two parts.
+    const Mesh box = test::makeBox(glm::dvec3(-1.0), glm::dvec3(1.0), 40);
+    const PreparedMesh prepared = prepareMesh(box);
+    const RuledSurface plane = test::surfaceOf(test::planeAtX(0.0));
+    const double tolerance = kDefaultChordToleranceRelative * prepared.bbox.diagonal();
+    const CutPaths serial = tracePaths(box, prepared, plane, tolerance, true, false);
+    const CutPaths parallel = tracePaths(box, prepared, plane, tolerance, true, true);
+    ASSERT_GE(findCandidates(box, SurfaceImage(plane), prepared.tree).triangles.size(), 256u)
+        << "enough candidates to trace on both threads";
+    EXPECT_GT(serial.snappedVertices.size(), 100u) << "the plane runs through a column of vertices";
+    expectSamePaths(parallel, serial, "plane through vertices");
 }
 
 }  // namespace

@@ -80,6 +80,10 @@ private:
     std::size_t mask_ = 0, size_ = 0;
 };
 
+/// Below this many candidates a cut's edges are crossed and its triangles
+/// traced on its own thread: handing them over would cost more than it saves.
+constexpr std::size_t kParallelCandidates = 256;
+
 // Crossings of every candidate edge, computed once per undirected welded edge.
 class EdgeCrossingTable {
 public:
@@ -184,9 +188,6 @@ private:
         }
     };
 
-    /// Below this many candidates a cut's edges are crossed on its own
-    /// thread: handing them over would cost more than it saves.
-    static constexpr std::size_t kParallelCandidates = 256;
     /// Parts the edges are crossed in, taken by either thread as it is free.
     static constexpr std::size_t kParallelParts = 8;
 
@@ -333,11 +334,23 @@ double distanceToSegment(const glm::dvec3& p, const glm::dvec3& a, const glm::dv
     return glm::length(p - (a + s * ab));
 }
 
+// What the tracer finds in a run of candidate triangles: the whole list, or
+// one part of it when both threads trace (traceTriangles joins the parts).
+struct TracedRun {
+    CutPathStatus status = CutPathStatus::Ok;
+    std::vector<InteriorPoint> interior;
+    std::vector<TriangleChord> chords;           ///< their interior ranges index `interior`
+    std::vector<std::uint32_t> snappedVertices;  ///< welded ids, in the order this run found them
+    std::vector<LineHit> snappedHits;
+};
+
 class PathTracer {
 public:
+    /// `crossings`: every candidate edge's (EdgeCrossingTable indexes them); the run's finds go to `out`.
     PathTracer(const Mesh& mesh, const Welding& welding, const RuledSurface& surface, const CutPathOptions& options,
-               CutPaths& paths)
-        : mesh_(mesh), welding_(welding), surface_(surface), options_(options), paths_(paths), spans_(surface.spans) {
+               const std::vector<EdgeCrossing>& crossings, TracedRun& out)
+        : mesh_(mesh), welding_(welding), surface_(surface), options_(options), crossings_(crossings), out_(out),
+          spans_(surface.spans) {
         events_.reserve(kTypicalEvents);
         unique_.reserve(kTypicalEvents);
         if (surface.kind == SurfaceKind::Cylinder) {
@@ -345,9 +358,12 @@ public:
         }
     }
 
-    /// Welded id -> index in paths.snappedVertices, for every vertex the surface was snapped to.
-    [[nodiscard]] const std::unordered_map<std::uint32_t, std::size_t>& snappedIndex() const { return snappedIndex_; }
+    /// Traces each triangle in turn; stops at the first that leaves the path open (out.status).
+    void traceRun(const std::uint32_t* begin, const std::uint32_t* end, const EdgeCrossingTable& table) {
+        for (const std::uint32_t* t = begin; t != end && out_.status == CutPathStatus::Ok; ++t) traceTriangle(*t, table);
+    }
 
+private:
     void traceTriangle(std::uint32_t t, const EdgeCrossingTable& table) {
         TriangleFrame tri;
         for (int k = 0; k < 3; ++k) {
@@ -358,11 +374,11 @@ public:
         collectEvents(tri, table);
         const double uStart = domainStart(surface_.curve), uEnd = domainEnd(surface_.curve);
         if (events_.empty()) {
-            if (insideAt(0.5 * (uStart + uEnd), tri)) paths_.status = CutPathStatus::OpenPath;
+            if (insideAt(0.5 * (uStart + uEnd), tri)) out_.status = CutPathStatus::OpenPath;
             return;
         }
         if (insideAt(0.5 * (uStart + events_.front().u), tri) || insideAt(0.5 * (events_.back().u + uEnd), tri)) {
-            paths_.status = CutPathStatus::OpenPath;
+            out_.status = CutPathStatus::OpenPath;
             return;
         }
         for (std::size_t i = 0; i + 1 < events_.size(); ++i) {
@@ -374,7 +390,6 @@ public:
         }
     }
 
-private:
     [[nodiscard]] glm::dvec3 curveAt(double u) const { return surface_.curvePointInSpan(spans_.at(u), u); }
     [[nodiscard]] bool insideAt(double u, const TriangleFrame& tri) const {
         return generatorInside(surface_, curveAt(u), tri);
@@ -390,7 +405,7 @@ private:
             if (a == b) continue;
             const EdgeCrossingTable::Range range = table.find(a, b);
             for (std::uint32_t c = range.begin; c < range.end; ++c) {
-                const EdgeCrossing& crossing = paths_.crossings[c];
+                const EdgeCrossing& crossing = crossings_[c];
                 Event event;
                 event.u = crossing.hit.u;
                 event.v = crossing.hit.v;
@@ -424,9 +439,9 @@ private:
     void noteSnapped(std::uint32_t vertex, const LineHit& hit) {
         auto it = snappedIndex_.find(vertex);
         if (it != snappedIndex_.end()) return;
-        snappedIndex_.emplace(vertex, paths_.snappedVertices.size());
-        paths_.snappedVertices.push_back(vertex);
-        paths_.snappedHits.push_back(hit);
+        snappedIndex_.emplace(vertex, out_.snappedVertices.size());
+        out_.snappedVertices.push_back(vertex);
+        out_.snappedHits.push_back(hit);
     }
 
     void addChord(std::uint32_t t, const TriangleFrame& tri, const Event& a, const Event& b) {
@@ -434,14 +449,14 @@ private:
         chord.triangle = t;
         chord.start = a.node;
         chord.end = b.node;
-        chord.interiorBegin = static_cast<std::uint32_t>(paths_.interior.size());
-        chordInteriorBegin_ = paths_.interior.size();
+        chord.interiorBegin = static_cast<std::uint32_t>(out_.interior.size());
+        chordInteriorBegin_ = out_.interior.size();
         // Only a plane (a cylinder over a line) meets every triangle in a
         // straight segment that is also straight in (u, v).
         const bool affine = surface_.kind == SurfaceKind::Cylinder && surface_.curve.degree == 1;
         if (!affine && !straightWithinTolerance(tri, a.u, b.u)) refine(tri, t, {a.u, a.v, a.point}, {b.u, b.v, b.point}, 0);
-        chord.interiorEnd = static_cast<std::uint32_t>(paths_.interior.size());
-        paths_.chords.push_back(chord);
+        chord.interiorEnd = static_cast<std::uint32_t>(out_.interior.size());
+        out_.chords.push_back(chord);
     }
 
     // On a cylinder, the cut in a triangle's plane is the directrix C moved
@@ -490,7 +505,7 @@ private:
     // the top level so that an S-shaped stretch is not mistaken for straight.
     void refine(const TriangleFrame& tri, std::uint32_t t, const ChordEnd& a, const ChordEnd& b, int depth) {
         constexpr int kMaxDepth = 12;
-        if (depth >= kMaxDepth || paths_.interior.size() - chordInteriorBegin_ >= kMaxChordPointsPerTriangle) return;
+        if (depth >= kMaxDepth || out_.interior.size() - chordInteriorBegin_ >= kMaxChordPointsPerTriangle) return;
         if (!(b.u != a.u)) return;
         const double um = 0.5 * (a.u + b.u);
         GeneratorHit mid;
@@ -515,21 +530,91 @@ private:
         const double margin = options_.snapDistance / std::max(size, 1e-300);
         if (bary.x <= margin || bary.y <= margin || bary.z <= margin) return;
         if (glm::length(hit.point - pa) <= options_.snapDistance || glm::length(hit.point - pb) <= options_.snapDistance) return;
-        paths_.interior.push_back({hit.point, hit.u, hit.v, t, bary});
+        out_.interior.push_back({hit.point, hit.u, hit.v, t, bary});
     }
 
     const Mesh& mesh_;
     const Welding& welding_;
     const RuledSurface& surface_;
     const CutPathOptions& options_;
-    CutPaths& paths_;
+    const std::vector<EdgeCrossing>& crossings_;
+    TracedRun& out_;
     std::vector<Event> events_;
     std::vector<Event> unique_;  // scratch of collectEvents, kept between triangles
     std::size_t chordInteriorBegin_ = 0;
-    std::unordered_map<std::uint32_t, std::size_t> snappedIndex_;  // welded id -> index in paths_.snappedVertices
+    std::unordered_map<std::uint32_t, std::size_t> snappedIndex_;  // welded id -> index in out_.snappedVertices
     mutable SpanCursor spans_;
     std::vector<double> spanBending_;  // cylinder only: per span, the largest |C''| (per unit u squared)
 };
+
+/// Parts the candidate triangles are traced in on both threads, taken by
+/// either as it is free (a crossed triangle costs far more than one the
+/// surface misses, and they cluster: more parts than threads balance them).
+constexpr std::size_t kTraceParts = 8;
+
+// Appends a part's finds to what the parts before it found: its chords'
+// interior ranges move past the points before, and a vertex snapped in an
+// earlier part keeps the hit found there (as one pass over the whole list
+// would, taking the triangles in the same order).
+void appendRun(const TracedRun& part, CutPaths& paths, std::unordered_map<std::uint32_t, std::size_t>& snappedIndex) {
+    const auto offset = static_cast<std::uint32_t>(paths.interior.size());
+    for (TriangleChord chord : part.chords) {
+        chord.interiorBegin += offset;
+        chord.interiorEnd += offset;
+        paths.chords.push_back(chord);
+    }
+    paths.interior.insert(paths.interior.end(), part.interior.begin(), part.interior.end());
+    for (std::size_t i = 0; i < part.snappedVertices.size(); ++i) {
+        if (!snappedIndex.try_emplace(part.snappedVertices[i], paths.snappedVertices.size()).second) continue;
+        paths.snappedVertices.push_back(part.snappedVertices[i]);
+        paths.snappedHits.push_back(part.snappedHits[i]);
+    }
+}
+
+// The chords of every candidate triangle, in candidate order, on both threads
+// when the cut is large (the same chords, points and snapped vertices as one
+// pass). On an open path paths.status says so and the rest is unspecified.
+// Returns welded id -> index in paths.snappedVertices.
+std::unordered_map<std::uint32_t, std::size_t> traceTriangles(const Mesh& mesh, const Welding& welding,
+                                                              const CandidateResult& candidates,
+                                                              const RuledSurface& surface, const CutPathOptions& options,
+                                                              const EdgeCrossingTable& table, CutPaths& paths) {
+    const std::vector<std::uint32_t>& triangles = candidates.triangles;
+    const bool parallel = options.parallel && triangles.size() >= kParallelCandidates;
+    const std::size_t partCount = parallel ? kTraceParts : 1;
+    const std::size_t perPart = (triangles.size() + partCount - 1) / partCount;
+    std::vector<TracedRun> parts(partCount);
+    // The first part fills the paths' own (reserved) arrays: it needs no copy.
+    parts[0].interior = std::move(paths.interior);
+    parts[0].chords = std::move(paths.chords);
+    {
+        detail::TaskGroup tasks(parallel);
+        for (std::size_t p = 0; p < partCount; ++p) {
+            tasks.run([&, p] {
+                const std::size_t begin = std::min(triangles.size(), p * perPart);
+                const std::size_t end = std::min(triangles.size(), begin + perPart);
+                if (p > 0) parts[p].chords.reserve(end - begin);
+                PathTracer tracer(mesh, welding, surface, options, paths.crossings, parts[p]);
+                tracer.traceRun(triangles.data() + begin, triangles.data() + end, table);
+            });
+        }
+        tasks.wait();
+    }
+    paths.interior = std::move(parts[0].interior);
+    paths.chords = std::move(parts[0].chords);
+    std::unordered_map<std::uint32_t, std::size_t> snappedIndex;
+    for (std::size_t i = 0; i < parts[0].snappedVertices.size(); ++i) snappedIndex.emplace(parts[0].snappedVertices[i], i);
+    paths.snappedVertices = std::move(parts[0].snappedVertices);
+    paths.snappedHits = std::move(parts[0].snappedHits);
+    for (const TracedRun& part : parts) {
+        if (part.status != CutPathStatus::Ok) {
+            paths.status = part.status;
+            return snappedIndex;
+        }
+        if (&part != &parts[0]) appendRun(part, paths, snappedIndex);
+    }
+    return snappedIndex;
+}
 
 std::uint64_t nodeKey(const PathNode& node) {
     return (static_cast<std::uint64_t>(node.kind) << 32) | node.id;
@@ -753,12 +838,10 @@ CutPaths traceCutPaths(const Mesh& mesh, const Welding& welding, const Candidate
     paths.chords.reserve(candidates.triangles.size());
     EdgeCrossingTable table;
     table.build(mesh, welding, candidates, surface, image, options, paths);
-    PathTracer tracer(mesh, welding, surface, options, paths);
-    for (std::uint32_t t : candidates.triangles) {
-        tracer.traceTriangle(t, table);
-        if (paths.status != CutPathStatus::Ok) return paths;
-    }
-    dropRepeatedChords(mesh, welding, surface, tracer.snappedIndex(), paths);
+    const std::unordered_map<std::uint32_t, std::size_t> snappedIndex =
+        traceTriangles(mesh, welding, candidates, surface, options, table, paths);
+    if (paths.status != CutPathStatus::Ok) return paths;
+    dropRepeatedChords(mesh, welding, surface, snappedIndex, paths);
     if (paths.chords.empty()) {
         paths.status = CutPathStatus::NoCrossing;
         return paths;

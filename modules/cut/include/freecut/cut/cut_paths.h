@@ -107,9 +107,10 @@ struct CutPathOptions {
     /// derivative) says no sample could be off by the tolerance. The same
     /// points either way; false samples every chord (a reference for tests).
     bool boundStraightChords = true;
-    /// Cross the candidate edges with the surface on both threads (the
-    /// module's helper takes parts as it is free; the same crossings in the
-    /// same order; CutOptions::parallel). Small cuts stay on this thread.
+    /// Cross the candidate edges with the surface and trace the candidate
+    /// triangles on both threads (the module's helper takes parts as it is
+    /// free; the same paths in the same order as one pass;
+    /// CutOptions::parallel). Small cuts stay on this thread.
     bool parallel = false;
 };
 
