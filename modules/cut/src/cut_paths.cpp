@@ -1,8 +1,10 @@
 #include "freecut/cut/cut_paths.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <unordered_map>
+#include <unordered_set>
 
 #include <glm/geometric.hpp>
 
@@ -711,25 +713,90 @@ void dropRepeatedChords(const Mesh& mesh, const Welding& welding, const RuledSur
     paths.chords.resize(out);
 }
 
+// The chords at each end node, for chainLoops: an edge crossing (most nodes)
+// is met by at most two chords, each from one of its edge's triangles, so
+// they are looked up by crossing index; the rest (vertex nodes, and the rare
+// crossing a triangle's chords both end at, the cut grazing its edge) in a
+// sorted list. Either way a node's chords come in increasing order.
+class ChordsAtNodes {
+public:
+    explicit ChordsAtNodes(const CutPaths& paths) : atCrossing_(paths.crossings.size(), {kNone, kNone}) {
+        for (std::uint32_t c = 0; c < paths.chords.size(); ++c) {
+            add(paths.chords[c].start, c);
+            add(paths.chords[c].end, c);
+        }
+        // A crossing with a third chord goes to the list whole: its chords stay together, in order.
+        for (const std::uint32_t crossing : crowded_) {
+            std::array<std::uint32_t, 2>& pair = atCrossing_[crossing];
+            const std::uint64_t key = nodeKey({PathNode::Kind::Edge, crossing});
+            for (const std::uint32_t c : pair) others_.emplace_back(key, c);
+            pair = {kNone, kNone};
+        }
+        std::sort(others_.begin(), others_.end());
+    }
+
+    /// Does every node have an even number of chords?
+    [[nodiscard]] bool evenEverywhere() const {
+        for (const auto& [first, second] : atCrossing_) {
+            if ((first == kNone) != (second == kNone)) return false;
+        }
+        for (std::size_t i = 0; i < others_.size();) {
+            std::size_t end = i + 1;
+            while (end < others_.size() && others_[end].first == others_[i].first) ++end;
+            if ((end - i) % 2 != 0) return false;
+            i = end;
+        }
+        return true;
+    }
+
+    /// The lowest chord at `node` not yet used; `current` when there is none.
+    [[nodiscard]] std::uint32_t nextUnused(const PathNode& node, const std::vector<bool>& used, std::uint32_t current) const {
+        if (node.kind == PathNode::Kind::Edge && atCrossing_[node.id][0] != kNone) {
+            for (const std::uint32_t c : atCrossing_[node.id]) {
+                if (!used[c]) return c;
+            }
+            return current;
+        }
+        const std::uint64_t key = nodeKey(node);
+        for (auto it = std::lower_bound(others_.begin(), others_.end(), std::pair{key, 0u});
+             it != others_.end() && it->first == key; ++it) {
+            if (!used[it->second]) return it->second;
+        }
+        return current;
+    }
+
+private:
+    static constexpr std::uint32_t kNone = ~0u;
+
+    void add(const PathNode& node, std::uint32_t chord) {
+        if (node.kind != PathNode::Kind::Edge) {
+            others_.emplace_back(nodeKey(node), chord);
+            return;
+        }
+        std::array<std::uint32_t, 2>& pair = atCrossing_[node.id];
+        if (pair[0] == kNone) {
+            pair[0] = chord;
+        } else if (pair[1] == kNone) {
+            pair[1] = chord;
+        } else {
+            if (crowdedSeen_.insert(node.id).second) crowded_.push_back(node.id);
+            others_.emplace_back(nodeKey(node), chord);
+        }
+    }
+
+    std::vector<std::array<std::uint32_t, 2>> atCrossing_;
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> others_;  // (node key, chord), sorted
+    std::vector<std::uint32_t> crowded_;                           // crossings with more than two chords
+    std::unordered_set<std::uint32_t> crowdedSeen_;
+};
+
 // Chains chords into closed loops through their shared end nodes. Every end
 // node must be shared by an even number of chords, else the path is open.
 void chainLoops(CutPaths& paths) {
-    // (node key, chord) for both ends of every chord, sorted: each node's chords in increasing order.
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> chordsAt;
-    chordsAt.reserve(2 * paths.chords.size());
-    for (std::uint32_t c = 0; c < paths.chords.size(); ++c) {
-        chordsAt.emplace_back(nodeKey(paths.chords[c].start), c);
-        chordsAt.emplace_back(nodeKey(paths.chords[c].end), c);
-    }
-    std::sort(chordsAt.begin(), chordsAt.end());
-    for (std::size_t i = 0; i < chordsAt.size();) {
-        std::size_t end = i + 1;
-        while (end < chordsAt.size() && chordsAt[end].first == chordsAt[i].first) ++end;
-        if ((end - i) % 2 != 0) {
-            paths.status = CutPathStatus::OpenPath;
-            return;
-        }
-        i = end;
+    const ChordsAtNodes chordsAt(paths);
+    if (!chordsAt.evenEverywhere()) {
+        paths.status = CutPathStatus::OpenPath;
+        return;
     }
     std::vector<bool> used(paths.chords.size(), false);
     // Nodes not yet in a loop: one per chord plus the interior points, a bound for the next loop.
@@ -753,15 +820,7 @@ void chainLoops(CutPaths& paths) {
                     loop.nodes.push_back({PathNode::Kind::Interior, i});
             }
             at = forward ? chord.end : chord.start;
-            std::uint32_t next = current;
-            const std::uint64_t key = nodeKey(at);
-            for (auto it = std::lower_bound(chordsAt.begin(), chordsAt.end(), std::pair{key, 0u});
-                 it != chordsAt.end() && it->first == key; ++it) {
-                if (!used[it->second]) {
-                    next = it->second;
-                    break;
-                }
-            }
+            const std::uint32_t next = chordsAt.nextUnused(at, used, current);
             if (next == current) break;
             current = next;
         }
