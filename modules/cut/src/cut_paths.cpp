@@ -65,6 +65,8 @@ public:
         return nullptr;
     }
     [[nodiscard]] std::size_t size() const { return size_; }
+    /// Changes only when the table grows (which moves every value).
+    [[nodiscard]] std::size_t slotCount() const { return keys_.size(); }
 
 private:
     [[nodiscard]] std::size_t slotOf(std::uint64_t key) const {
@@ -95,7 +97,10 @@ public:
 
     void build(const Mesh& mesh, const Welding& welding, const CandidateResult& candidates,
                const RuledSurface& surface, const SurfaceImage& image, const CutPathOptions& options, CutPaths& paths) {
-        ranges_ = EdgeKeyTable<Range>(candidates.triangles.size() * 2);
+        // Room for three edges per candidate, the most there can be: the
+        // table never grows, so the jobs can point at their ranges.
+        ranges_ = EdgeKeyTable<Range>(candidates.triangles.size() * 3);
+        const std::size_t slots = ranges_.slotCount();
         const EdgeCrosser crosser{surface, image, options.snapDistance, options.newtonReference};
         // Each undirected welded edge once, from its lower welded end.
         std::vector<EdgeJob> jobs;
@@ -112,7 +117,7 @@ public:
                 if (!inserted) continue;
                 const bool aLow = a < b;
                 const EdgeJob job{std::min(a, b), std::max(a, b), &mesh.positions[aLow ? ia : ib],
-                                  &mesh.positions[aLow ? ib : ia]};
+                                  &mesh.positions[aLow ? ib : ia], range};
                 if (parallel) {
                     jobs.push_back(job);
                     continue;
@@ -122,6 +127,7 @@ public:
                 range->end = static_cast<std::uint32_t>(paths.crossings.size());
             }
         }
+        FREECUT_ASSERT(ranges_.slotCount() == slots, "the edge table is sized for every candidate edge");
         if (parallel) crossInParallel(crosser, jobs, paths);
         paths.candidateEdges = ranges_.size();
     }
@@ -136,6 +142,7 @@ private:
         std::uint32_t low, high;
         const glm::dvec3* p;  // the low end's position
         const glm::dvec3* q;
+        Range* range;         // the edge's entry in ranges_
     };
 
     struct CrossingScratch {
@@ -217,15 +224,13 @@ private:
         }
         std::size_t j = 0;
         for (const Part& part : parts) {
+            const auto base = static_cast<std::uint32_t>(paths.crossings.size());
             std::uint32_t begin = 0;
             for (const std::uint32_t end : part.ends) {
-                const EdgeJob& job = jobs[j++];
-                Range& range = *ranges_.tryEmplace(edgeKey(job.low, job.high)).first;
-                range.begin = static_cast<std::uint32_t>(paths.crossings.size());
-                paths.crossings.insert(paths.crossings.end(), part.crossings.begin() + begin, part.crossings.begin() + end);
-                range.end = static_cast<std::uint32_t>(paths.crossings.size());
+                *jobs[j++].range = {base + begin, base + end};
                 begin = end;
             }
+            paths.crossings.insert(paths.crossings.end(), part.crossings.begin(), part.crossings.end());
         }
     }
 
