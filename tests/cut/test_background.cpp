@@ -1,9 +1,11 @@
 // A cut shares its work with the module's helper thread (CutOptions::parallel:
 // candidates by subtree, the caps beside the split, the seam checks by piece).
 // The helper takes queued tasks while it is free; the caller runs the rest
-// at wait(). Parallel and serial cuts must give the same pieces, bit for bit.
+// at wait(); a task waiting for another thread runs the tasks queued
+// meanwhile (runQueuedTask). Parallel and serial cuts must give the same pieces, bit for bit.
 
 #include <atomic>
+#include <chrono>
 #include <future>
 #include <random>
 #include <stdexcept>
@@ -74,6 +76,33 @@ TEST(TaskGroup, GroupWhoseTasksTheBusyHelperCannotTakeRunsThemItself) {
     EXPECT_EQ(secondRanOn, std::this_thread::get_id());
     release.set_value();
     first.wait();
+}
+
+TEST(TaskGroup, ATaskWaitingForTheCallerRunsTheTasksTheCallerQueuesMeanwhile) {
+    EXPECT_FALSE(detail::runQueuedTask()) << "nothing is queued";
+    // The helper holds `waiter`, which waits for this thread as the caps wait
+    // for the split's boundary, running what is queued in the meantime.
+    std::atomic<bool> waiting{false}, released{false}, ranOnHelper{false};
+    std::atomic<std::thread::id> helper{};
+    detail::TaskGroup waiter(true);
+    waiter.run([&] {
+        helper = std::this_thread::get_id();
+        waiting = true;
+        while (!released) {
+            if (!detail::runQueuedTask()) std::this_thread::yield();
+        }
+    });
+    while (!waiting) std::this_thread::yield();
+    detail::TaskGroup queued(true);
+    queued.run([&] { ranOnHelper = std::this_thread::get_id() == helper.load(); });
+    // Left to the waiting task (queued.wait() would run it here if not taken yet).
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (!ranOnHelper && std::chrono::steady_clock::now() < deadline) std::this_thread::yield();
+    queued.wait();
+    released = true;
+    waiter.wait();
+    EXPECT_TRUE(ranOnHelper) << "the waiting task runs the task queued meanwhile";
+    EXPECT_FALSE(detail::runQueuedTask()) << "nothing is left queued";
 }
 
 TEST(TaskGroup, WaitRethrowsWhatATaskThrewAndTheGroupIsUsableAgain) {

@@ -57,6 +57,14 @@ public:
         if (wake) wake_.notify_one();
     }
 
+    /// The oldest group's next task, run on the calling thread; false when no task is queued.
+    bool runQueued() {
+        std::unique_lock<std::mutex> lock(mutex_);
+        if (groups_.empty()) return false;
+        runTaken(*groups_.front(), lock);
+        return true;
+    }
+
     void wait(TaskGroup& group) {
         std::unique_lock<std::mutex> lock(mutex_);
         while (group.next_ < group.tasks_.size()) {
@@ -128,16 +136,20 @@ private:
             }
             wake_.wait(lock, [this] { return quit_ || !groups_.empty(); });
             if (quit_) return;
-            TaskGroup& group = *groups_.front();
-            std::function<void()> task = take(group);
-            ++group.running_;
-            lock.unlock();
-            std::exception_ptr error = runTask(task);
-            task = nullptr;  // its captures go before the group may end
-            lock.lock();
-            if (error && !group.error_) group.error_ = error;
-            if (--group.running_ == 0) finished_.notify_all();
+            runTaken(*groups_.front(), lock);
         }
+    }
+
+    // Takes the group's next task and runs it without the lock (held on entry and on return).
+    void runTaken(TaskGroup& group, std::unique_lock<std::mutex>& lock) {
+        std::function<void()> task = take(group);
+        ++group.running_;
+        lock.unlock();
+        std::exception_ptr error = runTask(task);
+        task = nullptr;  // its captures go before the group may end
+        lock.lock();
+        if (error && !group.error_) group.error_ = error;
+        if (--group.running_ == 0) finished_.notify_all();
     }
 
     std::mutex mutex_;
@@ -165,6 +177,10 @@ void TaskGroup::run(std::function<void()> task) {
 
 void TaskGroup::wait() {
     HelperThread::instance().wait(*this);
+}
+
+bool runQueuedTask() {
+    return HelperThread::instance().runQueued();
 }
 
 }  // namespace freecut::detail

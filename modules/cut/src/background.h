@@ -44,4 +44,10 @@ private:
     std::exception_ptr error_;
 };
 
+/// Runs one task some group queued that no thread has taken yet, on the
+/// calling thread; false when there is none. For a task that must wait for
+/// another thread's progress (the caps waiting for the split's boundary):
+/// it does that thread's queued work meanwhile instead of idling.
+bool runQueuedTask();
+
 }  // namespace freecut::detail

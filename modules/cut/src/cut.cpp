@@ -75,10 +75,16 @@ double typicalEdgeLength(const CrossedTriangles& crossed) {
     return std::sqrt(4.0 * meanArea / std::sqrt(3.0));
 }
 
+/// How often the caps' thread, waiting for the split's boundary with no
+/// task of the split's to run, looks again for one: the split queues its
+/// work for the other thread tens of microseconds apart.
+constexpr std::chrono::microseconds kHandoffPoll{20};
+
 /// The split's boundary handed to the first caps, which are built beside
 /// the split and wait for it only after their first triangulation: given by
 /// the split, or cancelled when the split ends without one (a failed
-/// subdivision), so that the caps' task never waits for nothing.
+/// subdivision), so that the caps' task never waits for nothing. While it
+/// waits, the caps' thread runs the tasks the split queues (its labels).
 class BoundaryHandoff {
 public:
     void give(const SplitBoundary& boundary) {
@@ -96,11 +102,17 @@ public:
         }
         changed_.notify_all();
     }
-    /// Blocks until given or cancelled; the milliseconds it waited are added to `waitedMs`.
+    /// Blocks until given or cancelled, running queued tasks meanwhile; the
+    /// milliseconds it waited (those tasks included) are added to `waitedMs`.
     CapMeshSide wait(double& waitedMs) {
         const Clock::time_point start = Clock::now();
         std::unique_lock<std::mutex> lock(mutex_);
-        changed_.wait(lock, [this] { return state_ != State::Waiting; });
+        while (state_ == State::Waiting) {
+            lock.unlock();
+            const bool helped = detail::runQueuedTask();
+            lock.lock();
+            if (!helped) changed_.wait_for(lock, kHandoffPoll, [this] { return state_ != State::Waiting; });
+        }
         waitedMs += millisecondsSince(start);
         if (state_ != State::Given) return {};
         return {&boundary_.loopSegmentNormals, &boundary_.loopPointEdges};

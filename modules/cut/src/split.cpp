@@ -736,12 +736,18 @@ public:
     void run(const CutPaths& paths, const PieceRoom& room, const SplitBoundaryCallback& onBoundary, bool parallel,
              SplitResult& result) {
         findLoopTriangles();
+        indexLocalTriangles();
+        // The triangles off the loops are joined without the fans: by the
+        // other thread (the caps' while they wait for the boundary) as this
+        // one splits the fans.
+        detail::TaskGroup offLoops(parallel);
+        offLoops.run([this] { joinTrianglesOffTheLoops(); });
         collectFanEdges();
         findSegmentNormals(paths, result.boundary);
         findLoopPointEdges(paths, result.boundary);
         if (onBoundary) onBoundary(result.boundary);
         splitFans();
-        indexLocalTriangles();
+        offLoops.wait();
         labelPieces();
         releaseLabelling();
         buildPieces(paths, room, parallel, result);
@@ -829,7 +835,7 @@ private:
     // Corners around a path vertex stay together across every unmarked
     // manifold edge; each resulting group is one side of the cut there.
     void splitFans() {
-        detail::UnionFind& corners = unionFind_;
+        detail::UnionFind& corners = fanCorners_;
         corners.reset(3 * loopTriangles_.size());
         // Fan edges and marked edges are both sorted by key: walked together.
         auto marked = marked_.begin();
@@ -912,8 +918,7 @@ private:
     // each id's first local triangle (a sort of their corners by id cost
     // bunny-8k 0.35 M instructions); at an input vertex off the loops, the
     // first is also joined with every triangle around it.
-    template <typename UniteAround>
-    void uniteLocalTriangles(detail::UnionFind& nodes, std::uint32_t patches, const UniteAround& uniteAround) const {
+    void uniteLocalTriangles(detail::UnionFind& nodes, std::uint32_t patches) {
         std::vector<std::uint32_t> firstAt(topologyCount_, ~0u);
         std::size_t next = inputLoopTriangles_;  // the new triangles are visited in the order loopTriangles_ has them
         for (std::uint32_t local = 0; local < localCount_; ++local) {
@@ -942,15 +947,29 @@ private:
         return offset == ~0u ? patch : slotNode_[offset + topology_.patchSlot[t]];
     }
 
+    [[nodiscard]] std::uint32_t patchCount() const { return static_cast<std::uint32_t>(topology_.patchBegin.size() - 1); }
+
+    // Joins `node` with every triangle around input vertex w that is not replaced.
+    void uniteAround(std::uint32_t w, std::uint32_t node) {
+        for (std::uint32_t k = topology_.aroundBegin[w]; k < topology_.aroundBegin[w + 1]; ++k) {
+            const std::uint32_t n = nodeOf(topology_.around[k]);
+            if (n != ~0u) pieceNodes_.unite(node, n);
+        }
+    }
+
     // Pieces: sets of nodes joined where they share a topological id. The
     // mesh is cut into small edge-connected patches once (splitTopology); a
     // patch with no replaced or loop triangle (clean) is one node joined to
     // its neighbour patches as in the input, so the labels cost a pass over
     // the patches plus the triangles of the few patches the cut touches
-    // (dirty). Pieces are numbered as they are met in the copy
-    // (buildPieces), by their first triangle.
-    void labelPieces() {
-        const auto patches = static_cast<std::uint32_t>(topology_.patchBegin.size() - 1);
+    // (dirty). This first part joins the clean patches and the dirty
+    // patches' triangles with no loop vertex: it needs the loop triangles but
+    // not the fans, and touches nothing splitFans does (its own union-find;
+    // refined_.welded of an input vertex reads the input's welding, which
+    // splitFans' clones leave alone). labelPieces joins the local triangles
+    // and numbers the pieces.
+    void joinTrianglesOffTheLoops() {
+        const std::uint32_t patches = patchCount();
         slotOffset_.assign(patches, ~0u);
         std::vector<std::uint32_t> dirty;
         auto markDirty = [&](std::uint32_t t) {
@@ -980,14 +999,8 @@ private:
             const std::uint32_t t = loopTriangles_[l];
             slotNode_[slotOffset_[topology_.patchOf[t]] + topology_.patchSlot[t]] = patches + l;
         }
-        detail::UnionFind& nodes = unionFind_;
+        detail::UnionFind& nodes = pieceNodes_;
         nodes.reset(slotBase + slots);
-        auto uniteAround = [&](std::uint32_t w, std::uint32_t node) {
-            for (std::uint32_t k = topology_.aroundBegin[w]; k < topology_.aroundBegin[w + 1]; ++k) {
-                const std::uint32_t n = nodeOf(topology_.around[k]);
-                if (n != ~0u) nodes.unite(node, n);
-            }
-        };
         // Clean patches with their clean neighbours, by a flood over the
         // patch graph: each patch joins its first patch's set directly (a
         // union per adjacency cost bunny-8k ~0.2 M instructions).
@@ -1031,7 +1044,17 @@ private:
                 }
             }
         }
-        uniteLocalTriangles(nodes, patches, uniteAround);
+        dirty_ = std::move(dirty);
+    }
+
+    // The rest of the labels, once the fans are split: the local triangles
+    // joined by topological id, and one piece per set.
+    void labelPieces() {
+        const std::uint32_t patches = patchCount();
+        const std::uint32_t slotBase = patches + localCount_;
+        const auto slots = static_cast<std::uint32_t>(slotNode_.size());
+        detail::UnionFind& nodes = pieceNodes_;
+        uniteLocalTriangles(nodes, patches);
         // One piece per set; its triangles: clean patches whole, local and dirty-patch triangles one each.
         pieceOfNode_.assign(slotBase + slots, ~0u);
         std::vector<std::uint32_t> pieceOfRoot(slotBase + slots, ~0u);
@@ -1062,21 +1085,21 @@ private:
             const std::uint32_t t = localTriangle(l);
             pieceFor(patches + l, t, 1, nullptr);
         }
-        for (std::uint32_t p : dirty) {
+        for (std::uint32_t p : dirty_) {
             for (std::uint32_t i = topology_.patchBegin[p]; i < topology_.patchBegin[p + 1]; ++i) {
                 const std::uint32_t node = slotNode_[slotOffset_[p] + (i - topology_.patchBegin[p])];
                 const std::uint32_t t = topology_.patchTriangles[i];
                 if (node != ~0u && node >= slotBase) pieceFor(node, t, 1, nullptr);
             }
         }
-        dirty_ = std::move(dirty);
     }
 
     // What only the fans and the labels needed, freed before the pieces are
     // allocated: the cut's peak is there, with the caps being built beside
     // it (fandisk freeform 3.07x the mesh with them held).
     void releaseLabelling() {
-        unionFind_ = detail::UnionFind{};
+        fanCorners_ = detail::UnionFind{};
+        pieceNodes_ = detail::UnionFind{};
         std::vector<std::uint64_t>().swap(sortScratch_);
         std::vector<std::uint32_t>().swap(cornerTopology_);
         std::vector<std::uint8_t>().swap(onLoop_);
@@ -1508,7 +1531,8 @@ private:
     std::vector<VolumeMoments> momentsOfPiece_;
     std::vector<std::uint32_t> firstOfPiece_;     // per piece as labelled: its first triangle
     std::vector<std::uint32_t> dirty_;            // the dirty patches, increasing
-    detail::UnionFind unionFind_;                 // the fans' corners, then the pieces' nodes
+    detail::UnionFind fanCorners_;                // splitFans: the loop triangles' corners
+    detail::UnionFind pieceNodes_;                // the labels: the pieces' nodes
     std::vector<std::uint64_t> sortScratch_;      // radixSort's
 };
 
