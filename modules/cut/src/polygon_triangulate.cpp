@@ -96,6 +96,11 @@ bool triangulatePolygon(const glm::dvec2* points, const int* polygon, std::size_
                 fallback = i;
             }
             if (!(area > 0.0)) continue;
+            double quality = shapeQuality(a, b, c);
+            if (quality < kMinEarQuality) continue;
+            if (avoid != nullptr && avoid[prev] && avoid[next]) quality -= kAvoidedEarPenalty;
+            // An ear that could not beat the best so far is not worth the test against every other point.
+            if (best != n && !(quality > bestQuality)) continue;
             const Ear ear(a, b, c);
             bool blocked = false;
             for (std::size_t j = 0; j < n && !blocked; ++j) {
@@ -106,13 +111,8 @@ bool triangulatePolygon(const glm::dvec2* points, const int* polygon, std::size_
                 blocked = ear.insideOrOn(p);
             }
             if (blocked) continue;
-            double quality = shapeQuality(a, b, c);
-            if (quality < kMinEarQuality) continue;
-            if (avoid != nullptr && avoid[prev] && avoid[next]) quality -= kAvoidedEarPenalty;
-            if (best == n || quality > bestQuality) {
-                best = i;
-                bestQuality = quality;
-            }
+            best = i;
+            bestQuality = quality;
         }
         // No clean ear only happens through rounding on nearly degenerate
         // input; the largest convex corner keeps the fan going.
