@@ -33,7 +33,13 @@ function(freecut_add_test_suite name dir)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
 
-freecut_add_test_suite(freecut_cut_tests cut freecut_cut freecut_io)
+# CGAL's constrained Delaunay triangulation, the oracle of the CDT property tests (the core has its
+# own). Its usage requirements (-frounding-math, GMP, MPFR) stay on this library. GLOBAL: static
+# libraries pass CGAL's link dependencies on to the executables that link them.
+find_package(CGAL REQUIRED GLOBAL)
+add_library(freecut_cdt_oracle STATIC cut/oracle/cdt_cgal_oracle.cpp)
+target_link_libraries(freecut_cdt_oracle PUBLIC glm::glm PRIVATE CGAL::CGAL freecut_warnings)
+freecut_add_test_suite(freecut_cut_tests cut freecut_cut freecut_io freecut_cdt_oracle)
 freecut_add_test_suite(freecut_io_tests io freecut_io freecut_cut)
 freecut_add_test_suite(freecut_gltf_tests gltf freecut_gltf freecut_io freecut_cut)
 freecut_add_test_suite(freecut_tools_tests tools freecut_io freecut_cut)

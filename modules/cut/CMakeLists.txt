@@ -1,5 +1,5 @@
-# freecut_cut: the cutting core. Depends on GLM and the standard library only
-# (src/cdt_cgal.cpp alone uses the triangulation backend, CGAL).
+# freecut_cut: the cutting core. Depends on GLM and the standard library only (its constrained
+# Delaunay triangulation is its own, src/cdt.cpp; CGAL is only the tests' oracle for it).
 file(GLOB FREECUT_CUT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(freecut_cut STATIC ${FREECUT_CUT_SOURCES})
 add_library(freecut::cut ALIAS freecut_cut)
@@ -11,9 +11,6 @@ if(FREECUT_ASSERTS)
   target_compile_definitions(freecut_cut PUBLIC FREECUT_ENABLE_ASSERTS=1)
 endif()
 
-# The triangulation backend: CGAL (header-only in 5.5), included by src/cdt_cgal.cpp alone. Its usage
-# requirements (-frounding-math, CGAL_USE_GMPXX) reach every file of the library, harmlessly; it links
-# GMP and MPFR. GLOBAL because static freecut_cut passes CGAL's link dependencies (Boost::boost,
-# Threads::Threads) on to the targets in other directories that link freecut_cut.
-find_package(CGAL REQUIRED GLOBAL)
-target_link_libraries(freecut_cut PRIVATE CGAL::CGAL)
+# The exact predicates' error-free transformations and error bounds assume every product is rounded
+# on its own: no fused multiply-add the compiler picks (std::fma, where meant, is explicit).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/exact_predicates.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

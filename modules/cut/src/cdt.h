@@ -1,9 +1,10 @@
 #pragma once
-// Constrained Delaunay triangulation in the plane (exact predicates), the one place
-// freecut uses a triangulation library. Used by the caps stage.
+// Constrained Delaunay triangulation in the plane (exact predicates), freecut's own (cdt.cpp).
+// Used by the caps stage; the tests compare it with CGAL's (tests/cut/oracle).
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,10 +34,24 @@ struct CdtResult {
 
 /// Precondition: finite coordinates. Two input points at the same position -> DuplicatePoint
 /// (message says which indices); two segments that cross or overlap other than at a shared endpoint,
-/// or a point lying in the interior of a segment -> CrossingSegments (CGAL would have to insert a vertex,
-/// which would break watertightness upstream). Fewer than 3 points or all collinear: Ok with no triangles
-/// (the segments are still checked as above). Never throws (catch CGAL exceptions).
+/// or a point lying in the interior of a segment -> CrossingSegments (a constrained triangulation would have to
+/// insert a vertex, which would break watertightness upstream). Fewer than 3 points or all collinear: Ok with no triangles
+/// (the segments are still checked as above). Never throws.
 /// A segment listed twice (either direction) overlaps itself -> CrossingSegments.
 [[nodiscard]] CdtResult triangulateConstrained(const CdtInput& input);
+
+// The input checks and the messages that name the culprits, shared with the tests' CGAL oracle so
+// that both say the same.
+
+/// InvalidInput for an index past the points, a zero-length segment, a non-finite coordinate or
+/// too many points; nothing when the input is well formed.
+[[nodiscard]] std::optional<CdtResult> checkCdtInput(const CdtInput& input);
+[[nodiscard]] CdtResult cdtFailure(CdtStatus status, const std::string& message);
+/// "point i (x, y)", with every digit needed to tell two doubles apart.
+[[nodiscard]] std::string describeCdtPoint(const CdtInput& input, std::uint32_t index);
+/// CrossingSegments naming `segment` and the first other segment it crosses or overlaps.
+[[nodiscard]] CdtResult describeCdtCrossing(const CdtInput& input, std::size_t segment);
+/// CrossingSegments naming `segment` and the first point inside it.
+[[nodiscard]] CdtResult describeCdtPointInsideSegment(const CdtInput& input, std::size_t segment);
 
 }  // namespace freecut::detail

@@ -1,6 +1,7 @@
-// CGAL backend of triangulateConstrained (cdt.h): the only translation unit of freecut_cut that
-// includes CGAL. Exact predicates, inexact constructions: with No_constraint_intersection_tag CGAL never
-// constructs a point, so every vertex of the result is an input point, bit for bit.
+// CGAL's constrained Delaunay triangulation behind freecut's cdt.h interface: the oracle the property
+// tests (test_cdt_oracle.cpp) compare freecut's own triangulation (modules/cut/src/cdt.cpp) with; it was
+// the caps' backend before. Exact predicates, inexact constructions: with No_constraint_intersection_tag
+// CGAL never constructs a point, so every vertex of the result is an input point, bit for bit.
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Delaunay_triangulation_2.h>
@@ -15,10 +16,9 @@
 #include <limits>
 #include <numeric>
 #include <optional>
-#include <sstream>
 #include <utility>
 
-#include "cdt.h"
+#include "cdt_cgal_oracle.h"
 
 namespace freecut::detail {
 namespace {
@@ -39,56 +39,17 @@ using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::No_con
 using Dt = CGAL::Delaunay_triangulation_2<Kernel, Tds>;
 using Triangulation = CGAL::Triangulation_2<Kernel, Tds>;
 using Point = Cdt::Point;
-using Segment = Kernel::Segment_2;
 using VertexHandle = Cdt::Vertex_handle;
 using FaceHandle = Cdt::Face_handle;
 
 constexpr FaceDepth kUnvisited = std::numeric_limits<FaceDepth>::max();
-/// Enough digits to tell apart any two distinct doubles in a message.
-constexpr int kMessageDigits = std::numeric_limits<double>::max_digits10;
-
 Point toPoint(const glm::dvec2& p) {
     return Point(p.x, p.y);
 }
 
-CdtResult failure(CdtStatus status, const std::string& message) {
-    CdtResult result;
-    result.status = status;
-    result.message = message;
-    return result;
-}
-
-std::string describePoint(const CdtInput& input, PointIndex index) {
-    std::ostringstream text;
-    text.precision(kMessageDigits);
-    text << "point " << index << " (" << input.points[index].x << ", " << input.points[index].y << ")";
-    return text.str();
-}
-
-std::string describeSegment(const CdtInput& input, std::size_t segment) {
-    const auto [a, b] = input.segments[segment];
-    return "segment " + std::to_string(segment) + " (points " + std::to_string(a) + "-" + std::to_string(b) + ")";
-}
-
 // ---------------------------------------------------------------------------------------------
-// Input checks and the messages that name the culprits.
-
-std::optional<CdtResult> checkShape(const CdtInput& input) {
-    if (input.points.size() > std::numeric_limits<PointIndex>::max())
-        return failure(CdtStatus::InvalidInput, "more points than a 32-bit index can address");
-    for (std::size_t i = 0; i < input.points.size(); ++i) {
-        if (!std::isfinite(input.points[i].x) || !std::isfinite(input.points[i].y))
-            return failure(CdtStatus::InvalidInput, "non-finite coordinate at point " + std::to_string(i));
-    }
-    for (std::size_t s = 0; s < input.segments.size(); ++s) {
-        const auto [a, b] = input.segments[s];
-        if (a >= input.points.size() || b >= input.points.size())
-            return failure(CdtStatus::InvalidInput, describeSegment(input, s) + " indexes past the " +
-                                                        std::to_string(input.points.size()) + " points");
-        if (a == b) return failure(CdtStatus::InvalidInput, describeSegment(input, s) + " has zero length");
-    }
-    return std::nullopt;
-}
+// Input checks and the messages that name the culprits: freecut's (cdt.h), so that both say the same;
+// only the decisions are CGAL's.
 
 /// Names two points at one position (sorting makes them adjacent); -0.0 == 0.0 as in CGAL's comparisons.
 std::optional<CdtResult> findDuplicatePoints(const CdtInput& input) {
@@ -102,58 +63,11 @@ std::optional<CdtResult> findDuplicatePoints(const CdtInput& input) {
     std::sort(order.begin(), order.end(), lexicographic);
     for (std::size_t k = 1; k < order.size(); ++k) {
         if (input.points[order[k - 1]] == input.points[order[k]])
-            return failure(CdtStatus::DuplicatePoint,
+            return cdtFailure(CdtStatus::DuplicatePoint,
                            "points " + std::to_string(order[k - 1]) + " and " + std::to_string(order[k]) +
-                               " are at the same position: " + describePoint(input, order[k]));
+                               " are at the same position: " + describeCdtPoint(input, order[k]));
     }
     return std::nullopt;
-}
-
-// ---------------------------------------------------------------------------------------------
-// Exact geometric tests for the error messages (only run once something has gone wrong).
-
-bool liesInsideSegment(const Point& p, const Point& a, const Point& b) {
-    return CGAL::collinear(a, b, p) && CGAL::collinear_are_strictly_ordered_along_line(a, p, b);
-}
-
-/// True when segments s and t meet anywhere but at one shared endpoint (crossing, touching, overlapping).
-bool segmentsConflict(const CdtInput& input, std::size_t s, std::size_t t) {
-    const auto [a, b] = input.segments[s];
-    const auto [c, d] = input.segments[t];
-    const Point pa = toPoint(input.points[a]), pb = toPoint(input.points[b]);
-    const Point pc = toPoint(input.points[c]), pd = toPoint(input.points[d]);
-    const int shared = int(a == c) + int(a == d) + int(b == c) + int(b == d);
-    if (shared == 2) return true;  // the same edge twice
-    if (shared == 1) {
-        // Points are distinct, so two segments from one endpoint only conflict when one runs along the other.
-        const PointIndex farOfT = (c == a || c == b) ? d : c;
-        const PointIndex farOfS = (a == c || a == d) ? b : a;
-        return liesInsideSegment(toPoint(input.points[farOfT]), pa, pb) ||
-               liesInsideSegment(toPoint(input.points[farOfS]), pc, pd);
-    }
-    return CGAL::do_intersect(Segment(pa, pb), Segment(pc, pd));
-}
-
-CdtResult describeCrossing(const CdtInput& input, std::size_t segment) {
-    for (std::size_t other = 0; other < input.segments.size(); ++other) {
-        if (other != segment && segmentsConflict(input, segment, other))
-            return failure(CdtStatus::CrossingSegments,
-                           describeSegment(input, segment) + " crosses or overlaps " + describeSegment(input, other));
-    }
-    // CGAL also throws when a segment overlaps a part of a constraint split earlier at a point; the
-    // point-inside-segment search names that case.
-    return failure(CdtStatus::CrossingSegments, describeSegment(input, segment) + " crosses another constraint");
-}
-
-CdtResult describePointInsideSegment(const CdtInput& input, std::size_t segment) {
-    const auto [a, b] = input.segments[segment];
-    const Point pa = toPoint(input.points[a]), pb = toPoint(input.points[b]);
-    for (PointIndex p = 0; p < input.points.size(); ++p) {
-        if (liesInsideSegment(toPoint(input.points[p]), pa, pb))
-            return failure(CdtStatus::CrossingSegments,
-                           describePoint(input, p) + " lies inside " + describeSegment(input, segment));
-    }
-    return failure(CdtStatus::CrossingSegments, describeSegment(input, segment) + " is not an edge of the result");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -186,7 +100,7 @@ std::optional<CdtResult> insertSegments(Cdt& cdt, const CdtInput& input, const s
         int side = 0;
         if (cdt.dimension() == 2 && cdt.is_edge(vertexOf[a], vertexOf[b], face, side)) {
             // CGAL throws on a constraint inserted twice; so does this.
-            if (face->is_constrained(side)) return describeCrossing(input, s);
+            if (face->is_constrained(side)) return describeCdtCrossing(input, s);
             face->set_constraint(side, true);
             face->neighbor(side)->set_constraint(cdt.mirror_index(face, side), true);
             continue;
@@ -194,7 +108,7 @@ std::optional<CdtResult> insertSegments(Cdt& cdt, const CdtInput& input, const s
         try {
             cdt.insert_constraint(vertexOf[a], vertexOf[b]);
         } catch (const Cdt::Intersection_of_constraints_exception&) {
-            return describeCrossing(input, s);
+            return describeCdtCrossing(input, s);
         }
         inserted.push_back(s);
     }
@@ -209,7 +123,7 @@ std::optional<CdtResult> checkSegmentsAreEdges(const Cdt& cdt, const CdtInput& i
                                                const std::vector<std::size_t>& inserted) {
     for (const std::size_t s : inserted) {
         const auto [a, b] = input.segments[s];
-        if (!cdt.is_edge(vertexOf[a], vertexOf[b])) return describePointInsideSegment(input, s);
+        if (!cdt.is_edge(vertexOf[a], vertexOf[b])) return describeCdtPointInsideSegment(input, s);
     }
     return std::nullopt;
 }
@@ -265,7 +179,7 @@ CdtResult triangulateChecked(const CdtInput& input) {
     // CGAL merges equal points into one vertex; only then is it worth sorting to name them.
     if (cdt.number_of_vertices() != input.points.size()) {
         if (auto duplicate = findDuplicatePoints(input)) return *duplicate;
-        return failure(CdtStatus::InvalidInput, "the backend merged points that compare unequal");
+        return cdtFailure(CdtStatus::InvalidInput, "the backend merged points that compare unequal");
     }
     std::vector<std::size_t> inserted;
     if (auto crossing = insertSegments(cdt, input, vertexOf, inserted)) return *crossing;
@@ -280,15 +194,15 @@ CdtResult triangulateChecked(const CdtInput& input) {
 
 }  // namespace
 
-CdtResult triangulateConstrained(const CdtInput& input) {
+CdtResult triangulateConstrainedCgal(const CdtInput& input) {
     try {
-        if (auto bad = checkShape(input)) return *bad;
+        if (auto bad = checkCdtInput(input)) return *bad;
         return triangulateChecked(input);
     } catch (const std::exception& error) {
         // CGAL reports broken preconditions (and allocation failures) by exception; none may escape.
-        return failure(CdtStatus::InvalidInput, std::string("triangulation backend failed: ") + error.what());
+        return cdtFailure(CdtStatus::InvalidInput, std::string("triangulation backend failed: ") + error.what());
     } catch (...) {
-        return failure(CdtStatus::InvalidInput, "triangulation backend failed with an unknown exception");
+        return cdtFailure(CdtStatus::InvalidInput, "triangulation backend failed with an unknown exception");
     }
 }
 
