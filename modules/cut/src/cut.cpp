@@ -227,8 +227,12 @@ constexpr std::size_t kParallelMinTriangles = 1024;
 /// last), with the milliseconds they took (not counting any wait for the
 /// mesh's side); the merge tries of one level share them. Reads its
 /// arguments only, so it runs beside the split.
+/// The caps with what the merge and the statistics read of them, made on
+/// the caps' thread (beside the split, for the first grid).
 struct TimedCaps {
     CapResult caps;
+    CapRegionMeshes regions;            ///< capRegionMeshes(caps.cap), when Ok
+    std::size_t degenerateTriangles = 0;  ///< countDegenerateCapTriangles, when Ok
     double ms = 0.0;
 };
 TimedCaps capsAtLevel(const RuledSurface& surface, const LoopGeometry& loops, const CrossedTriangles& crossed,
@@ -247,7 +251,12 @@ TimedCaps capsAtLevel(const RuledSurface& surface, const LoopGeometry& loops, co
     // Only on the retries: every cut the first grid closes keeps its caps.
     if (level > 0) capOptions.flatTolerance = capOptions.chordTolerance;
     double waitedMs = 0.0;
-    TimedCaps timed{buildCaps(surface, loops, [&] { return meshSide(waitedMs); }, capOptions), 0.0};
+    TimedCaps timed;
+    timed.caps = buildCaps(surface, loops, [&] { return meshSide(waitedMs); }, capOptions);
+    if (timed.caps.status == CapStatus::Ok) {
+        timed.regions = capRegionMeshes(timed.caps.cap);
+        timed.degenerateTriangles = countDegenerateCapTriangles(timed.caps.cap, capOptions.degenerateArea);
+    }
     timed.ms = millisecondsSince(stage) - waitedMs;
     return timed;
 }
@@ -261,27 +270,29 @@ TimedCaps capsAtLevel(const RuledSurface& surface, const LoopGeometry& loops, co
 }
 
 /// The caps' statistics in the result (the split's are there already).
-void recordCaps(const TimedCaps& timed, const SplitResult& split, const BoundingBox& box, CutResult& result) {
+void recordCaps(const TimedCaps& timed, const SplitResult& split, CutResult& result) {
     result.stats.ms.caps += timed.ms;
     if (timed.caps.status != CapStatus::Ok) return;
     const Cap& cap = timed.caps.cap;
     result.stats.capVertices = cap.gridVertices;
     result.capPositions = cap.positions;
     result.capParameters = cap.parameters;
-    result.stats.degenerateFaces = split.degenerateTriangles + countDegenerateCapTriangles(cap, degenerateAreaThreshold(box));
+    result.stats.degenerateFaces = split.degenerateTriangles + timed.degenerateTriangles;
 }
 
 /// The merge of one try; fills result.pieces (with volumes). Open: a piece
 /// has an over-used seam edge or no volume (try again: subtracting coplanar
 /// caps, or a finer grid). Failed: result holds the failure status already.
-SeamOutcome mergeAndCheck(const Cap& cap, SplitResult& split, std::size_t loopCount, const BoundingBox& box,
+SeamOutcome mergeAndCheck(const TimedCaps& caps, SplitResult& split, std::size_t loopCount, const BoundingBox& box,
                           bool subtractCoplanar, bool parallel, CutResult& result) {
     MergeOptions mergeOptions;
     if (subtractCoplanar) mergeOptions.planeTolerance = kCoplanarRelative * box.diagonal();
     mergeOptions.degenerateArea = degenerateAreaThreshold(box);
     mergeOptions.parallel = parallel;
+    // Each piece's seam checked in its merge task, on both threads.
+    mergeOptions.checkSeams = true;
     const Clock::time_point stage = Clock::now();
-    MergeResult merged = mergeCaps(std::move(split.pieces), cap, loopCount, mergeOptions);
+    MergeResult merged = mergeCaps(std::move(split.pieces), caps.caps.cap, caps.regions, loopCount, mergeOptions);
     result.stats.ms.merge += millisecondsSince(stage);
     if (merged.status == MergeStatus::SamePieceOnBothSides) {
         result = failure(std::move(result), CutStatus::GeometryFailure,
@@ -295,15 +306,6 @@ SeamOutcome mergeAndCheck(const Cap& cap, SplitResult& split, std::size_t loopCo
     }
     const double diagonal = box.diagonal();
     const double minVolume = kMinPieceVolumeRelative * diagonal * diagonal * diagonal;
-    // The pieces' seams are checked by both threads (the caps' helper is free by now).
-    std::vector<std::uint8_t> seamClean(merged.pieces.size(), 0);
-    {
-        detail::TaskGroup checks(parallel);
-        for (std::size_t p = 0; p < merged.pieces.size(); ++p) {
-            checks.run([&, p] { seamClean[p] = checkSeam(merged.pieces[p].mesh, merged.pieces[p].seamTriangles).clean() ? 1 : 0; });
-        }
-        checks.wait();
-    }
     bool closed = true;
     for (std::size_t p = 0; p < merged.pieces.size(); ++p) {
         MergedPiece& mergedPiece = merged.pieces[p];
@@ -317,7 +319,7 @@ SeamOutcome mergeAndCheck(const Cap& cap, SplitResult& split, std::size_t loopCo
         piece.centroid = properties.centroid;
         const bool solid = piece.volume > minVolume ||
                            piece.volume > kMinPieceThicknessRelative * diagonal * surfaceArea(piece.mesh);
-        closed = closed && solid && seamClean[p] != 0;
+        closed = closed && solid && mergedPiece.seam.clean();
         result.pieces.push_back(std::move(piece));
     }
     return closed ? SeamOutcome::Closed : SeamOutcome::Open;
@@ -431,13 +433,13 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
             if (attempt > 0) split = splitMesh(mesh, welding, prepared.topology, paths, degenerateArea, room, {}, parallel);
             if (attempt % kMergeTries == 0) {
                 if (attempt > 0) caps = capsAtLevel(surface, loops, crossed, split.boundary, box, options, attempt / kMergeTries);
-                recordCaps(caps, split, box, result);
+                recordCaps(caps, split, result);
                 if (caps.caps.status != CapStatus::Ok) {
                     return failure(std::move(result), CutStatus::CapFailure, caps.caps.message);
                 }
             }
             const SeamOutcome outcome =
-                mergeAndCheck(caps.caps.cap, split, paths.loops.size(), box, attempt % kMergeTries == 1, parallel, result);
+                mergeAndCheck(caps, split, paths.loops.size(), box, attempt % kMergeTries == 1, parallel, result);
             if (outcome == SeamOutcome::Closed) break;
             if (outcome == SeamOutcome::Failed) return result;
             if (attempt + 1 == kCapAttempts * kMergeTries) {

@@ -52,37 +52,7 @@ void reserveExtra(Mesh& mesh, std::size_t vertices, std::size_t triangles) {
     mesh.indices.reserve(mesh.indices.size() + 3 * triangles);
 }
 
-// One cap region as the merge appends it: its cap vertices in the order its
-// triangles first use them, and its triangles' corners as indices into that
-// list. Built once per region; both pieces beside it copy it.
-struct RegionMesh {
-    std::vector<std::uint32_t> triangles;               ///< indices into cap.triangles, increasing
-    std::vector<std::uint32_t> vertices;                ///< cap vertex ids
-    std::vector<std::array<std::uint32_t, 3>> corners;  ///< per triangle: its corners in `vertices`
-};
-
-std::vector<RegionMesh> regionMeshes(const Cap& cap) {
-    std::vector<RegionMesh> regions(cap.regions.size());
-    for (std::uint32_t t = 0; t < cap.triangles.size(); ++t) regions[cap.triangleRegion[t]].triangles.push_back(t);
-    std::vector<std::uint32_t> seenIn(cap.positions.size(), ~0u), localOf(cap.positions.size());
-    for (std::uint32_t r = 0; r < regions.size(); ++r) {
-        RegionMesh& region = regions[r];
-        region.corners.reserve(region.triangles.size());
-        for (const std::uint32_t t : region.triangles) {
-            std::array<std::uint32_t, 3>& local = region.corners.emplace_back();
-            for (int k = 0; k < 3; ++k) {
-                const std::uint32_t c = cap.triangles[t][k];
-                if (seenIn[c] != r) {
-                    seenIn[c] = r;
-                    localOf[c] = static_cast<std::uint32_t>(region.vertices.size());
-                    region.vertices.push_back(c);
-                }
-                local[k] = localOf[c];
-            }
-        }
-    }
-    return regions;
-}
+using RegionMesh = CapRegionMeshes::Region;
 
 // Appends the region's triangles and the cap vertices they use to `mesh`, and
 // their moments to `moments`; the mesh triangles made of three loop points go
@@ -546,8 +516,39 @@ void cancelCoincidentTriangles(MergedPiece& piece, std::size_t cutCount, const s
 
 }  // namespace
 
+CapRegionMeshes capRegionMeshes(const Cap& cap) {
+    CapRegionMeshes result;
+    std::vector<RegionMesh>& regions = result.regions;
+    regions.resize(cap.regions.size());
+    for (std::uint32_t t = 0; t < cap.triangles.size(); ++t) regions[cap.triangleRegion[t]].triangles.push_back(t);
+    std::vector<std::uint32_t> seenIn(cap.positions.size(), ~0u), localOf(cap.positions.size());
+    for (std::uint32_t r = 0; r < regions.size(); ++r) {
+        RegionMesh& region = regions[r];
+        region.corners.reserve(region.triangles.size());
+        for (const std::uint32_t t : region.triangles) {
+            std::array<std::uint32_t, 3>& local = region.corners.emplace_back();
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t c = cap.triangles[t][k];
+                if (seenIn[c] != r) {
+                    seenIn[c] = r;
+                    localOf[c] = static_cast<std::uint32_t>(region.vertices.size());
+                    region.vertices.push_back(c);
+                }
+                local[k] = localOf[c];
+            }
+        }
+    }
+    return result;
+}
+
 MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::size_t loopCount,
                       const MergeOptions& options) {
+    return mergeCaps(std::move(pieces), cap, capRegionMeshes(cap), loopCount, options);
+}
+
+MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, const CapRegionMeshes& prepared,
+                      std::size_t loopCount, const MergeOptions& options) {
+    FREECUT_ASSERT(prepared.regions.size() == cap.regions.size(), "the regions were prepared from this cap");
     MergeResult result;
     const std::vector<std::array<std::uint32_t, 2>> sides = piecesBySide(pieces, loopCount);
     detail::UnionFind together(pieces.size());
@@ -595,7 +596,7 @@ MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::siz
             merged.moments += pieces[p].moments;
         }
     }
-    const std::vector<RegionMesh> regions = regionMeshes(cap);
+    const std::vector<RegionMesh>& regions = prepared.regions;
     std::vector<std::array<std::size_t, 2>> extra(result.pieces.size(), {0, 0});  // vertices, triangles
     for (std::uint32_t p = 0; p < pieces.size(); ++p) {
         for (const CapUse& use : uses[p]) {
@@ -626,6 +627,7 @@ MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::siz
             }
         }
         cancelCoincidentTriangles(merged, cutCounts[m], loopOnlyCaps[m], std::move(seams[m]), options);
+        if (options.checkSeams) merged.seam = checkSeam(merged.mesh, merged.seamTriangles);
     };
     {
         detail::TaskGroup tasks(options.parallel && result.pieces.size() > 1);

@@ -9,11 +9,13 @@
 // orientation) cancels with it; cap triangles that lie in the plane of the
 // piece's face, overlapping it, can be subtracted from it (MergeOptions).
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
 #include "freecut/cut/caps.h"
 #include "freecut/cut/split.h"
+#include "freecut/cut/validate.h"
 
 namespace freecut {
 
@@ -30,8 +32,11 @@ struct MergedPiece {
     /// edge with a new (loop) endpoint, and every triangle around a loop
     /// point, is one of them, so checkSeam (validate.h) over them finds every
     /// edge the cut made non-manifold and every point where the piece touches
-    /// itself; cut.cpp checks it.
+    /// itself; cut.cpp checks it (MergeOptions::checkSeams).
     std::vector<std::uint32_t> seamTriangles;
+    /// checkSeam(mesh, seamTriangles), made in the piece's own task when
+    /// MergeOptions::checkSeams is set (else all zero).
+    SeamReport seam;
     /// The volume moments of `mesh` about SplitPiece::moments.reference,
     /// carried through the merge without a pass over the piece: its split
     /// pieces' moments, plus its cap triangles', minus those of the
@@ -67,12 +72,32 @@ struct MergeOptions {
     /// Each merged piece takes its caps in a task of its own, on both
     /// threads (the same pieces; CutOptions::parallel).
     bool parallel = false;
+    /// Check each merged piece's seam (MergedPiece::seam) in its task, as
+    /// soon as it is merged.
+    bool checkSeams = false;
 };
+
+/// The cap's regions as the merge appends them (each region's vertices in
+/// the order its triangles first use them): made by the merge itself, or
+/// beforehand by whoever holds the cap (cut.cpp: on the caps' thread,
+/// beside the split) to take them off the merge's path.
+struct CapRegionMeshes {
+    struct Region {
+        std::vector<std::uint32_t> triangles;               ///< indices into cap.triangles, increasing
+        std::vector<std::uint32_t> vertices;                ///< cap vertex ids
+        std::vector<std::array<std::uint32_t, 3>> corners;  ///< per triangle: its corners in `vertices`
+    };
+    std::vector<Region> regions;  ///< one per Cap::regions entry
+};
+[[nodiscard]] CapRegionMeshes capRegionMeshes(const Cap& cap);
 
 /// Preconditions: `cap` was built from the loops `pieces` refer to. Pieces
 /// are consumed. No cap regions: the pieces come back unchanged. Pieces left
 /// with no triangles (a flat sliver whose faces and cap cancel) are dropped.
 [[nodiscard]] MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, std::size_t loopCount,
                                     const MergeOptions& options = {});
+/// The same with the cap's regions prepared (capRegionMeshes(cap)).
+[[nodiscard]] MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, const CapRegionMeshes& regions,
+                                    std::size_t loopCount, const MergeOptions& options = {});
 
 }  // namespace freecut
