@@ -34,9 +34,9 @@ using Side = int;
 /// Vertex index of the point at infinity every ghost triangle has (always as its third vertex).
 constexpr Index kInfinite = std::numeric_limits<Index>::max();
 constexpr std::uint32_t kUnvisited = std::numeric_limits<std::uint32_t>::max();
-/// Cells per side of the grid the Hilbert curve runs through: 2^10, so that the few hundred to few
-/// thousand points of a cap rarely share a cell, and a key fits 20 bits (three radix passes).
-constexpr std::uint32_t kHilbertSide = 1U << 10;
+/// The Hilbert curve's grid has at least as many cells as points (fewer levels, fewer shared cells
+/// than points) and at most 2^16 per side, so that a key fits 32 bits.
+constexpr int kMaxHilbertLevels = 16;
 /// Enough digits to tell apart any two distinct doubles in a message.
 constexpr int kMessageDigits = std::numeric_limits<double>::max_digits10;
 
@@ -242,11 +242,18 @@ private:
     std::uint32_t stamp_ = 0;
     std::vector<Index> vertexTriangle_;  ///< per point: a triangle having it (kInfinite before insertion)
     Index lastTriangle_ = 0;             ///< a real triangle near the previous point: where walks start
+    Index slots_ = 0;                    ///< triangles in use (while the points go in)
+    std::uint32_t hilbertSide_ = 1;      ///< cells per side of the Hilbert curve's grid, a power of two
 
     // Working memory, kept across points and segments so that neither allocates once grown.
-    std::vector<Index> pending_, removed_, leftChain_, rightChain_;
+    std::vector<Index> pending_, removed_, leftChain_, rightChain_, freeSlots_;
     std::vector<BoundaryEdge> boundary_;
-    std::vector<Index> fanFrom_;  ///< per vertex (kInfinite at points_.size()): the new triangle leaving it
+    struct DigEdge {
+        Index from, to;    ///< counter-clockwise around p
+        Index outside;     ///< the triangle beyond, to be tested
+        Side outsideSide;  ///< the edge's side in it
+    };
+    std::vector<DigEdge> dig_;
     std::vector<std::array<Index, 3>> newTriangles_;
     struct Range {
         Index from, to;
@@ -280,11 +287,10 @@ private:
         return stamp_;
     }
 
+    /// The arrays are sized for all of them at the start (2n - 2 with the ghosts, whatever the hull).
     Index newSlot() {
-        triangles_.push_back({});
-        constrained_.push_back(0);
-        mark_.push_back(0);
-        return static_cast<Index>(triangles_.size() - 1);
+        FREECUT_ASSERT(slots_ < triangles_.size(), "a triangulation of n points has 2n - 2 triangles with the ghosts");
+        return slots_++;
     }
 
     // -----------------------------------------------------------------------------------------
@@ -299,7 +305,10 @@ private:
             high = glm::max(high, p);
         }
         const double extent = std::max(high.x - low.x, high.y - low.y);
-        const double toCell = extent > 0.0 ? (kHilbertSide - 1) / extent : 0.0;
+        int levels = 1;
+        while (levels < kMaxHilbertLevels && (std::size_t{1} << (2 * levels)) < points_.size()) ++levels;
+        hilbertSide_ = 1U << levels;
+        const double toCell = extent > 0.0 ? (hilbertSide_ - 1) / extent : 0.0;
         keyed_.resize(points_.size());
         for (Index i = 0; i < points_.size(); ++i) {
             const auto x = static_cast<std::uint32_t>((points_[i].x - low.x) * toCell);
@@ -311,18 +320,18 @@ private:
         for (std::size_t k = 0; k < keyed_.size(); ++k) order_[k] = keyed_[k].point;
     }
 
-    /// Position along the Hilbert curve through the kHilbertSide^2 cells (the classic quadrant walk:
+    /// Position along the Hilbert curve through the hilbertSide_^2 cells (the classic quadrant walk:
     /// each level picks a quadrant and turns the frame so that the curve stays continuous).
-    static std::uint32_t hilbertIndex(std::uint32_t x, std::uint32_t y) {
+    [[nodiscard]] std::uint32_t hilbertIndex(std::uint32_t x, std::uint32_t y) const {
         std::uint32_t index = 0;
-        for (std::uint32_t half = kHilbertSide / 2; half > 0; half /= 2) {
+        for (std::uint32_t half = hilbertSide_ / 2; half > 0; half /= 2) {
             const std::uint32_t right = (x & half) != 0 ? 1U : 0U;
             const std::uint32_t up = (y & half) != 0 ? 1U : 0U;
             index += half * half * ((3U * right) ^ up);
             if (up == 0) {
                 if (right == 1) {
-                    x = kHilbertSide - 1 - x;
-                    y = kHilbertSide - 1 - y;
+                    x = hilbertSide_ - 1 - x;
+                    y = hilbertSide_ - 1 - y;
                 }
                 std::swap(x, y);
             }
@@ -343,15 +352,16 @@ private:
     std::optional<CdtResult> insertPoints(std::size_t apex) {
         const std::size_t n = points_.size();
         vertexTriangle_.assign(n, kInfinite);
-        fanFrom_.assign(n + 1, kInfinite);
-        triangles_.reserve(2 * n + 2);
-        constrained_.reserve(2 * n + 2);
-        mark_.reserve(2 * n + 2);
+        const std::size_t capacity = 2 * n - 2;  // n >= 3
+        triangles_.resize(capacity);
+        constrained_.assign(capacity, 0);
+        mark_.assign(capacity, 0);
         makeFirstTriangle(order_[0], order_[1], order_[apex]);
         for (std::size_t k = 2; k < n; ++k) {
             if (k == apex) continue;
             if (auto duplicate = insertPoint(order_[k])) return duplicate;
         }
+        triangles_.resize(slots_);  // all used now: the rest of the code goes by size()
         return std::nullopt;
     }
 
@@ -396,7 +406,7 @@ private:
     [[nodiscard]] Index locate(const glm::dvec2& p) const {
         Index t = lastTriangle_;
         Side cameFrom = -1;
-        const std::size_t stepLimit = triangles_.size() + 16;  // more steps than triangles: a cycle
+        const std::size_t stepLimit = slots_ + 16;  // more steps than triangles: a cycle
         for (std::size_t step = 0; step < stepLimit; ++step) {
             if (isGhost(t)) return t;
             const Triangle& tri = triangles_[t];
@@ -413,20 +423,22 @@ private:
     }
 
     [[nodiscard]] Index locateByScan(const glm::dvec2& p) const {
-        for (Index t = 0; t < triangles_.size(); ++t) {
+        for (Index t = 0; t < slots_; ++t) {
             const auto& v = triangles_[t].vertex;
             if (v[2] == kInfinite) continue;
             if (orient2d(at(v[0]), at(v[1]), p) >= 0 && orient2d(at(v[1]), at(v[2]), p) >= 0 &&
                 orient2d(at(v[2]), at(v[0]), p) >= 0)
                 return t;
         }
-        for (Index t = 0; t < triangles_.size(); ++t)
+        for (Index t = 0; t < slots_; ++t)
             if (isGhost(t) && orient2d(at(triangles_[t].vertex[0]), at(triangles_[t].vertex[1]), p) > 0) return t;
         return 0;  // unreachable: every point is inside the hull or beyond one of its edges
     }
 
     /// Bowyer-Watson: the triangles whose circumcircle holds p strictly form a star-shaped hole around
-    /// it; each edge of the hole's boundary with p makes one new triangle.
+    /// it, each seen from p through exactly one edge. The hole is dug from p's triangle outwards, depth
+    /// first along its boundary, so the new triangles (p, u, v), one per boundary edge u-v, come out
+    /// counter-clockwise around p and each is linked to the one before it; the dug slots are reused.
     std::optional<CdtResult> insertPoint(Index p) {
         const glm::dvec2& point = at(p);
         const Index start = locate(point);
@@ -434,86 +446,76 @@ private:
             for (const Index v : triangles_[start].vertex)
                 if (at(v) == point) return duplicateFailure(input_, v, p);
         }
-        collectCavity(start, point);
-        fillCavity(p);
+        freeSlots_.clear();
+        dig_.clear();
+        remove(start, 0, true);
+        Index first = kInfinite, last = kInfinite;
+        while (!dig_.empty()) {
+            const DigEdge edge = dig_.back();
+            dig_.pop_back();
+            if (circumcircleHolds(edge.outside, point)) {
+                remove(edge.outside, edge.outsideSide, false);
+                continue;
+            }
+            const Index slot = freeSlots_.empty() ? newSlot() : freeSlots_.back();
+            if (!freeSlots_.empty()) freeSlots_.pop_back();
+            Triangle& t = triangles_[slot];
+            t.vertex = {p, edge.from, edge.to};
+            t.neighbour[0] = edge.outside;
+            t.neighbour[2] = last;  // across (p, from): the triangle made before, which ends at `from`
+            constrained_[slot] = 0;
+            triangles_[edge.outside].neighbour[edge.outsideSide] = slot;
+            if (last == kInfinite) {
+                first = slot;
+            } else {
+                triangles_[last].neighbour[1] = slot;
+            }
+            last = slot;
+        }
+        triangles_[first].neighbour[2] = last;
+        triangles_[last].neighbour[1] = first;
+        // The new triangles: a ring around p through the neighbours across its (p, to) edges.
+        for (Index t = first;;) {
+            const Index following = triangles_[t].neighbour[1];
+            normaliseGhost(t);
+            if (following == first) break;
+            t = following;
+        }
         return std::nullopt;
     }
 
-    void collectCavity(Index start, const glm::dvec2& point) {
-        const std::uint32_t inside = newStamp();
-        const std::uint32_t outside = newStamp();
-        removed_.clear();
-        boundary_.clear();
-        pending_.clear();
-        pending_.push_back(start);
-        mark_[start] = inside;
-        while (!pending_.empty()) {
-            const Index t = pending_.back();
-            pending_.pop_back();
-            removed_.push_back(t);
-            for (Side s = 0; s < 3; ++s) {
-                const Index u = triangles_[t].neighbour[s];
-                if (mark_[u] == inside) continue;
-                if (mark_[u] != outside) {
-                    if (circumcircleHolds(u, point)) {
-                        mark_[u] = inside;
-                        pending_.push_back(u);
-                        continue;
-                    }
-                    mark_[u] = outside;
-                }
-                const auto& v = triangles_[t].vertex;
-                boundary_.push_back({v[next(s)], v[prev(s)], u, sideFacing(u, t), false});
-            }
+    /// Frees triangle t and queues its edges that face p for digging, so that they pop counter-
+    /// clockwise around p: the start triangle (which holds p) all three, a triangle reached across its
+    /// side `entry` the other two, the one after the entry edge's start first.
+    void remove(Index t, Side entry, bool start) {
+        freeSlots_.push_back(t);
+        if (start) {
+            queueDig(t, 2);
+            queueDig(t, 1);
+            queueDig(t, 0);
+        } else {
+            queueDig(t, prev(entry));  // (apex, entry edge's end): second
+            queueDig(t, next(entry));  // (entry edge's start, apex): first
         }
     }
 
-    [[nodiscard]] std::size_t fanKey(Index vertex) const {
-        return vertex == kInfinite ? points_.size() : vertex;
+    void queueDig(Index t, Side s) {
+        const Triangle& tri = triangles_[t];
+        const Index beyond = tri.neighbour[s];
+        dig_.push_back({tri.vertex[next(s)], tri.vertex[prev(s)], beyond, sideFacing(beyond, t)});
     }
 
-    /// One triangle (from, to, p) per boundary edge, in the removed slots first; a ghost edge
-    /// (one end at infinity) makes a ghost, rotated so that infinity is its third vertex.
-    void fillCavity(Index p) {
-        while (removed_.size() < boundary_.size()) removed_.push_back(newSlot());  // two more each time
-        for (std::size_t k = 0; k < boundary_.size(); ++k) {
-            const Index slot = removed_[k];
-            const BoundaryEdge& edge = boundary_[k];
-            Triangle& t = triangles_[slot];
-            t.vertex = {edge.from, edge.to, p};
-            t.neighbour[2] = edge.outside;
-            constrained_[slot] = 0;
-            triangles_[edge.outside].neighbour[edge.outsideSide] = slot;
-            fanFrom_[fanKey(edge.from)] = slot;
-        }
-        for (std::size_t k = 0; k < boundary_.size(); ++k) {
-            const Index slot = removed_[k];
-            Triangle& t = triangles_[slot];
-            // Across (to, p): the new triangle leaving `to`; it has this one across its (p, from).
-            const Index following = fanFrom_[fanKey(t.vertex[1])];
-            t.neighbour[0] = following;
-            triangles_[following].neighbour[1] = slot;
-        }
-        for (std::size_t k = 0; k < boundary_.size(); ++k) {
-            const Index slot = removed_[k];
-            normaliseGhost(slot);
-        }
-    }
-
-    /// Rotates a triangle with infinity among its vertices so that it is the third.
+    /// Rotates a new triangle (p first) with infinity among its vertices so that infinity is the
+    /// third; records it as the triangle of its vertices.
     void normaliseGhost(Index slot) {
         Triangle& t = triangles_[slot];
-        Side infinite = -1;
-        for (Side s = 0; s < 3; ++s)
-            if (t.vertex[s] == kInfinite) infinite = s;
-        if (infinite < 0) {
-            for (const Index v : t.vertex) vertexTriangle_[v] = slot;
+        if (t.vertex[1] == kInfinite) {  // (p, inf, to) -> (to, p, inf)
+            t.vertex = {t.vertex[2], t.vertex[0], t.vertex[1]};
+            t.neighbour = {t.neighbour[2], t.neighbour[0], t.neighbour[1]};
+        } else if (t.vertex[2] != kInfinite) {
+            vertexTriangle_[t.vertex[2]] = slot;
             lastTriangle_ = slot;
-            return;
         }
-        const int shift = (infinite + 1) % 3;  // rotate left by this many places
-        std::rotate(t.vertex.begin(), t.vertex.begin() + shift, t.vertex.end());
-        std::rotate(t.neighbour.begin(), t.neighbour.begin() + shift, t.neighbour.end());
         vertexTriangle_[t.vertex[0]] = vertexTriangle_[t.vertex[1]] = slot;
     }
 
