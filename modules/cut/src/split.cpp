@@ -575,6 +575,7 @@ struct SubdivisionRun {
     struct Triangle {
         std::uint32_t triangle = 0;
         SplitStatus status = SplitStatus::Ok;
+        std::uint32_t degenerate = 0;  // its new triangles below the degenerate area
         // One past its last element in each array below (it begins where the previous ends).
         std::uint32_t nodeEnd = 0, triangleEnd = 0, chordEnd = 0;
     };
@@ -589,9 +590,22 @@ struct SubdivisionRun {
 /// 1 us each): a few tasks, each long against the ~1 us of queuing it.
 constexpr std::size_t kSubdivisionRunTriangles = 64;
 
-// Subdivides the crossed triangle of chords [chordBegin, chordEnd) into `run`.
+// Where a node of crossed triangle t is: the position its output vertex gets (outputVertex).
+const glm::dvec3& nodePosition(const Mesh& mesh, const CutPaths& paths, std::uint32_t t,
+                               const SubdivisionRun::LocalNode& node) {
+    switch (node.node.kind) {
+        case PathNode::Kind::Edge: return paths.crossings[node.node.id].hit.point;
+        case PathNode::Kind::Interior: return paths.interior[node.node.id].position;
+        case PathNode::Kind::Vertex: break;
+    }
+    return mesh.positions[mesh.indices[3 * std::size_t{t} + static_cast<std::size_t>(node.corner)]];
+}
+
+// Subdivides the crossed triangle of chords [chordBegin, chordEnd) into `run`,
+// counting its new triangles smaller than `degenerateArea` (world units squared).
 void subdivideTriangle(const Mesh& mesh, const Welding& welding, const CutPaths& paths, const CrossingsByEdge& byEdge,
-                       std::size_t chordBegin, std::size_t chordEnd, SubdivisionScratch& scratch, SubdivisionRun& run) {
+                       std::size_t chordBegin, std::size_t chordEnd, double degenerateArea, SubdivisionScratch& scratch,
+                       SubdivisionRun& run) {
     SubdivisionRun::Triangle record;
     record.triangle = paths.chords[chordBegin].triangle;
     TriangleSubdivision sub(mesh, welding, paths, byEdge, record.triangle, scratch);
@@ -604,6 +618,12 @@ void subdivideTriangle(const Mesh& mesh, const Welding& welding, const CutPaths&
     } else {
         run.nodes.insert(run.nodes.end(), sub.nodes().begin(), sub.nodes().end());
         run.faces.insert(run.faces.end(), scratch.triangles.begin(), scratch.triangles.end());
+        for (const std::array<int, 3>& tri : scratch.triangles) {
+            const glm::dvec3& pa = nodePosition(mesh, paths, record.triangle, sub.nodes()[tri[0]]);
+            const glm::dvec3& pb = nodePosition(mesh, paths, record.triangle, sub.nodes()[tri[1]]);
+            const glm::dvec3& pc = nodePosition(mesh, paths, record.triangle, sub.nodes()[tri[2]]);
+            if (0.5 * glm::length(glm::cross(pb - pa, pc - pa)) < degenerateArea) ++record.degenerate;
+        }
         for (std::uint32_t c = 0; c < sub.chordCount(); ++c) {
             run.chordNodes.insert(run.chordNodes.end(), sub.chordNodes(c), sub.chordNodes(c + 1));
             run.chordEnds.push_back(static_cast<std::uint32_t>(run.chordNodes.size()));
@@ -637,7 +657,7 @@ std::uint32_t outputVertex(SplitContext& ctx, const Welding& welding, const std:
 
 // The vertices, triangles and marked edges of run's triangle i.
 void emitSubdivision(SplitContext& ctx, const Welding& welding, const SubdivisionRun& run, std::size_t i,
-                     double degenerateArea, SplitResult& result) {
+                     SplitResult& result) {
     const SubdivisionRun::Triangle& record = run.triangles[i];
     const SubdivisionRun::Triangle from = i == 0 ? SubdivisionRun::Triangle{} : run.triangles[i - 1];  // where its elements begin
     const std::uint32_t t = record.triangle;
@@ -657,10 +677,8 @@ void emitSubdivision(SplitContext& ctx, const Welding& welding, const Subdivisio
         const std::uint32_t a = vertexFor(tri[0]), b = vertexFor(tri[1]), c = vertexFor(tri[2]);
         ctx.newIndices.insert(ctx.newIndices.end(), {a, b, c});
         ctx.newMaterials.push_back(material);
-        const glm::dvec3& pa = refined.position(a);
-        const double area = 0.5 * glm::length(glm::cross(refined.position(b) - pa, refined.position(c) - pa));
-        if (area < degenerateArea) ++result.degenerateTriangles;
     }
+    result.degenerateTriangles += record.degenerate;
     std::uint32_t chordStart = from.chordEnd == 0 ? 0 : run.chordEnds[from.chordEnd - 1];
     for (std::uint32_t c = from.chordEnd; c < record.chordEnd; ++c) {
         for (std::uint32_t k = chordStart; k + 1 < run.chordEnds[c]; ++k) {
@@ -697,7 +715,8 @@ SplitStatus subdivideCrossedTriangles(SplitContext& ctx, const Welding& welding,
                 SubdivisionScratch scratch;
                 const std::size_t last = std::min(crossed, (r + 1) * kSubdivisionRunTriangles);
                 for (std::size_t i = r * kSubdivisionRunTriangles; i < last; ++i) {
-                    subdivideTriangle(ctx.input, welding, paths, byEdge, firstChord[i], firstChord[i + 1], scratch, runs[r]);
+                    subdivideTriangle(ctx.input, welding, paths, byEdge, firstChord[i], firstChord[i + 1], degenerateArea,
+                                      scratch, runs[r]);
                 }
             });
         }
@@ -707,7 +726,7 @@ SplitStatus subdivideCrossedTriangles(SplitContext& ctx, const Welding& welding,
     for (const SubdivisionRun& run : runs) {
         for (std::size_t i = 0; i < run.triangles.size(); ++i) {
             if (run.triangles[i].status != SplitStatus::Ok) return run.triangles[i].status;
-            emitSubdivision(ctx, welding, run, i, degenerateArea, result);
+            emitSubdivision(ctx, welding, run, i, result);
         }
     }
     return SplitStatus::Ok;
