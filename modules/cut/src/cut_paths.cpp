@@ -668,34 +668,17 @@ bool touchesAlongEdge(const Mesh& mesh, const Welding& welding, const RuledSurfa
 // `snappedIndex`: the tracer's welded id -> index in paths.snappedVertices.
 void dropRepeatedChords(const Mesh& mesh, const Welding& welding, const RuledSurface& surface,
                         const std::unordered_map<std::uint32_t, std::size_t>& snappedIndex, CutPaths& paths) {
-    // The straight chords by their two end nodes (smaller key first), then
-    // by index: a group of repeats comes in chord order, its first being the
-    // chord the rule keeps or drops. Sorting costs no allocation per chord.
-    struct Straight {
-        std::uint64_t low, high;
-        std::uint32_t chord;
-        bool operator<(const Straight& o) const {
-            return low != o.low ? low < o.low : high != o.high ? high < o.high : chord < o.chord;
-        }
-    };
-    std::vector<Straight> straight;
-    for (std::uint32_t c = 0; c < paths.chords.size(); ++c) {
-        const TriangleChord& chord = paths.chords[c];
-        if (chord.interiorBegin != chord.interiorEnd) continue;
-        const std::uint64_t a = nodeKey(chord.start), b = nodeKey(chord.end);
-        straight.push_back({std::min(a, b), std::max(a, b), c});
-    }
-    std::sort(straight.begin(), straight.end());
     std::vector<std::uint8_t> keep;
-    for (std::size_t i = 0; i < straight.size();) {
-        std::size_t end = i + 1;
-        while (end < straight.size() && straight[end].low == straight[i].low && straight[end].high == straight[i].high) ++end;
-        if (end - i > 1 && keep.empty()) keep.assign(paths.chords.size(), 1);
-        const std::uint32_t first = straight[i].chord;
+    // A group of straight chords joining the same two nodes, in chord order:
+    // its first is the chord the rule keeps or drops.
+    auto ruleOn = [&](const std::uint32_t* group, std::size_t count) {
+        if (count < 2) return;
+        if (keep.empty()) keep.assign(paths.chords.size(), 1);
+        const std::uint32_t first = group[0];
         const TriangleChord& kept = paths.chords[first];
         const bool alongEdge = kept.start.kind == PathNode::Kind::Vertex && kept.end.kind == PathNode::Kind::Vertex;
-        for (std::size_t j = i + 1; j < end; ++j) {
-            const std::uint32_t c = straight[j].chord;
+        for (std::size_t j = 1; j < count; ++j) {
+            const std::uint32_t c = group[j];
             const bool sameTriangle = kept.triangle == paths.chords[c].triangle;
             if (alongEdge && !sameTriangle && keep[first] != 0 &&
                 touchesAlongEdge(mesh, welding, surface, paths, snappedIndex, kept, paths.chords[c])) {
@@ -708,6 +691,62 @@ void dropRepeatedChords(const Mesh& mesh, const Welding& welding, const RuledSur
                 keep[first] = keep[c] = 0;
             }
         }
+    };
+    // Chords of a group share both end nodes. When one is an edge crossing
+    // (an Edge key is below every Vertex key, so it is the lower), the group
+    // is among that crossing's straight chords, which are at most two but
+    // where the cut grazes the edge: found by crossing index. The rest (two
+    // vertex nodes, or a crowded crossing) are grouped by sorting their keys,
+    // then index: no allocation per chord.
+    struct Straight {
+        std::uint64_t low, high;
+        std::uint32_t chord;
+        bool operator<(const Straight& o) const {
+            return low != o.low ? low < o.low : high != o.high ? high < o.high : chord < o.chord;
+        }
+    };
+    constexpr std::uint32_t kNone = ~0u, kCrowded = ~0u - 1;  // kCrowded as the second: three chords or more
+    std::vector<std::array<std::uint32_t, 2>> atCrossing(paths.crossings.size(), {kNone, kNone});
+    auto keysOf = [&](const TriangleChord& chord) {
+        const std::uint64_t a = nodeKey(chord.start), b = nodeKey(chord.end);
+        return std::pair{std::min(a, b), std::max(a, b)};
+    };
+    auto crossingOf = [&](std::uint64_t low) -> std::int64_t {
+        return (low >> 32) == static_cast<std::uint64_t>(PathNode::Kind::Edge) ? static_cast<std::int64_t>(low) : -1;
+    };
+    auto straightChord = [&](std::uint32_t c) { return paths.chords[c].interiorBegin == paths.chords[c].interiorEnd; };
+    for (std::uint32_t c = 0; c < paths.chords.size(); ++c) {
+        if (!straightChord(c)) continue;
+        const std::int64_t x = crossingOf(keysOf(paths.chords[c]).first);
+        if (x < 0) continue;
+        std::array<std::uint32_t, 2>& pair = atCrossing[static_cast<std::size_t>(x)];
+        if (pair[0] == kNone) {
+            pair[0] = c;
+        } else if (pair[1] == kNone) {
+            pair[1] = c;
+        } else {
+            pair[1] = kCrowded;
+        }
+    }
+    for (const std::array<std::uint32_t, 2>& pair : atCrossing) {
+        if (pair[1] == kNone || pair[1] == kCrowded) continue;
+        if (keysOf(paths.chords[pair[0]]) == keysOf(paths.chords[pair[1]])) ruleOn(pair.data(), 2);
+    }
+    std::vector<Straight> sorted;
+    for (std::uint32_t c = 0; c < paths.chords.size(); ++c) {
+        if (!straightChord(c)) continue;
+        const auto [low, high] = keysOf(paths.chords[c]);
+        const std::int64_t x = crossingOf(low);
+        if (x < 0 || atCrossing[static_cast<std::size_t>(x)][1] == kCrowded) sorted.push_back({low, high, c});
+    }
+    std::sort(sorted.begin(), sorted.end());
+    std::vector<std::uint32_t> group;
+    for (std::size_t i = 0; i < sorted.size();) {
+        group.clear();
+        std::size_t end = i;
+        for (; end < sorted.size() && sorted[end].low == sorted[i].low && sorted[end].high == sorted[i].high; ++end)
+            group.push_back(sorted[end].chord);
+        ruleOn(group.data(), group.size());
         i = end;
     }
     if (keep.empty()) return;
