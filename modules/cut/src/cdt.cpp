@@ -37,6 +37,13 @@ constexpr std::uint32_t kUnvisited = std::numeric_limits<std::uint32_t>::max();
 /// The Hilbert curve's grid has at least as many cells as points (fewer levels, fewer shared cells
 /// than points) and at most 2^16 per side, so that a key fits 32 bits.
 constexpr int kMaxHilbertLevels = 16;
+/// Insertion goes in rounds over the Hilbert order (a deterministic BRIO): first every step-th point,
+/// with at most kCoarsestRound points in that round, then each round kRoundRatio times denser. A loop
+/// inserted along itself meets near-cocircular neighbours all the way (a smooth curve's points), so its
+/// cavities grow; coarse points first keep them small. Both measured on the freeform caps
+/// (bunny-8k, armadillo, dragon-100k: 4 beats 2 and 8 by 1-7%; 16 to 256 points first, within 1%).
+constexpr std::size_t kCoarsestRound = 64;
+constexpr std::size_t kRoundRatio = 4;
 /// Enough digits to tell apart any two distinct doubles in a message.
 constexpr int kMessageDigits = std::numeric_limits<double>::max_digits10;
 
@@ -216,7 +223,7 @@ public:
 
     /// Ok with triangles, or the first failure. Precondition: checkCdtInput passed.
     CdtResult run() {
-        if (points_.size() >= 3) sortAlongHilbertCurve();
+        if (points_.size() >= 3) chooseInsertionOrder();
         const std::optional<std::size_t> third = firstTriangleApex();
         if (!third) return checkCollinear(input_);
         if (auto failed = insertPoints(*third)) return *failed;
@@ -296,9 +303,9 @@ private:
     // -----------------------------------------------------------------------------------------
     // Points.
 
-    /// Insertion order: along a Hilbert curve over the points' bounding box, so that each point is
-    /// found a few steps from the previous one; ties (one cell) keep the input order.
-    void sortAlongHilbertCurve() {
+    /// Insertion order: rounds (kRoundRatio) along a Hilbert curve over the points' bounding box, so
+    /// that each point is found a few steps from the previous one; ties (one cell) keep the input order.
+    void chooseInsertionOrder() {
         glm::dvec2 low = points_[0], high = points_[0];
         for (const glm::dvec2& p : points_) {
             low = glm::min(low, p);
@@ -316,8 +323,14 @@ private:
             keyed_[i] = {hilbertIndex(x, y), i};
         }
         radixSort(keyed_, keyedScratch_, [](const KeyedPoint& k) { return std::uint64_t{k.key}; });
-        order_.resize(points_.size());
-        for (std::size_t k = 0; k < keyed_.size(); ++k) order_[k] = keyed_[k].point;
+        order_.clear();
+        const std::size_t n = keyed_.size();
+        std::size_t step = 1;
+        while (step * kCoarsestRound < n) step *= kRoundRatio;
+        for (std::size_t k = 0; k < n; k += step) order_.push_back(keyed_[k].point);
+        for (; step > 1; step /= kRoundRatio)
+            for (std::size_t k = 0; k < n; k += step / kRoundRatio)
+                if (k % step != 0) order_.push_back(keyed_[k].point);
     }
 
     /// Position along the Hilbert curve through the hilbertSide_^2 cells (the classic quadrant walk:
