@@ -102,10 +102,15 @@ public:
         }
         changed_.notify_all();
     }
-    /// Blocks until given or cancelled, running queued tasks meanwhile; the
-    /// milliseconds it waited (those tasks included) are added to `waitedMs`.
+    /// Runs the tasks queued so far, then blocks until given or cancelled,
+    /// running queued tasks meanwhile: the split's queued work is on the
+    /// cut's path, the rest of the caps is not (the merge needs them only
+    /// after the split). The milliseconds it took (those tasks included) are
+    /// added to `waitedMs`.
     CapMeshSide wait(double& waitedMs) {
         const Clock::time_point start = Clock::now();
+        while (detail::runQueuedTask()) {
+        }
         std::unique_lock<std::mutex> lock(mutex_);
         while (state_ == State::Waiting) {
             lock.unlock();

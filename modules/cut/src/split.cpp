@@ -1167,13 +1167,16 @@ private:
         markCutVertices(cutByPiece, cutBegin);
         numberVertices(parallel);
         {
+            const std::vector<CleanRun> cleanRuns = planCleanPatches();
+            // The long tasks first (each piece's other triangles, the loops),
+            // the chunks after them: the threads run out of work together.
             detail::TaskGroup tasks(parallel);
-            queueCleanPatches(tasks, result);
-            for (std::uint32_t p = 0; p < pieceCount_; ++p) {
-                tasks.run([&, p] { gatherOthers(p, sizeOf(p), result.pieces[p]); });
-                queueVertices(tasks, p, sizeOf(p), result.pieces[p].mesh);
-            }
+            for (std::uint32_t p = 0; p < pieceCount_; ++p) tasks.run([&, p] { gatherOthers(p, sizeOf(p), result.pieces[p]); });
             tasks.run([&] { attachLoops(paths, result.pieces); });  // their loops: only the pieces' `loops`
+            for (const CleanRun& run : cleanRuns) {
+                tasks.run([this, &result, run] { copyCleanPatches(run.piece, run.firstPatch, run.endPatch, run.out, result.pieces[run.piece]); });
+            }
+            for (std::uint32_t p = 0; p < pieceCount_; ++p) queueVertices(tasks, p, sizeOf(p), result.pieces[p].mesh);
             tasks.wait();
         }
         std::vector<std::vector<std::uint32_t>>().swap(verticesOfPiece_);
@@ -1247,18 +1250,24 @@ private:
         }
     }
 
+    // A task's share of one piece's clean patches: those of [firstPatch,
+    // endPatch) that are the piece's, written from its triangle `out` on.
+    struct CleanRun {
+        std::uint32_t piece, firstPatch, endPatch, out;
+    };
+
     // The clean patches, whole, come first in each piece, in patch order; a
     // task copies a run of them of up to kPieceChunkTriangles triangles, so
-    // that both threads share a large piece.
-    void queueCleanPatches(detail::TaskGroup& tasks, SplitResult& result) {
+    // that both threads share a large piece. Sets cleanTrianglesOfPiece_.
+    std::vector<CleanRun> planCleanPatches() {
         const auto patches = static_cast<std::uint32_t>(slotOffset_.size());
-        std::vector<std::uint32_t> written(pieceCount_, 0);  // per piece: triangles queued so far
+        std::vector<CleanRun> runs;
+        std::vector<std::uint32_t> written(pieceCount_, 0);  // per piece: triangles planned so far
         std::vector<std::uint32_t> runStart(pieceCount_, ~0u);  // per piece: first patch of the open run
         std::vector<std::uint32_t> runTriangles(pieceCount_, 0);
         auto flush = [&](std::uint32_t piece, std::uint32_t endPatch) {
             if (runStart[piece] == ~0u) return;
-            const std::uint32_t first = runStart[piece], out = written[piece];
-            tasks.run([this, &result, piece, first, endPatch, out] { copyCleanPatches(piece, first, endPatch, out, result.pieces[piece]); });
+            runs.push_back({piece, runStart[piece], endPatch, written[piece]});
             written[piece] += runTriangles[piece];
             runStart[piece] = ~0u;
             runTriangles[piece] = 0;
@@ -1272,6 +1281,7 @@ private:
         }
         for (std::uint32_t piece = 0; piece < pieceCount_; ++piece) flush(piece, patches);
         cleanTrianglesOfPiece_ = std::move(written);
+        return runs;
     }
 
     // Piece p's clean patches in [firstPatch, endPatch), written from its triangle `out` on.
