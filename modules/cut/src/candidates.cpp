@@ -10,6 +10,7 @@
 #include "freecut/cut/assert.h"
 
 #include "background.h"
+#include "radix_sort.h"
 
 namespace freecut {
 
@@ -582,7 +583,9 @@ CandidateResult findCandidates(const Mesh& mesh, const SurfaceImage& image, cons
         result.triangles.reserve(count);
         for (const auto& part : found) result.triangles.insert(result.triangles.end(), part.begin(), part.end());
     }
-    std::sort(result.triangles.begin(), result.triangles.end());
+    // A radix sort: the indices agree in their upper bytes, so a few linear passes.
+    std::vector<std::uint32_t> scratch;
+    detail::radixSort(result.triangles, scratch, [](std::uint32_t t) { return std::uint64_t{t}; });
     return result;
 }
 
