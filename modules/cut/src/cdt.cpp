@@ -54,11 +54,26 @@ constexpr Side prev(Side s) {
     return s == 0 ? 2 : s - 1;
 }
 
-/// Counter-clockwise vertices; neighbour[s] lies across the edge opposite vertex[s], that is the edge
-/// (vertex[s + 1], vertex[s + 2]).
+/// A triangle's side as one index: 4 t + s (the low two bits the side, so that a link names the
+/// side it comes back through and nothing searches for it).
+using Link = std::uint32_t;
+constexpr Link link(Index t, Side s) {
+    return (t << 2) | static_cast<Link>(s);
+}
+constexpr Index linkedTriangle(Link l) {
+    return l >> 2;
+}
+constexpr Side linkedSide(Link l) {
+    return static_cast<Side>(l & 3U);
+}
+/// Links address 2^30 triangles; a triangulation of n points has 2n - 2 with the ghosts.
+constexpr std::size_t kMaxPoints = std::size_t{1} << 29;
+
+/// Counter-clockwise vertices; across[s] is the neighbour's side across the edge opposite vertex[s],
+/// that is the edge (vertex[s + 1], vertex[s + 2]).
 struct Triangle {
     std::array<Index, 3> vertex;
-    std::array<Index, 3> neighbour;
+    std::array<Link, 3> across;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -164,8 +179,8 @@ CdtResult describeCdtPointInsideSegment(const CdtInput& input, std::size_t segme
 
 std::optional<CdtResult> checkCdtInput(const CdtInput& input) {
     // kInfinite is an index too: one fewer point than 32 bits can count.
-    if (input.points.size() >= kInfinite)
-        return cdtFailure(CdtStatus::InvalidInput, "more points than a 32-bit index can address");
+    if (input.points.size() >= kMaxPoints)
+        return cdtFailure(CdtStatus::InvalidInput, "more points than the triangulation's 32-bit links can address");
     for (std::size_t i = 0; i < input.points.size(); ++i) {
         if (!std::isfinite(input.points[i].x) || !std::isfinite(input.points[i].y))
             return cdtFailure(CdtStatus::InvalidInput, "non-finite coordinate at point " + std::to_string(i));
@@ -280,9 +295,11 @@ private:
         const auto& v = triangles_[t].vertex;
         return v[0] == vertex ? 0 : (v[1] == vertex ? 1 : 2);
     }
-    [[nodiscard]] Side sideFacing(Index t, Index neighbour) const {
-        const auto& n = triangles_[t].neighbour;
-        return n[0] == neighbour ? 0 : (n[1] == neighbour ? 1 : 2);
+    [[nodiscard]] Index neighbour(Index t, Side s) const { return linkedTriangle(triangles_[t].across[s]); }
+    /// Makes t's side s and u's side r each other's neighbour.
+    void join(Index t, Side s, Index u, Side r) {
+        triangles_[t].across[s] = link(u, r);
+        triangles_[u].across[r] = link(t, s);
     }
     [[nodiscard]] bool isConstrained(Index t, Side s) const { return (constrained_[t] >> s) & 1U; }
 
@@ -391,16 +408,11 @@ private:
             ghost[s] = newSlot();
             const auto& v = triangles_[real].vertex;
             triangles_[ghost[s]].vertex = {v[prev(s)], v[next(s)], kInfinite};
-            triangles_[real].neighbour[s] = ghost[s];
+            join(real, s, ghost[s], 2);
         }
-        for (Side s = 0; s < 3; ++s) {
-            Triangle& g = triangles_[ghost[s]];
-            g.neighbour[2] = real;
-            // Across (vertex[1], infinity): the ghost that starts at vertex[1], behind the previous
-            // side; across (infinity, vertex[0]): the one behind the next side, which ends there.
-            g.neighbour[0] = ghost[prev(s)];
-            g.neighbour[1] = ghost[next(s)];
-        }
+        // Across a ghost's (vertex[1], infinity): the ghost behind the previous side, which starts
+        // there, through its (infinity, vertex[0]).
+        for (Side s = 0; s < 3; ++s) join(ghost[s], 0, ghost[prev(s)], 1);
     }
 
     /// Whether p lies strictly inside t's circumcircle; for a ghost, strictly outside its hull edge or
@@ -428,9 +440,8 @@ private:
                 if (s != cameFrom && orient2d(at(tri.vertex[next(s)]), at(tri.vertex[prev(s)]), p) < 0) exit = s;
             }
             if (exit < 0) return t;
-            const Index beyond = tri.neighbour[exit];
-            cameFrom = sideFacing(beyond, t);
-            t = beyond;
+            cameFrom = linkedSide(tri.across[exit]);
+            t = linkedTriangle(tri.across[exit]);
         }
         return locateByScan(p);
     }
@@ -472,24 +483,21 @@ private:
             }
             const Index slot = freeSlots_.empty() ? newSlot() : freeSlots_.back();
             if (!freeSlots_.empty()) freeSlots_.pop_back();
-            Triangle& t = triangles_[slot];
-            t.vertex = {p, edge.from, edge.to};
-            t.neighbour[0] = edge.outside;
-            t.neighbour[2] = last;  // across (p, from): the triangle made before, which ends at `from`
+            triangles_[slot].vertex = {p, edge.from, edge.to};
             constrained_[slot] = 0;
-            triangles_[edge.outside].neighbour[edge.outsideSide] = slot;
+            join(slot, 0, edge.outside, edge.outsideSide);
+            // Across (p, from): the triangle made before, through its (to, p), since it ends at `from`.
             if (last == kInfinite) {
                 first = slot;
             } else {
-                triangles_[last].neighbour[1] = slot;
+                join(slot, 2, last, 1);
             }
             last = slot;
         }
-        triangles_[first].neighbour[2] = last;
-        triangles_[last].neighbour[1] = first;
-        // The new triangles: a ring around p through the neighbours across its (p, to) edges.
+        join(first, 2, last, 1);
+        // The new triangles: a ring around p through the neighbours across their (to, p) edges.
         for (Index t = first;;) {
-            const Index following = triangles_[t].neighbour[1];
+            const Index following = neighbour(t, 1);
             normaliseGhost(t);
             if (following == first) break;
             t = following;
@@ -514,17 +522,17 @@ private:
 
     void queueDig(Index t, Side s) {
         const Triangle& tri = triangles_[t];
-        const Index beyond = tri.neighbour[s];
-        dig_.push_back({tri.vertex[next(s)], tri.vertex[prev(s)], beyond, sideFacing(beyond, t)});
+        dig_.push_back({tri.vertex[next(s)], tri.vertex[prev(s)], linkedTriangle(tri.across[s]), linkedSide(tri.across[s])});
     }
 
     /// Rotates a new triangle (p first) with infinity among its vertices so that infinity is the
     /// third; records it as the triangle of its vertices.
     void normaliseGhost(Index slot) {
         Triangle& t = triangles_[slot];
-        if (t.vertex[1] == kInfinite) {  // (p, inf, to) -> (to, p, inf)
+        if (t.vertex[1] == kInfinite) {  // (p, inf, to) -> (to, p, inf): side s becomes side s + 1
             t.vertex = {t.vertex[2], t.vertex[0], t.vertex[1]};
-            t.neighbour = {t.neighbour[2], t.neighbour[0], t.neighbour[1]};
+            t.across = {t.across[2], t.across[0], t.across[1]};
+            for (Side s = 0; s < 3; ++s) triangles_[linkedTriangle(t.across[s])].across[linkedSide(t.across[s])] = link(slot, s);
         } else if (t.vertex[2] != kInfinite) {
             vertexTriangle_[t.vertex[2]] = slot;
             lastTriangle_ = slot;
@@ -550,9 +558,9 @@ private:
     }
 
     void markConstrained(Index t, Side side) {
-        const Index u = triangles_[t].neighbour[side];
+        const Link beyond = triangles_[t].across[side];
         constrained_[t] |= std::uint8_t(1U << side);
-        constrained_[u] |= std::uint8_t(1U << sideFacing(u, t));
+        constrained_[linkedTriangle(beyond)] |= std::uint8_t(1U << linkedSide(beyond));
     }
 
     /// The triangle around a with edge a-b and that edge's side in it.
@@ -564,7 +572,7 @@ private:
             const auto& v = triangles_[t].vertex;
             if (v[next(s)] == b) return std::pair{t, prev(s)};
             if (v[prev(s)] == b) return std::pair{t, next(s)};
-            t = triangles_[t].neighbour[next(s)];  // counter-clockwise around a
+            t = neighbour(t, next(s));  // counter-clockwise around a
         } while (t != first);
         return std::nullopt;
     }
@@ -591,7 +599,7 @@ private:
                     break;
                 }
             }
-            t = triangles_[t].neighbour[next(s)];
+            t = neighbour(t, next(s));
             if (t == first) return cdtFailure(CdtStatus::InvalidInput, describeSegment(input_, segment) + " leaves the hull");
         }
         const std::uint32_t inRegion = newStamp();
@@ -601,9 +609,9 @@ private:
         rightChain_.assign(1, triangles_[t].vertex[next(crossed)]);
         while (true) {
             if (isConstrained(t, crossed)) return describeCdtCrossing(input_, segment);
-            const Index u = triangles_[t].neighbour[crossed];
+            const Index u = neighbour(t, crossed);
             if (isGhost(u)) return cdtFailure(CdtStatus::InvalidInput, describeSegment(input_, segment) + " leaves the hull");
-            const Side entry = sideFacing(u, t);
+            const Side entry = linkedSide(triangles_[t].across[crossed]);
             const Index apex = triangles_[u].vertex[entry];
             removed_.push_back(u);
             mark_[u] = inRegion;
@@ -650,10 +658,10 @@ private:
         boundary_.clear();
         for (const Index t : removed_) {
             for (Side s = 0; s < 3; ++s) {
-                const Index u = triangles_[t].neighbour[s];
-                if (mark_[u] == inRegion) continue;
+                const Link beyond = triangles_[t].across[s];
+                if (mark_[linkedTriangle(beyond)] == inRegion) continue;
                 const auto& v = triangles_[t].vertex;
-                boundary_.push_back({v[next(s)], v[prev(s)], u, sideFacing(u, t), isConstrained(t, s)});
+                boundary_.push_back({v[next(s)], v[prev(s)], linkedTriangle(beyond), linkedSide(beyond), isConstrained(t, s)});
             }
         }
         newTriangles_.clear();
@@ -682,8 +690,7 @@ private:
     void linkSide(Index slot, Side s, Index from, Index to, Index a, Index b) {
         for (const BoundaryEdge& edge : boundary_) {
             if (edge.from == from && edge.to == to) {
-                triangles_[slot].neighbour[s] = edge.outside;
-                triangles_[edge.outside].neighbour[edge.outsideSide] = slot;
+                join(slot, s, edge.outside, edge.outsideSide);
                 if (edge.constrained) constrained_[slot] |= std::uint8_t(1U << s);
                 return;
             }
@@ -692,7 +699,7 @@ private:
             const auto& other = newTriangles_[j];
             for (Side r = 0; r < 3; ++r) {
                 if (other[next(r)] == to && other[prev(r)] == from) {
-                    triangles_[slot].neighbour[s] = removed_[j];
+                    triangles_[slot].across[s] = link(removed_[j], r);
                     if ((from == a && to == b) || (from == b && to == a)) constrained_[slot] |= std::uint8_t(1U << s);
                     return;
                 }
@@ -715,7 +722,7 @@ private:
         fillComponent(ghost, 0, depth, border);
         while (head < border.size()) {
             const auto [t, side] = border[head++];
-            const Index beyond = triangles_[t].neighbour[side];
+            const Index beyond = neighbour(t, side);
             if (depth[beyond] == kUnvisited) fillComponent(beyond, depth[t] + 1, depth, border);
         }
         std::size_t real = 0;
@@ -737,7 +744,7 @@ private:
             const Index t = pending_.back();
             pending_.pop_back();
             for (Side s = 0; s < 3; ++s) {
-                const Index u = triangles_[t].neighbour[s];
+                const Index u = neighbour(t, s);
                 if (depth[u] != kUnvisited) continue;
                 if (isConstrained(t, s)) {
                     border.emplace_back(t, s);
