@@ -1,17 +1,14 @@
 // freecut's constrained Delaunay triangulation (cdt.h). Points go in one at a time (Bowyer-Watson:
-// remove the triangles whose circumcircle holds the point strictly, fan the hole from it), located by a
-// visibility walk from the previous point's triangle; the input lists loop vertices along their loops
-// and Steiner points row by row, so consecutive points are neighbours and the walks are short. The
-// outside of the convex hull is tiled by ghost triangles (a hull edge and a vertex at infinity), so a
-// point beyond the hull needs no special case. Segments that are edges already are only marked; each
-// other segment removes the triangles it crosses and the two holes beside it are retriangulated
-// (Anglada's pseudo-polygon recursion). Every decision is an exact predicate (exact_predicates.h), so
+// remove the triangles whose circumcircle holds the point strictly, fan the hole from it), in rounds
+// along a Hilbert curve so that each is located by a short visibility walk from the previous point's
+// triangle. The outside of the convex hull is tiled by ghost triangles (a hull edge and a vertex at
+// infinity), so a point beyond the hull needs no special case. Segments that are edges already are
+// only marked; each other segment removes the triangles it crosses and the two holes beside it are
+// retriangulated (Anglada's pseudo-polygon recursion). Every decision is an exact predicate (exact_predicates.h), so
 // the result is a valid constrained Delaunay triangulation whatever the rounding; a cocircular four
 // (incircle == 0, frequent on the Steiner grid) never flips, which keeps the output deterministic.
 
 #include <algorithm>
-
-#include <glm/common.hpp>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -19,6 +16,8 @@
 #include <optional>
 #include <sstream>
 #include <utility>
+
+#include <glm/common.hpp>
 
 #include "cdt.h"
 #include "freecut/cut/assert.h"
@@ -33,6 +32,7 @@ using Side = int;
 
 /// Vertex index of the point at infinity every ghost triangle has (always as its third vertex).
 constexpr Index kInfinite = std::numeric_limits<Index>::max();
+/// Depth of a triangle the flood fill has not reached yet.
 constexpr std::uint32_t kUnvisited = std::numeric_limits<std::uint32_t>::max();
 /// The Hilbert curve's grid has at least as many cells as points (fewer levels, fewer shared cells
 /// than points) and at most 2^16 per side, so that a key fits 32 bits.
