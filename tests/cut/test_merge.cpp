@@ -13,6 +13,7 @@
 #include "freecut/cut/cut.h"
 #include "freecut/cut/merge.h"
 #include "freecut/cut/tolerances.h"
+#include "cut_checks.h"
 #include "primitives.h"
 #include "random_strokes.h"
 
@@ -21,7 +22,6 @@ namespace {
 
 void expectPreparedMergeMatchesThePlainOne(const Mesh& mesh, const std::string& name) {
     const PreparedMesh prepared = prepareMesh(mesh);
-    const double diagonal = prepared.bbox.diagonal();
     std::mt19937_64 rng(std::hash<std::string>{}(name));
     const int strokes = test::kStrokeShapes * test::kStrokeViews;
     int merges = 0;
@@ -29,12 +29,7 @@ void expectPreparedMergeMatchesThePlainOne(const Mesh& mesh, const std::string& 
         const std::string label = name + " stroke " + std::to_string(i);
         const StrokeSurfaceResult surface = buildRuledSurface(test::randomStroke(prepared.bbox, rng, test::cycledSpec(i)));
         ASSERT_EQ(surface.status, StrokeStatus::Ok) << label;
-        const SurfaceImage image(surface.surface);
-        CutPathOptions pathOptions;
-        pathOptions.snapDistance = kSnapRelative * diagonal;
-        pathOptions.chordTolerance = kDefaultChordToleranceRelative * diagonal;
-        const CutPaths paths = traceCutPaths(mesh, prepared.welding, findCandidates(mesh, image, prepared.tree),
-                                             surface.surface, image, pathOptions);
+        const CutPaths paths = test::defaultCutPaths(mesh, prepared, surface.surface);
         if (paths.status != CutPathStatus::Ok) continue;
         const double degenerateArea = degenerateAreaThreshold(prepared.bbox);
         SplitResult split = splitMesh(mesh, prepared.welding, prepared.topology, paths, degenerateArea);

@@ -14,6 +14,7 @@
 #include "freecut/cut/cut.h"
 #include "freecut/cut/tolerances.h"
 #include "freecut/io/mesh_io.h"
+#include "cut_checks.h"
 #include "primitives.h"
 #include "random_strokes.h"
 #include "test_support.h"
@@ -39,12 +40,7 @@ void expectSplitMomentsMatchThePieces(const Mesh& mesh, const std::string& name)
         const std::string label = name + " stroke " + std::to_string(i);
         const StrokeSurfaceResult surface = buildRuledSurface(test::randomStroke(prepared.bbox, rng, test::cycledSpec(i)));
         ASSERT_EQ(surface.status, StrokeStatus::Ok) << label;
-        const SurfaceImage image(surface.surface);
-        const CandidateResult candidates = findCandidates(mesh, image, prepared.tree);
-        CutPathOptions pathOptions;
-        pathOptions.snapDistance = kSnapRelative * diagonal;
-        pathOptions.chordTolerance = kDefaultChordToleranceRelative * diagonal;
-        const CutPaths paths = traceCutPaths(mesh, prepared.welding, candidates, surface.surface, image, pathOptions);
+        const CutPaths paths = test::defaultCutPaths(mesh, prepared, surface.surface);
         if (paths.status != CutPathStatus::Ok) continue;
         const SplitResult split =
             splitMesh(mesh, prepared.welding, prepared.topology, paths, degenerateAreaThreshold(prepared.bbox));

@@ -1,5 +1,7 @@
 #include "cut_checks.h"
 
+#include "freecut/cut/tolerances.h"
+
 #include <algorithm>
 #include <array>
 #include <glm/geometric.hpp>
@@ -24,6 +26,14 @@ RuledSurface surfaceOf(const Stroke& stroke) {
     const StrokeSurfaceResult built = buildRuledSurface(stroke);
     EXPECT_EQ(built.status, StrokeStatus::Ok) << toString(built.status);
     return built.surface;
+}
+
+CutPaths defaultCutPaths(const Mesh& mesh, const PreparedMesh& prepared, const RuledSurface& surface) {
+    const SurfaceImage image(surface);
+    CutPathOptions options;
+    options.snapDistance = kSnapRelative * prepared.bbox.diagonal();
+    options.chordTolerance = kDefaultChordToleranceRelative * prepared.bbox.diagonal();
+    return traceCutPaths(mesh, prepared.welding, findCandidates(mesh, image, prepared.tree), surface, image, options);
 }
 
 CutOptions openCut() {

@@ -27,6 +27,10 @@ RuledSurface surfaceOf(const Stroke& stroke);
 /// Options for a cut that stops after the split (open pieces, for stage tests).
 CutOptions openCut();
 
+/// The cut paths of `surface` over the mesh, as a cut with default options
+/// traces them (its snap distance and chord tolerance), on one thread.
+CutPaths defaultCutPaths(const Mesh& mesh, const PreparedMesh& prepared, const RuledSurface& surface);
+
 /// Pieces of a full cut: every piece closed, 2-manifold, oriented, positive
 /// volume, no degenerate triangle; volumes sum to the input's (1e-9
 /// relative); the non-cap area equals the input's (1e-9 relative; with the
