@@ -473,7 +473,7 @@ private:
         freeSlots_.clear();
         dig_.clear();
         remove(start, 0, true);
-        Index first = kInfinite, last = kInfinite;
+        Index first = kInfinite, last = kInfinite, ghostFromInfinity = kInfinite;
         while (!dig_.empty()) {
             const DigEdge edge = dig_.back();
             dig_.pop_back();
@@ -493,15 +493,17 @@ private:
                 join(slot, 2, last, 1);
             }
             last = slot;
+            // Each boundary vertex starts one new triangle (the ring closes), infinity at most one.
+            if (edge.from == kInfinite) {
+                ghostFromInfinity = slot;
+            } else {
+                vertexTriangle_[edge.from] = slot;
+                if (edge.to != kInfinite) lastTriangle_ = slot;
+            }
         }
         join(first, 2, last, 1);
-        // The new triangles: a ring around p through the neighbours across their (to, p) edges.
-        for (Index t = first;;) {
-            const Index following = neighbour(t, 1);
-            normaliseGhost(t);
-            if (following == first) break;
-            t = following;
-        }
+        vertexTriangle_[p] = last;
+        if (ghostFromInfinity != kInfinite) rotateGhost(ghostFromInfinity);
         return std::nullopt;
     }
 
@@ -525,19 +527,13 @@ private:
         dig_.push_back({tri.vertex[next(s)], tri.vertex[prev(s)], linkedTriangle(tri.across[s]), linkedSide(tri.across[s])});
     }
 
-    /// Rotates a new triangle (p first) with infinity among its vertices so that infinity is the
-    /// third; records it as the triangle of its vertices.
-    void normaliseGhost(Index slot) {
+    /// (p, inf, to) -> (to, p, inf): a ghost keeps infinity third. Side s becomes side s + 1, so its
+    /// neighbours' links back are rewritten.
+    void rotateGhost(Index slot) {
         Triangle& t = triangles_[slot];
-        if (t.vertex[1] == kInfinite) {  // (p, inf, to) -> (to, p, inf): side s becomes side s + 1
-            t.vertex = {t.vertex[2], t.vertex[0], t.vertex[1]};
-            t.across = {t.across[2], t.across[0], t.across[1]};
-            for (Side s = 0; s < 3; ++s) triangles_[linkedTriangle(t.across[s])].across[linkedSide(t.across[s])] = link(slot, s);
-        } else if (t.vertex[2] != kInfinite) {
-            vertexTriangle_[t.vertex[2]] = slot;
-            lastTriangle_ = slot;
-        }
-        vertexTriangle_[t.vertex[0]] = vertexTriangle_[t.vertex[1]] = slot;
+        t.vertex = {t.vertex[2], t.vertex[0], t.vertex[1]};
+        t.across = {t.across[2], t.across[0], t.across[1]};
+        for (Side s = 0; s < 3; ++s) triangles_[linkedTriangle(t.across[s])].across[linkedSide(t.across[s])] = link(slot, s);
     }
 
     // -----------------------------------------------------------------------------------------
