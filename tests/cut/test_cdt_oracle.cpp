@@ -10,11 +10,13 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <fstream>
 #include <map>
 #include <numbers>
 #include <random>
 #include <set>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -202,8 +204,36 @@ void addRandomPoints(CdtInput& input, std::mt19937& rng, double low, double high
     for (int i = 0; i < count; ++i) input.points.emplace_back(coordinate(rng), coordinate(rng));
 }
 
+/// A CDT input as tests/data/cdt stores it: one "x y" line per point (17 digits: the doubles bit for
+/// bit), a line "S", then one "a b" line per segment.
+CdtInput readCdtInput(const std::string& path) {
+    CdtInput input;
+    std::ifstream file(path);
+    std::string token;
+    while (file >> token && token != "S") {
+        double y = 0.0;
+        file >> y;
+        input.points.emplace_back(std::stod(token), y);
+    }
+    std::uint32_t a = 0, b = 0;
+    while (file >> a >> b) input.segments.push_back({a, b});
+    return input;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Tests.
+
+TEST(CdtOracle, BenchCapInputs) {
+    // The first cap triangulation of two bench cuts (slicebench --stroke freeform): bunny-8k's 303 loop
+    // points and 149 grid cell centres (cocircular fours), dragon-100k's 1,162 loop points and 7 more.
+    for (const auto& [name, points, segments] :
+         {std::tuple{"bunny-8k", 452u, 303u}, std::tuple{"dragon-100k", 1169u, 1162u}}) {
+        const CdtInput input = readCdtInput(std::string(FREECUT_TEST_DATA) + "/cdt/" + name + "-freeform-cap.txt");
+        ASSERT_EQ(input.points.size(), points) << name;
+        ASSERT_EQ(input.segments.size(), segments) << name;
+        expectAgreesWithOracle(input, Cocircular::Maybe, name);
+    }
+}
 
 TEST(CdtOracle, RandomPoints) {
     for (unsigned seed = 1; seed <= 40; ++seed) {
