@@ -228,18 +228,19 @@ enum class SeamOutcome { Closed, Open, Failed };
 /// helper costs (crate, 12 triangles: 0.09 ms serial, 0.11 ms shared).
 constexpr std::size_t kParallelMinTriangles = 1024;
 
-/// The caps at grid level `level` (each level's grid twice as fine as the
-/// last), with the milliseconds they took (not counting any wait for the
-/// mesh's side); the merge tries of one level share them. Reads its
-/// arguments only, so it runs beside the split.
 /// The caps with what the merge and the statistics read of them, made on
 /// the caps' thread (beside the split, for the first grid).
 struct TimedCaps {
     CapResult caps;
-    CapRegionMeshes regions;            ///< capRegionMeshes(caps.cap), when Ok
+    CapRegionMeshes regions;              ///< capRegionMeshes(caps.cap), when Ok
     std::size_t degenerateTriangles = 0;  ///< countDegenerateCapTriangles, when Ok
     double ms = 0.0;
 };
+
+/// The caps at grid level `level` (each level's grid twice as fine as the
+/// last), with the milliseconds they took (not counting any wait for the
+/// mesh's side); the merge tries of one level share them. Reads its
+/// arguments only, so it runs beside the split.
 TimedCaps capsAtLevel(const RuledSurface& surface, const LoopGeometry& loops, const CrossedTriangles& crossed,
                       const std::function<CapMeshSide(double& waitedMs)>& meshSide, const BoundingBox& box,
                       const CutOptions& options, int level) {
