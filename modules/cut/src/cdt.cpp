@@ -384,6 +384,9 @@ private:
         vertexTriangle_.assign(n, kInfinite);
         const std::size_t capacity = 2 * n - 2;  // n >= 3
         triangles_.resize(capacity);
+        // A cavity frees at most every triangle and queues two edges per freed one, plus one.
+        freeSlots_.resize(capacity);
+        dig_.resize(2 * capacity + 1);
         constrained_.assign(capacity, 0);
         mark_.assign(capacity, 0);
         makeFirstTriangle(order_[0], order_[1], order_[apex]);
@@ -470,19 +473,32 @@ private:
             for (const Index v : triangles_[start].vertex)
                 if (at(v) == point) return duplicateFailure(input_, v, p);
         }
-        freeSlots_.clear();
-        dig_.clear();
-        remove(start, 0, true);
+        // Both stacks are sized for any cavity at the start (insertPoints); their tops stay local.
+        DigEdge* dig = dig_.data();
+        Index* freeSlots = freeSlots_.data();
+        std::size_t digTop = 0, freeTop = 0;
+        // Queues t's side s: its edge, counter-clockwise around p, and the triangle beyond.
+        const auto queue = [&](Index t, Side s) {
+            const Triangle& tri = triangles_[t];
+            dig[digTop++] = {tri.vertex[next(s)], tri.vertex[prev(s)], linkedTriangle(tri.across[s]), linkedSide(tri.across[s])};
+        };
+        // Frees t and queues its sides that face p so that they pop counter-clockwise around p: the
+        // start triangle (which holds p) all three; one reached across its side `entry` the other two,
+        // the one after the entry edge's start first.
+        freeSlots[freeTop++] = start;
+        queue(start, 2);
+        queue(start, 1);
+        queue(start, 0);
         Index first = kInfinite, last = kInfinite, ghostFromInfinity = kInfinite;
-        while (!dig_.empty()) {
-            const DigEdge edge = dig_.back();
-            dig_.pop_back();
+        while (digTop > 0) {
+            const DigEdge edge = dig[--digTop];
             if (circumcircleHolds(edge.outside, point)) {
-                remove(edge.outside, edge.outsideSide, false);
+                freeSlots[freeTop++] = edge.outside;
+                queue(edge.outside, prev(edge.outsideSide));  // (apex, entry edge's end): second
+                queue(edge.outside, next(edge.outsideSide));  // (entry edge's start, apex): first
                 continue;
             }
-            const Index slot = freeSlots_.empty() ? newSlot() : freeSlots_.back();
-            if (!freeSlots_.empty()) freeSlots_.pop_back();
+            const Index slot = freeTop > 0 ? freeSlots[--freeTop] : newSlot();
             triangles_[slot].vertex = {p, edge.from, edge.to};
             constrained_[slot] = 0;
             join(slot, 0, edge.outside, edge.outsideSide);
@@ -505,26 +521,6 @@ private:
         vertexTriangle_[p] = last;
         if (ghostFromInfinity != kInfinite) rotateGhost(ghostFromInfinity);
         return std::nullopt;
-    }
-
-    /// Frees triangle t and queues its edges that face p for digging, so that they pop counter-
-    /// clockwise around p: the start triangle (which holds p) all three, a triangle reached across its
-    /// side `entry` the other two, the one after the entry edge's start first.
-    void remove(Index t, Side entry, bool start) {
-        freeSlots_.push_back(t);
-        if (start) {
-            queueDig(t, 2);
-            queueDig(t, 1);
-            queueDig(t, 0);
-        } else {
-            queueDig(t, prev(entry));  // (apex, entry edge's end): second
-            queueDig(t, next(entry));  // (entry edge's start, apex): first
-        }
-    }
-
-    void queueDig(Index t, Side s) {
-        const Triangle& tri = triangles_[t];
-        dig_.push_back({tri.vertex[next(s)], tri.vertex[prev(s)], linkedTriangle(tri.across[s]), linkedSide(tri.across[s])});
     }
 
     /// (p, inf, to) -> (to, p, inf): a ghost keeps infinity third. Side s becomes side s + 1, so its
