@@ -759,8 +759,10 @@ public:
         // The triangles off the loops are joined without the fans: by the
         // other thread (the caps' while they wait for the boundary) as this
         // one splits the fans.
+        prepareLabels();
         detail::TaskGroup offLoops(parallel);
-        offLoops.run([this] { joinTrianglesOffTheLoops(); });
+        offLoops.run([this] { floodCleanPatches(); });
+        offLoops.run([this] { joinDirtyPatchTriangles(); });
         collectFanEdges();
         findSegmentNormals(paths, result.boundary);
         findLoopPointEdges(paths, result.boundary);
@@ -981,13 +983,19 @@ private:
     // patch with no replaced or loop triangle (clean) is one node joined to
     // its neighbour patches as in the input, so the labels cost a pass over
     // the patches plus the triangles of the few patches the cut touches
-    // (dirty). This first part joins the clean patches and the dirty
+    // (dirty). The first part joins the clean patches and the dirty
     // patches' triangles with no loop vertex: it needs the loop triangles but
     // not the fans, and touches nothing splitFans does (its own union-find;
     // refined_.welded of an input vertex reads the input's welding, which
-    // splitFans' clones leave alone). labelPieces joins the local triangles
-    // and numbers the pieces.
-    void joinTrianglesOffTheLoops() {
+    // splitFans' clones leave alone), so it runs as two tasks beside the
+    // fans: floodCleanPatches and joinDirtyPatchTriangles. They touch
+    // disjoint nodes of the one union-find (the clean patches' / the slots'
+    // and local triangles'), so they run at once; a dirty triangle's joins
+    // with clean patches wait in deferredUnions_. labelPieces joins the
+    // local triangles and numbers the pieces.
+    //
+    // This part, on the cutting thread: the dirty patches, their slots' nodes.
+    void prepareLabels() {
         const std::uint32_t patches = patchCount();
         slotOffset_.assign(patches, ~0u);
         std::vector<std::uint32_t> dirty;
@@ -1018,11 +1026,17 @@ private:
             const std::uint32_t t = loopTriangles_[l];
             slotNode_[slotOffset_[topology_.patchOf[t]] + topology_.patchSlot[t]] = patches + l;
         }
+        pieceNodes_.reset(slotBase + slots);
+        deferredUnions_.clear();
+        dirty_ = std::move(dirty);
+    }
+
+    // Clean patches with their clean neighbours, by a flood over the patch
+    // graph: each patch joins its first patch's set directly (a union per
+    // adjacency cost bunny-8k ~0.2 M instructions). Touches patch nodes only.
+    void floodCleanPatches() {
+        const std::uint32_t patches = patchCount();
         detail::UnionFind& nodes = pieceNodes_;
-        nodes.reset(slotBase + slots);
-        // Clean patches with their clean neighbours, by a flood over the
-        // patch graph: each patch joins its first patch's set directly (a
-        // union per adjacency cost bunny-8k ~0.2 M instructions).
         {
             std::vector<std::uint8_t> seen(patches, 0);
             std::vector<std::uint32_t> stack;
@@ -1043,27 +1057,42 @@ private:
                 }
             }
         }
-        // The other triangles of dirty patches, across their edges (they have
-        // no loop vertex, so the cut separates no edge of theirs) and pinches.
+    }
+
+    // The other triangles of dirty patches, across their edges (they have no
+    // loop vertex, so the cut separates no edge of theirs) and pinches.
+    // Touches slot and local nodes only: joins with a clean patch's node are
+    // listed in deferredUnions_ (labelPieces makes them).
+    void joinDirtyPatchTriangles() {
+        const std::uint32_t patches = patchCount();
+        const std::uint32_t slotBase = patches + localCount_;
+        detail::UnionFind& nodes = pieceNodes_;
+        auto join = [&](std::uint32_t node, std::uint32_t n) {
+            if (n == ~0u) return;
+            if (n < patches) {
+                deferredUnions_.push_back({node, n});
+            } else {
+                nodes.unite(node, n);
+            }
+        };
         const bool pinches = !topology_.pinchedCorners.empty();
-        for (std::uint32_t p : dirty) {
+        for (std::uint32_t p : dirty_) {
             for (std::uint32_t i = topology_.patchBegin[p]; i < topology_.patchBegin[p + 1]; ++i) {
                 const std::uint32_t node = slotNode_[slotOffset_[p] + (i - topology_.patchBegin[p])];
                 if (node == ~0u || node < slotBase) continue;  // replaced or local
                 const std::uint32_t t = topology_.patchTriangles[i];
                 for (int k = 0; k < 3; ++k) {
                     const std::uint32_t m = topology_.neighbours[3 * std::size_t{t} + k];
-                    if (m == ~0u) continue;
-                    const std::uint32_t n = nodeOf(m);
-                    if (n != ~0u) nodes.unite(node, n);
+                    if (m != ~0u) join(node, nodeOf(m));
                 }
                 if (!pinches || topology_.pinchedCorners[t] == 0) continue;
                 for (int k = 0; k < 3; ++k) {
-                    if ((topology_.pinchedCorners[t] >> k) & 1u) uniteAround(refined_.welded(input_.indices[3 * std::size_t{t} + k]), node);
+                    if (((topology_.pinchedCorners[t] >> k) & 1u) == 0) continue;
+                    const std::uint32_t w = refined_.welded(input_.indices[3 * std::size_t{t} + k]);
+                    for (std::uint32_t a = topology_.aroundBegin[w]; a < topology_.aroundBegin[w + 1]; ++a) join(node, nodeOf(topology_.around[a]));
                 }
             }
         }
-        dirty_ = std::move(dirty);
     }
 
     // The rest of the labels, once the fans are split: the local triangles
@@ -1073,6 +1102,7 @@ private:
         const std::uint32_t slotBase = patches + localCount_;
         const auto slots = static_cast<std::uint32_t>(slotNode_.size());
         detail::UnionFind& nodes = pieceNodes_;
+        for (const auto& [a, b] : deferredUnions_) nodes.unite(a, b);
         uniteLocalTriangles(nodes, patches);
         // One piece per set; its triangles: clean patches whole, local and dirty-patch triangles one each.
         pieceOfNode_.assign(slotBase + slots, ~0u);
@@ -1562,6 +1592,7 @@ private:
     std::vector<std::uint32_t> dirty_;            // the dirty patches, increasing
     detail::UnionFind fanCorners_;                // splitFans: the loop triangles' corners
     detail::UnionFind pieceNodes_;                // the labels: the pieces' nodes
+    std::vector<std::array<std::uint32_t, 2>> deferredUnions_;  // (dirty triangle's node, clean patch) joins
     std::vector<std::uint64_t> sortScratch_;      // radixSort's
 };
 
