@@ -14,10 +14,11 @@ namespace freecut::detail {
 
 namespace {
 
-/// How long the helper keeps looking for work before it sleeps: a cut hands
-/// over work in bursts (candidates, crossings, caps, pieces, seam checks)
-/// tens of microseconds apart, and waking a sleeping thread costs 8-50 us on
-/// the 2-core bench machine, as long as a burst's tasks.
+/// How long the helper keeps looking for work before it sleeps, and a
+/// group's caller for the helper's last task: a cut hands over work in
+/// bursts (candidates, crossings, caps, pieces, seam checks) tens of
+/// microseconds apart, and waking a sleeping thread costs 8-50 us on the
+/// 2-core bench machine, as long as a burst's tasks.
 constexpr std::chrono::microseconds kSpinBeforeSleep{200};
 
 }  // namespace
@@ -73,6 +74,15 @@ public:
             std::exception_ptr error = runTask(task);
             lock.lock();
             if (error && !group.error_) group.error_ = error;
+        }
+        // The helper's last task of the group usually ends within a few
+        // microseconds; sleeping on finished_ would cost a wake (8-50 us
+        // here), so the caller looks again for a while first.
+        const auto until = std::chrono::steady_clock::now() + kSpinBeforeSleep;
+        while (group.running_ != 0 && std::chrono::steady_clock::now() <= until) {
+            lock.unlock();
+            std::this_thread::yield();
+            lock.lock();
         }
         finished_.wait(lock, [&] { return group.running_ == 0; });
         group.tasks_.clear();
