@@ -656,108 +656,7 @@ bool touchesAlongEdge(const Mesh& mesh, const Welding& welding, const RuledSurfa
     return side[0] * side[1] > 0.0;
 }
 
-// Removes a straight chord that repeats another's end nodes: a cut running
-// along a mesh edge is seen by both triangles of that edge, and a triangle
-// seen edge-on can pair the same two events both ways (one of the two is
-// kept, unless the surface only touches the mesh along that edge: then both
-// go, see cut_paths.h). Two straight chords of different triangles joining
-// the same two nodes, not both vertices, are both removed: two triangles
-// share at most one edge, so both nodes lie on that edge and the chords run
-// along it; keeping one would leave an open path, keeping both a two-node
-// loop whose cap has no area.
-// `snappedIndex`: the tracer's welded id -> index in paths.snappedVertices.
-void dropRepeatedChords(const Mesh& mesh, const Welding& welding, const RuledSurface& surface,
-                        const std::unordered_map<std::uint32_t, std::size_t>& snappedIndex, CutPaths& paths) {
-    std::vector<std::uint8_t> keep;
-    // A group of straight chords joining the same two nodes, in chord order:
-    // its first is the chord the rule keeps or drops.
-    auto ruleOn = [&](const std::uint32_t* group, std::size_t count) {
-        if (count < 2) return;
-        if (keep.empty()) keep.assign(paths.chords.size(), 1);
-        const std::uint32_t first = group[0];
-        const TriangleChord& kept = paths.chords[first];
-        const bool alongEdge = kept.start.kind == PathNode::Kind::Vertex && kept.end.kind == PathNode::Kind::Vertex;
-        for (std::size_t j = 1; j < count; ++j) {
-            const std::uint32_t c = group[j];
-            const bool sameTriangle = kept.triangle == paths.chords[c].triangle;
-            if (alongEdge && !sameTriangle && keep[first] != 0 &&
-                touchesAlongEdge(mesh, welding, surface, paths, snappedIndex, kept, paths.chords[c])) {
-                keep[first] = keep[c] = 0;
-                continue;
-            }
-            if (alongEdge || sameTriangle) {
-                keep[c] = 0;
-            } else if (keep[first] != 0) {
-                keep[first] = keep[c] = 0;
-            }
-        }
-    };
-    // Chords of a group share both end nodes. When one is an edge crossing
-    // (an Edge key is below every Vertex key, so it is the lower), the group
-    // is among that crossing's straight chords, which are at most two but
-    // where the cut grazes the edge: found by crossing index. The rest (two
-    // vertex nodes, or a crowded crossing) are grouped by sorting their keys,
-    // then index: no allocation per chord.
-    struct Straight {
-        std::uint64_t low, high;
-        std::uint32_t chord;
-        bool operator<(const Straight& o) const {
-            return low != o.low ? low < o.low : high != o.high ? high < o.high : chord < o.chord;
-        }
-    };
-    constexpr std::uint32_t kNone = ~0u, kCrowded = ~0u - 1;  // kCrowded as the second: three chords or more
-    std::vector<std::array<std::uint32_t, 2>> atCrossing(paths.crossings.size(), {kNone, kNone});
-    auto keysOf = [&](const TriangleChord& chord) {
-        const std::uint64_t a = nodeKey(chord.start), b = nodeKey(chord.end);
-        return std::pair{std::min(a, b), std::max(a, b)};
-    };
-    auto crossingOf = [&](std::uint64_t low) -> std::int64_t {
-        return (low >> 32) == static_cast<std::uint64_t>(PathNode::Kind::Edge) ? static_cast<std::int64_t>(low) : -1;
-    };
-    auto straightChord = [&](std::uint32_t c) { return paths.chords[c].interiorBegin == paths.chords[c].interiorEnd; };
-    for (std::uint32_t c = 0; c < paths.chords.size(); ++c) {
-        if (!straightChord(c)) continue;
-        const std::int64_t x = crossingOf(keysOf(paths.chords[c]).first);
-        if (x < 0) continue;
-        std::array<std::uint32_t, 2>& pair = atCrossing[static_cast<std::size_t>(x)];
-        if (pair[0] == kNone) {
-            pair[0] = c;
-        } else if (pair[1] == kNone) {
-            pair[1] = c;
-        } else {
-            pair[1] = kCrowded;
-        }
-    }
-    for (const std::array<std::uint32_t, 2>& pair : atCrossing) {
-        if (pair[1] == kNone || pair[1] == kCrowded) continue;
-        if (keysOf(paths.chords[pair[0]]) == keysOf(paths.chords[pair[1]])) ruleOn(pair.data(), 2);
-    }
-    std::vector<Straight> sorted;
-    for (std::uint32_t c = 0; c < paths.chords.size(); ++c) {
-        if (!straightChord(c)) continue;
-        const auto [low, high] = keysOf(paths.chords[c]);
-        const std::int64_t x = crossingOf(low);
-        if (x < 0 || atCrossing[static_cast<std::size_t>(x)][1] == kCrowded) sorted.push_back({low, high, c});
-    }
-    std::sort(sorted.begin(), sorted.end());
-    std::vector<std::uint32_t> group;
-    for (std::size_t i = 0; i < sorted.size();) {
-        group.clear();
-        std::size_t end = i;
-        for (; end < sorted.size() && sorted[end].low == sorted[i].low && sorted[end].high == sorted[i].high; ++end)
-            group.push_back(sorted[end].chord);
-        ruleOn(group.data(), group.size());
-        i = end;
-    }
-    if (keep.empty()) return;
-    std::size_t out = 0;
-    for (std::size_t c = 0; c < paths.chords.size(); ++c) {
-        if (keep[c] != 0) paths.chords[out++] = paths.chords[c];
-    }
-    paths.chords.resize(out);
-}
-
-// The chords at each end node, for chainLoops: an edge crossing (most nodes)
+// The chords at each end node, for dropRepeatedChords and chainLoops: an edge crossing (most nodes)
 // is met by at most two chords, each from one of its edge's triangles, so
 // they are looked up by crossing index; the rest (vertex nodes, and the rare
 // crossing a triangle's chords both end at, the cut grazing its edge) in a
@@ -793,6 +692,15 @@ public:
         return true;
     }
 
+    /// The chords at edge crossing x when it has exactly two (lower first), else {kNone, kNone}.
+    [[nodiscard]] std::array<std::uint32_t, 2> pairAt(std::uint32_t x) const {
+        return atCrossing_[x][1] != kNone ? atCrossing_[x] : std::array<std::uint32_t, 2>{kNone, kNone};
+    }
+    /// Whether edge crossing x, which some chord ends at, has more than two (its chords are in the sorted list).
+    [[nodiscard]] bool crowded(std::uint32_t x) const { return atCrossing_[x][0] == kNone; }
+
+    static constexpr std::uint32_t kNone = ~0u;
+
     /// The lowest chord at `node` not yet used; `current` when there is none.
     [[nodiscard]] std::uint32_t nextUnused(const PathNode& node, const std::vector<bool>& used, std::uint32_t current) const {
         if (node.kind == PathNode::Kind::Edge && atCrossing_[node.id][0] != kNone) {
@@ -810,7 +718,6 @@ public:
     }
 
 private:
-    static constexpr std::uint32_t kNone = ~0u;
 
     void add(const PathNode& node, std::uint32_t chord) {
         if (node.kind != PathNode::Kind::Edge) {
@@ -834,10 +741,102 @@ private:
     std::unordered_set<std::uint32_t> crowdedSeen_;
 };
 
+// Removes a straight chord that repeats another's end nodes: a cut running
+// along a mesh edge is seen by both triangles of that edge, and a triangle
+// seen edge-on can pair the same two events both ways (one of the two is
+// kept, unless the surface only touches the mesh along that edge: then both
+// go, see cut_paths.h). Two straight chords of different triangles joining
+// the same two nodes, not both vertices, are both removed: two triangles
+// share at most one edge, so both nodes lie on that edge and the chords run
+// along it; keeping one would leave an open path, keeping both a two-node
+// loop whose cap has no area.
+// `snappedIndex`: the tracer's welded id -> index in paths.snappedVertices;
+// `chordsAt`: the chords' end nodes. Returns whether any chord was dropped
+// (chordsAt is then out of date).
+bool dropRepeatedChords(const Mesh& mesh, const Welding& welding, const RuledSurface& surface,
+                        const std::unordered_map<std::uint32_t, std::size_t>& snappedIndex, const ChordsAtNodes& chordsAt,
+                        CutPaths& paths) {
+    std::vector<std::uint8_t> keep;
+    // A group of straight chords joining the same two nodes, in chord order:
+    // its first is the chord the rule keeps or drops.
+    auto ruleOn = [&](const std::uint32_t* group, std::size_t count) {
+        if (count < 2) return;
+        if (keep.empty()) keep.assign(paths.chords.size(), 1);
+        const std::uint32_t first = group[0];
+        const TriangleChord& kept = paths.chords[first];
+        const bool alongEdge = kept.start.kind == PathNode::Kind::Vertex && kept.end.kind == PathNode::Kind::Vertex;
+        for (std::size_t j = 1; j < count; ++j) {
+            const std::uint32_t c = group[j];
+            const bool sameTriangle = kept.triangle == paths.chords[c].triangle;
+            if (alongEdge && !sameTriangle && keep[first] != 0 &&
+                touchesAlongEdge(mesh, welding, surface, paths, snappedIndex, kept, paths.chords[c])) {
+                keep[first] = keep[c] = 0;
+                continue;
+            }
+            if (alongEdge || sameTriangle) {
+                keep[c] = 0;
+            } else if (keep[first] != 0) {
+                keep[first] = keep[c] = 0;
+            }
+        }
+    };
+    // Chords of a group share both end nodes. When one is an edge crossing
+    // (an Edge key is below every Vertex key, so it is the lower), the group
+    // is among that crossing's chords, which are at most two but where the
+    // cut grazes the edge: found by crossing index, at the lower node only.
+    // The rest (two vertex nodes, or a crowded crossing) are grouped by
+    // sorting their keys, then index: no allocation per chord.
+    struct Straight {
+        std::uint64_t low, high;
+        std::uint32_t chord;
+        bool operator<(const Straight& o) const {
+            return low != o.low ? low < o.low : high != o.high ? high < o.high : chord < o.chord;
+        }
+    };
+    auto keysOf = [&](const TriangleChord& chord) {
+        const std::uint64_t a = nodeKey(chord.start), b = nodeKey(chord.end);
+        return std::pair{std::min(a, b), std::max(a, b)};
+    };
+    auto crossingOf = [&](std::uint64_t low) -> std::int64_t {
+        return (low >> 32) == static_cast<std::uint64_t>(PathNode::Kind::Edge) ? static_cast<std::int64_t>(low) : -1;
+    };
+    auto straightChord = [&](std::uint32_t c) { return paths.chords[c].interiorBegin == paths.chords[c].interiorEnd; };
+    for (std::uint32_t x = 0; x < paths.crossings.size(); ++x) {
+        const std::array<std::uint32_t, 2> pair = chordsAt.pairAt(x);
+        if (pair[1] == ChordsAtNodes::kNone || !straightChord(pair[0]) || !straightChord(pair[1])) continue;
+        const auto keys = keysOf(paths.chords[pair[0]]);
+        if (crossingOf(keys.first) == std::int64_t{x} && keys == keysOf(paths.chords[pair[1]])) ruleOn(pair.data(), 2);
+    }
+    std::vector<Straight> sorted;
+    for (std::uint32_t c = 0; c < paths.chords.size(); ++c) {
+        if (!straightChord(c)) continue;
+        const auto [low, high] = keysOf(paths.chords[c]);
+        const std::int64_t x = crossingOf(low);
+        if (x < 0 || chordsAt.crowded(static_cast<std::uint32_t>(x))) sorted.push_back({low, high, c});
+    }
+    std::sort(sorted.begin(), sorted.end());
+    std::vector<std::uint32_t> group;
+    for (std::size_t i = 0; i < sorted.size();) {
+        group.clear();
+        std::size_t end = i;
+        for (; end < sorted.size() && sorted[end].low == sorted[i].low && sorted[end].high == sorted[i].high; ++end)
+            group.push_back(sorted[end].chord);
+        ruleOn(group.data(), group.size());
+        i = end;
+    }
+    if (keep.empty()) return false;
+    std::size_t out = 0;
+    for (std::size_t c = 0; c < paths.chords.size(); ++c) {
+        if (keep[c] != 0) paths.chords[out++] = paths.chords[c];
+    }
+    paths.chords.resize(out);
+    return true;
+}
+
 // Chains chords into closed loops through their shared end nodes. Every end
 // node must be shared by an even number of chords, else the path is open.
-void chainLoops(CutPaths& paths) {
-    const ChordsAtNodes chordsAt(paths);
+// `chordsAt`: the chords' end nodes.
+void chainLoops(CutPaths& paths, const ChordsAtNodes& chordsAt) {
     if (!chordsAt.evenEverywhere()) {
         paths.status = CutPathStatus::OpenPath;
         return;
@@ -944,12 +943,14 @@ CutPaths traceCutPaths(const Mesh& mesh, const Welding& welding, const Candidate
     const std::unordered_map<std::uint32_t, std::size_t> snappedIndex =
         traceTriangles(mesh, welding, candidates, surface, options, table, paths);
     if (paths.status != CutPathStatus::Ok) return paths;
-    dropRepeatedChords(mesh, welding, surface, snappedIndex, paths);
+    // One table of the chords' end nodes for both: rebuilt only if a chord was dropped.
+    ChordsAtNodes chordsAt(paths);
+    if (dropRepeatedChords(mesh, welding, surface, snappedIndex, chordsAt, paths)) chordsAt = ChordsAtNodes(paths);
     if (paths.chords.empty()) {
         paths.status = CutPathStatus::NoCrossing;
         return paths;
     }
-    chainLoops(paths);
+    chainLoops(paths, chordsAt);
     // The reserve is a bound over every candidate (often 3x what a cut
     // uses) and the paths live through the whole cut: 0.2x the knot's mesh.
     shrinkIfWasteful(paths.crossings);
