@@ -109,14 +109,13 @@ public:
     /// added to `waitedMs`.
     CapMeshSide wait(double& waitedMs) {
         const Clock::time_point start = Clock::now();
-        while (detail::runQueuedTask()) {
-        }
-        std::unique_lock<std::mutex> lock(mutex_);
-        while (state_ == State::Waiting) {
-            lock.unlock();
-            const bool helped = detail::runQueuedTask();
+        std::unique_lock<std::mutex> lock(mutex_, std::defer_lock);
+        for (;;) {
+            if (detail::runQueuedTask()) continue;
             lock.lock();
-            if (!helped) changed_.wait_for(lock, kHandoffPoll, [this] { return state_ != State::Waiting; });
+            if (state_ != State::Waiting) break;
+            changed_.wait_for(lock, kHandoffPoll, [this] { return state_ != State::Waiting; });
+            lock.unlock();
         }
         waitedMs += millisecondsSince(start);
         if (state_ != State::Given) return {};

@@ -939,7 +939,7 @@ private:
     // each id's first local triangle (a sort of their corners by id cost
     // bunny-8k 0.35 M instructions); at an input vertex off the loops, the
     // first is also joined with every triangle around it.
-    void uniteLocalTriangles(detail::UnionFind& nodes, std::uint32_t patches) {
+    void uniteLocalTriangles(detail::UnionFind& nodes, std::uint32_t patches) const {
         std::vector<std::uint32_t> firstAt(topologyCount_, ~0u);
         std::size_t next = inputLoopTriangles_;  // the new triangles are visited in the order loopTriangles_ has them
         for (std::uint32_t local = 0; local < localCount_; ++local) {
@@ -954,7 +954,7 @@ private:
                     continue;
                 }
                 first = node;
-                if (id < inputWelded_ && !onLoop_[id]) uniteAround(id, node);
+                if (id < inputWelded_ && !onLoop_[id]) forEachNodeAround(id, [&](std::uint32_t n) { nodes.unite(node, n); });
             }
         }
     }
@@ -970,11 +970,12 @@ private:
 
     [[nodiscard]] std::uint32_t patchCount() const { return static_cast<std::uint32_t>(topology_.patchBegin.size() - 1); }
 
-    // Joins `node` with every triangle around input vertex w that is not replaced.
-    void uniteAround(std::uint32_t w, std::uint32_t node) {
+    // `join(n)` for the node of every triangle around input vertex w that is not replaced.
+    template <typename Join>
+    void forEachNodeAround(std::uint32_t w, const Join& join) const {
         for (std::uint32_t k = topology_.aroundBegin[w]; k < topology_.aroundBegin[w + 1]; ++k) {
             const std::uint32_t n = nodeOf(topology_.around[k]);
-            if (n != ~0u) pieceNodes_.unite(node, n);
+            if (n != ~0u) join(n);
         }
     }
 
@@ -1068,7 +1069,6 @@ private:
         const std::uint32_t slotBase = patches + localCount_;
         detail::UnionFind& nodes = pieceNodes_;
         auto join = [&](std::uint32_t node, std::uint32_t n) {
-            if (n == ~0u) return;
             if (n < patches) {
                 deferredUnions_.push_back({node, n});
             } else {
@@ -1083,13 +1083,14 @@ private:
                 const std::uint32_t t = topology_.patchTriangles[i];
                 for (int k = 0; k < 3; ++k) {
                     const std::uint32_t m = topology_.neighbours[3 * std::size_t{t} + k];
-                    if (m != ~0u) join(node, nodeOf(m));
+                    if (m == ~0u) continue;
+                    const std::uint32_t n = nodeOf(m);
+                    if (n != ~0u) join(node, n);
                 }
                 if (!pinches || topology_.pinchedCorners[t] == 0) continue;
                 for (int k = 0; k < 3; ++k) {
                     if (((topology_.pinchedCorners[t] >> k) & 1u) == 0) continue;
-                    const std::uint32_t w = refined_.welded(input_.indices[3 * std::size_t{t} + k]);
-                    for (std::uint32_t a = topology_.aroundBegin[w]; a < topology_.aroundBegin[w + 1]; ++a) join(node, nodeOf(topology_.around[a]));
+                    forEachNodeAround(refined_.welded(input_.indices[3 * std::size_t{t} + k]), [&](std::uint32_t n) { join(node, n); });
                 }
             }
         }
