@@ -102,20 +102,22 @@ public:
         }
         changed_.notify_all();
     }
-    /// Runs the tasks queued so far, then blocks until given or cancelled,
-    /// running queued tasks meanwhile: the split's queued work is on the
-    /// cut's path, the rest of the caps is not (the merge needs them only
-    /// after the split). The milliseconds it took (those tasks included) are
-    /// added to `waitedMs`.
+    /// Blocks until given or cancelled, running the split's queued tasks
+    /// while it waits: the split's queued work is on the cut's path, the
+    /// rest of the caps is not (the merge needs them only after the split).
+    /// Once given it takes no more of them: the split runs its own, in its
+    /// warm cache (in a traced bunny-8k cut the dirty-patch joins took 112 us
+    /// here against 45 us on the split's thread, which then sat waiting for
+    /// them 86 us), and the caps go on at once. The milliseconds it took
+    /// (those tasks included) are added to `waitedMs`.
     CapMeshSide wait(double& waitedMs) {
         const Clock::time_point start = Clock::now();
-        std::unique_lock<std::mutex> lock(mutex_, std::defer_lock);
-        for (;;) {
-            if (detail::runQueuedTask()) continue;
-            lock.lock();
-            if (state_ != State::Waiting) break;
-            changed_.wait_for(lock, kHandoffPoll, [this] { return state_ != State::Waiting; });
+        std::unique_lock<std::mutex> lock(mutex_);
+        while (state_ == State::Waiting) {
             lock.unlock();
+            const bool ran = detail::runQueuedTask();
+            lock.lock();
+            if (!ran) changed_.wait_for(lock, kHandoffPoll, [this] { return state_ != State::Waiting; });
         }
         waitedMs += millisecondsSince(start);
         if (state_ != State::Given) return {};
