@@ -893,11 +893,15 @@ std::vector<std::uint32_t> LoopGeometry::offsets() const {
 
 LoopGeometry loopGeometry(const CutPaths& paths) {
     LoopGeometry geometry;
+    geometry.points.reserve(paths.loops.size());
+    geometry.parameters.reserve(paths.loops.size());
     std::unordered_map<std::uint32_t, std::size_t> snapped;
     for (std::size_t i = 0; i < paths.snappedVertices.size(); ++i) snapped.emplace(paths.snappedVertices[i], i);
     for (const CutLoopNodes& loop : paths.loops) {
         std::vector<glm::dvec3>& world = geometry.points.emplace_back();
         std::vector<glm::dvec2>& uv = geometry.parameters.emplace_back();
+        world.reserve(loop.nodes.size());
+        uv.reserve(loop.nodes.size());
         for (const PathNode& node : loop.nodes) {
             if (node.kind == PathNode::Kind::Edge) {
                 const LineHit& hit = paths.crossings[node.id].hit;

@@ -194,7 +194,8 @@ public:
             c = end;
         }
         // Keys are unique: the intersection stage crosses each edge once, into one range.
-        std::sort(ranges_.begin(), ranges_.end(), [](const Range& x, const Range& y) { return x.key < y.key; });
+        std::vector<Range> scratch;
+        detail::radixSort(ranges_, scratch, [](const Range& r) { return r.key; });
     }
     [[nodiscard]] std::pair<std::uint32_t, std::uint32_t> find(std::uint32_t a, std::uint32_t b) const {
         const std::uint64_t key = pairKey(a, b);
