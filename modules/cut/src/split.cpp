@@ -833,19 +833,21 @@ private:
     }
 
     void collectFanEdges() {
-        // Counted first: sized exactly, not by doubling.
-        auto touchesLoop = [&](std::uint32_t local, int k) {
-            return onLoop_[weldedAtLoop(local, k)] || onLoop_[weldedAtLoop(local, (k + 1) % 3)];
-        };
-        std::size_t count = 0;
+        // Each loop triangle's welded corners and their loop flags read once
+        // (an edge is a fan edge when either end is on a loop); at most three
+        // edges a triangle, reserved so rather than counted in a pass first.
+        fanEdges_.reserve(3 * loopTriangles_.size());
         for (std::uint32_t local = 0; local < loopTriangles_.size(); ++local) {
-            for (int k = 0; k < 3; ++k) count += touchesLoop(local, k) ? 1 : 0;
-        }
-        fanEdges_.reserve(count);
-        for (std::uint32_t local = 0; local < loopTriangles_.size(); ++local) {
+            std::array<std::uint32_t, 3> welded{};
+            std::array<bool, 3> onLoop{};
             for (int k = 0; k < 3; ++k) {
-                if (!touchesLoop(local, k)) continue;
-                const std::uint32_t a = weldedAtLoop(local, k), b = weldedAtLoop(local, (k + 1) % 3);
+                welded[k] = weldedAtLoop(local, k);
+                onLoop[k] = onLoop_[welded[k]] != 0;
+            }
+            for (int k = 0; k < 3; ++k) {
+                const int k1 = k == 2 ? 0 : k + 1;
+                if (!onLoop[k] && !onLoop[k1]) continue;
+                const std::uint32_t a = welded[k], b = welded[k1];
                 fanEdges_.push_back({pairKey(a, b), local, static_cast<std::uint8_t>(k), static_cast<std::uint8_t>(a < b ? 1 : 0)});
             }
         }
