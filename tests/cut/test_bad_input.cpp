@@ -66,6 +66,29 @@ TEST(BadInput, HugeAndTinySweepDirectionsCut) {
     }
 }
 
+// Found by fuzz_cut (its input is tests/fuzz/corpus/cut/timeout-stroke-along-the-sweep):
+// a freeform world stroke whose points run along its sweep direction (almost
+// all x), so that seen along the sweep its curve is 1e-13 across. The fit's
+// check for loops halved every piece of that curve to the full depth (its
+// rounding-level tangents all "turn") and compared the 65,827 points
+// pairwise: 10 s in Release, minutes under the sanitizers. The check halves
+// no piece below 1/65536 of its spacing now, and the stroke, which sweeps
+// past the sphere, is refused. (The fuzz replay holds the time: its timeout
+// is 10 s; the tests assert no times.)
+TEST(BadInput, StrokeAlongItsSweepDirectionIsRefused) {
+    Stroke stroke;
+    stroke.kind = Stroke::Kind::World;
+    stroke.world.direction = {-0x1.7e31939393938p+1023, -0x1.622efbc895623p-3, -1.0};
+    stroke.world.mode = StrokeMode::Freeform;
+    stroke.world.interpolate = false;
+    stroke.world.curve = {{-0x1.babababababacp+0, -0x1.bababababba5p+0, 3.0},
+                          {0x1.09f58ffb0a8a8p-1, -0x1.babababababacp+0, 3.0},
+                          {-0x1.bababababa84cp+0, -0x1.bababababab6p+0, 3.0},
+                          {3.0, -0x1.babababababacp+0, 3.0},
+                          {-0x1.babababababacp+0, -0x1.babababababacp+0, 3.0}};
+    expectRefused(test::makeIcosphere(1.0, 2), stroke, CutStatus::MissesMesh);
+}
+
 TEST(BadInput, EmptyMeshIsEmptyMesh) {
     expectRefused(Mesh{}, planeAtX(0.3), CutStatus::EmptyMesh);
 }

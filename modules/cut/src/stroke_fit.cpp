@@ -798,6 +798,13 @@ constexpr double kMaxCrossingCheckSegments = 8.0 * static_cast<double>(kMaxSampl
 /// is halved up to this many times: 1/65536 of a piece, far below the
 /// smallest loop seen (1/45 of one).
 constexpr int kMaxFoldSubdivisions = 16;
+/// Nor is a piece shorter than this fraction of the check's spacing halved
+/// (the depth's resolution on a piece of that spacing): below it a span's
+/// tangent can be rounding alone. A stroke drawn along the sweep direction
+/// projects to a curve 1e-13 across whose every piece "turns": halved to
+/// the full depth, it made 65,827 points, and the crossing check over them
+/// took 10 s (fuzz_cut, tests/fuzz/corpus/cut/timeout-stroke-along-the-sweep).
+constexpr double kFinestFoldPiece = 1.0 / 65536.0;
 
 /// The plane across the sweep direction, where crossings of the curve are
 /// crossings of its ruled surface.
@@ -840,6 +847,11 @@ struct PlanarSpan {
     /// tangent is a quadratic whose Bezier points over [a, b] are h0, h1, h2,
     /// and it stays in their cone, so pairwise acute is enough. Such a piece
     /// cannot loop, and a chord stands for it in the crossing check.
+    /// At least the length of the piece [a, b]: the tangent's largest size on [0, 1] times b - a.
+    [[nodiscard]] double lengthBound(double a, double b) const {
+        return (glm::length(c[1]) + 2.0 * glm::length(c[2]) + 3.0 * glm::length(c[3])) * (b - a);
+    }
+
     [[nodiscard]] bool turnsLittle(double a, double b) const {
         const glm::dvec2 h0 = tangent(a), h2 = tangent(b), h1 = h0 + 0.5 * (b - a) * bend(a);
         return glm::dot(h0, h1) > 0.0 && glm::dot(h1, h2) > 0.0 && glm::dot(h0, h2) > 0.0;
@@ -853,14 +865,16 @@ struct PlanarPolyline {
 };
 
 /// Appends the start of piece [a, b] of a span on [u0, u1], halving a piece
-/// whose tangent turns by 90 degrees or more (up to `depth` times): near a
-/// cusp, a loop far smaller than the spacing (soak: 0.03 px across between
-/// samples 1.4 px apart) then still gets points inside it.
-void appendPiece(const PlanarSpan& span, double u0, double u1, double a, double b, int depth, PlanarPolyline& line) {
-    if (depth > 0 && !span.turnsLittle(a, b)) {
+/// whose tangent turns by 90 degrees or more (up to `depth` times, and not
+/// below `finest` long): near a cusp, a loop far smaller than the spacing
+/// (soak: 0.03 px across between samples 1.4 px apart) then still gets
+/// points inside it.
+void appendPiece(const PlanarSpan& span, double u0, double u1, double a, double b, int depth, double finest,
+                 PlanarPolyline& line) {
+    if (depth > 0 && span.lengthBound(a, b) > finest && !span.turnsLittle(a, b)) {
         const double middle = 0.5 * (a + b);
-        appendPiece(span, u0, u1, a, middle, depth - 1, line);
-        appendPiece(span, u0, u1, middle, b, depth - 1, line);
+        appendPiece(span, u0, u1, a, middle, depth - 1, finest, line);
+        appendPiece(span, u0, u1, middle, b, depth - 1, finest, line);
         return;
     }
     line.points.push_back(span.point(a));
@@ -891,7 +905,8 @@ std::vector<CurveCrossing> curveCrossings(const BSpline& curve, const SweepView&
     for (std::size_t i = 0; i < spans.size(); ++i) {
         const double pieces = std::max(1.0, std::ceil(polygonLength[i] / spacing));
         for (double k = 0.0; k < pieces; k += 1.0) {
-            appendPiece(planar[i], spans[i].u0, spans[i].u1, k / pieces, (k + 1.0) / pieces, kMaxFoldSubdivisions, line);
+            appendPiece(planar[i], spans[i].u0, spans[i].u1, k / pieces, (k + 1.0) / pieces, kMaxFoldSubdivisions,
+                        kFinestFoldPiece * spacing, line);
         }
     }
     line.points.push_back(view(evaluate(curve, domainEnd(curve))));
