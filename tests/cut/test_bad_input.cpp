@@ -89,6 +89,33 @@ TEST(BadInput, StrokeAlongItsSweepDirectionIsRefused) {
     expectRefused(test::makeIcosphere(1.0, 2), stroke, CutStatus::MissesMesh);
 }
 
+// Found by fuzz_cut (its input is tests/fuzz/corpus/cut/crash-crossing-at-the-curve-end):
+// a screen stroke that runs down and back up over itself. The fit's loop
+// check found a crossing whose position along its polyline rounded to the
+// very end of the last segment, and read the parameter one past the last
+// (AddressSanitizer: heap-buffer-overflow); such a position is now that
+// segment's end. The stroke lies left of the viewport and is refused.
+TEST(BadInput, StrokeDoublingBackToItsEndIsRefused) {
+    Stroke stroke;
+    stroke.kind = Stroke::Kind::Screen;
+    Camera& camera = stroke.screen.camera;
+    camera.projection = Projection::Perspective;
+    camera.eye = {0x1.5d5d5d5d5d5d4p-3, 0x1.5d5d5d5d5d5d4p-3, 0x1.2babab014e40ap+2};
+    camera.up = {0.0, 1.0, 0.0};
+    camera.viewport = {800.0, 600.0};
+    camera.orthoHeight = 0x1.2242078787879p+1;
+    camera.fovYDeg = 0x1.169696969696ap+5;
+    stroke.screen.mode = StrokeMode::Freeform;
+    stroke.screen.interpolate = false;
+    stroke.screen.tolerancePx = 0x1.da0d4073a6dap-1;
+    stroke.screen.points = {{-0x1.c3c3c3c3c3c8p+1, -0x1.6ef91e0f7f0fp+5},
+                            {-0x1.c3c3c3c3c3c8p+1, -0x1.6f0f0f0f0f0fp+5},
+                            {-0x1.c3c3c3c3c3c8p+1, -0x1.a04f07bf87878p+6},
+                            {-0x1.c3e5b6312148p+1, -0x1.6f0f0f0f0f0fp+5},
+                            {-0x1.c3c3c3c3c3c8p+1, -0x1.6f0f0f0f0f0fp+5}};
+    expectRefused(test::makeBox(glm::dvec3(-1.0), glm::dvec3(1.0), 2), stroke, CutStatus::MissesMesh);
+}
+
 TEST(BadInput, EmptyMeshIsEmptyMesh) {
     expectRefused(Mesh{}, planeAtX(0.3), CutStatus::EmptyMesh);
 }

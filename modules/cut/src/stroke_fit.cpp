@@ -911,8 +911,12 @@ std::vector<CurveCrossing> curveCrossings(const BSpline& curve, const SweepView&
     }
     line.points.push_back(view(evaluate(curve, domainEnd(curve))));
     line.parameters.push_back(domainEnd(curve));
+    // A position is a segment and the fraction along it; one at the very end
+    // of the last segment (a fraction that rounds to 1, or a sum that rounds
+    // up to the next whole number) is that segment's end, not a segment past
+    // the polyline (fuzz_cut: a read past the parameters).
     const auto parameterAt = [&](double position) {
-        const auto i = static_cast<std::size_t>(position);
+        const std::size_t i = std::min(static_cast<std::size_t>(position), line.parameters.size() - 2);
         return line.parameters[i] + (position - static_cast<double>(i)) * (line.parameters[i + 1] - line.parameters[i]);
     };
     std::vector<CurveCrossing> crossings;
