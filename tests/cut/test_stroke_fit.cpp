@@ -1,9 +1,9 @@
 // Stroke fitting: approximation within tolerance (checked by an independent
-// point-to-curve distance), exact interpolation, knot growth, caps, special
-// inputs and speed.
+// point-to-curve distance), exact interpolation, knot growth, caps and special
+// inputs. The fit's time is the bench's "ruled surface" column (tools/slicebench),
+// not a test's: tests assert no times.
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -376,27 +376,6 @@ TEST(StrokeFit, CrossingsAreSeenAlongTheSweepDirection) {
     const CurveFitResult swept = fitCubicBSpline(points, 1.0, false, flipped);
     EXPECT_EQ(screen.curve.knots, swept.curve.knots);
     EXPECT_EQ(screen.curve.control, swept.curve.control);
-}
-
-TEST(StrokeFit, TwoHundredPointStrokeIsFast) {
-    const Points stroke = noisySine(200, 0.5);
-    constexpr int kRuns = 51;
-    std::vector<double> milliseconds;
-    std::size_t controls = 0;
-    for (int run = 0; run < kRuns; ++run) {
-        const auto start = std::chrono::steady_clock::now();
-        const CurveFitResult fit = fitCubicBSpline(stroke, 1.0, false);
-        const auto end = std::chrono::steady_clock::now();
-        milliseconds.push_back(std::chrono::duration<double, std::milli>(end - start).count());
-        controls = fit.curve.control.size();
-    }
-    std::nth_element(milliseconds.begin(), milliseconds.begin() + kRuns / 2, milliseconds.end());
-    const double median = milliseconds[kRuns / 2];
-    std::printf("fit of a 200-point stroke at 1 px: %.3f ms median, %zu control points\n", median, controls);
-    RecordProperty("fit_200_points_ms", std::to_string(median));
-    // The target is well under 1 ms in Release; the bound leaves room for
-    // debug and sanitizer builds and busy machines.
-    EXPECT_LT(median, 25.0);
 }
 
 }  // namespace
