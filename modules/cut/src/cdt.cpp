@@ -44,6 +44,7 @@ constexpr int kMaxHilbertLevels = 16;
 /// (bunny-8k, armadillo, dragon-100k: 4 beats 2 and 8 by 1-7%; 16 to 256 points first, within 1%).
 constexpr std::size_t kCoarsestRound = 64;
 constexpr std::size_t kRoundRatio = 4;
+static_assert((kRoundRatio & (kRoundRatio - 1)) == 0, "the rounds' steps are powers of two (masked, not divided)");
 /// Enough digits to tell apart any two distinct doubles in a message.
 constexpr int kMessageDigits = std::numeric_limits<double>::max_digits10;
 
@@ -347,7 +348,7 @@ private:
         for (std::size_t k = 0; k < n; k += step) order_.push_back(keyed_[k].point);
         for (; step > 1; step /= kRoundRatio)
             for (std::size_t k = 0; k < n; k += step / kRoundRatio)
-                if (k % step != 0) order_.push_back(keyed_[k].point);
+                if ((k & (step - 1)) != 0) order_.push_back(keyed_[k].point);  // k % step: a power of two
     }
 
     /// Position along the Hilbert curve through the hilbertSide_^2 cells (the classic quadrant walk:

@@ -283,7 +283,7 @@ public:
             // A cut along one of the triangle's own edges marks that edge but
             // does not subdivide the triangle.
             const bool straight = chord.interiorBegin == chord.interiorEnd;
-            const bool alongEdge = straight && (to == (from + 1) % ringSize_ || from == (to + 1) % ringSize_);
+            const bool alongEdge = straight && (to == ringAfter(from) || from == ringAfter(to));
             if (!alongEdge) s_.walkChords.push_back(chordCount());
             s_.chordBegin.push_back(static_cast<std::uint32_t>(s_.chordNodes.size()));
         }
@@ -360,6 +360,10 @@ private:
         ringSize_ = static_cast<int>(s_.nodes.size());
     }
 
+    // Ring node i's neighbours (i in [0, ringSize_)), without a division by the ring's size.
+    [[nodiscard]] int ringAfter(int i) const { return i + 1 == ringSize_ ? 0 : i + 1; }
+    [[nodiscard]] int ringBefore(int i) const { return i == 0 ? ringSize_ - 1 : i - 1; }
+
     int ringIndexOf(const PathNode& node) const {
         for (int i = 0; i < ringSize_; ++i) {
             if (s_.nodes[i].node == node) return i;
@@ -394,7 +398,7 @@ private:
         if (traceOneChord()) return true;
         std::vector<HalfEdge>& halfEdges = s_.halfEdges;
         halfEdges.clear();
-        for (int i = 0; i < ringSize_; ++i) halfEdges.push_back({i, (i + 1) % ringSize_});
+        for (int i = 0; i < ringSize_; ++i) halfEdges.push_back({i, ringAfter(i)});
         for (std::uint32_t c : s_.walkChords) {
             const int* chord = chordNodes(c);
             const std::ptrdiff_t n = chordNodes(c + 1) - chord;
@@ -450,9 +454,9 @@ private:
         if (from == to || from >= ringSize_ || to >= ringSize_) return false;
         // Whether the walk, reaching ring node `at` from the node before it, turns into the chord toward `next`.
         auto takesChord = [&](int at, int next) {
-            const glm::dvec2 back = s_.planar[(at + ringSize_ - 1) % ringSize_] - s_.planar[at];
+            const glm::dvec2 back = s_.planar[ringBefore(at)] - s_.planar[at];
             return turnFrom(back, s_.planar[next] - s_.planar[at], false)
-                .before(turnFrom(back, s_.planar[(at + 1) % ringSize_] - s_.planar[at], false));
+                .before(turnFrom(back, s_.planar[ringAfter(at)] - s_.planar[at], false));
         };
         const int lo = std::min(from, to), hi = std::max(from, to);
         const int afterLo = from == lo ? chord[1] : chord[n - 2];   // the chord's node next to lo
@@ -1479,7 +1483,7 @@ private:
             std::vector<glm::dvec3>& normals = boundary.loopSegmentNormals[l];
             normals.assign(n, glm::dvec3(0.0));
             for (std::size_t i = 0; i < n; ++i) {
-                const std::uint32_t wa = refined_.weldedOf(nodes[i]), wb = refined_.weldedOf(nodes[(i + 1) % n]);
+                const std::uint32_t wa = refined_.weldedOf(nodes[i]), wb = refined_.weldedOf(nodes[i + 1 == n ? 0 : i + 1]);
                 const auto [first, last] = segmentEdges(wa, wb);
                 for (const FanEdge* e = first; e != last; ++e) {
                     if (e->from() == wa) normals[i] = loopTriangleNormal(e->localTriangle);
@@ -1530,7 +1534,7 @@ private:
             std::array<std::int64_t, 2> piece{-1, -1};
             bool consistent = true;
             for (std::size_t i = 0; i < n && consistent; ++i) {
-                const std::uint32_t wa = refined_.weldedOf(nodes[i]), wb = refined_.weldedOf(nodes[(i + 1) % n]);
+                const std::uint32_t wa = refined_.weldedOf(nodes[i]), wb = refined_.weldedOf(nodes[i + 1 == n ? 0 : i + 1]);
                 const auto [first, last] = segmentEdges(wa, wb);
                 if (first == nullptr) {
                     consistent = false;
