@@ -843,15 +843,16 @@ struct PlanarSpan {
     [[nodiscard]] glm::dvec2 tangent(double s) const { return c[1] + s * (2.0 * c[2] + 3.0 * s * c[3]); }
     [[nodiscard]] glm::dvec2 bend(double s) const { return 2.0 * c[2] + 6.0 * s * c[3]; }
 
-    /// Whether the tangent turns by less than 90 degrees over [a, b]: the
-    /// tangent is a quadratic whose Bezier points over [a, b] are h0, h1, h2,
-    /// and it stays in their cone, so pairwise acute is enough. Such a piece
-    /// cannot loop, and a chord stands for it in the crossing check.
-    /// At least the length of the piece [a, b]: the tangent's largest size on [0, 1] times b - a.
+    /// At least the length of the piece [a, b] of [0, 1]: a bound on the
+    /// tangent's size over [0, 1] times b - a.
     [[nodiscard]] double lengthBound(double a, double b) const {
         return (glm::length(c[1]) + 2.0 * glm::length(c[2]) + 3.0 * glm::length(c[3])) * (b - a);
     }
 
+    /// Whether the tangent turns by less than 90 degrees over [a, b]: the
+    /// tangent is a quadratic whose Bezier points over [a, b] are h0, h1, h2,
+    /// and it stays in their cone, so pairwise acute is enough. Such a piece
+    /// cannot loop, and a chord stands for it in the crossing check.
     [[nodiscard]] bool turnsLittle(double a, double b) const {
         const glm::dvec2 h0 = tangent(a), h2 = tangent(b), h1 = h0 + 0.5 * (b - a) * bend(a);
         return glm::dot(h0, h1) > 0.0 && glm::dot(h1, h2) > 0.0 && glm::dot(h0, h2) > 0.0;
