@@ -12,6 +12,7 @@
 #include "freecut/cut/tolerances.h"
 #include "cdt.h"
 #include "polyline_crossings.h"
+#include "ring_index.h"
 #include "union_find.h"
 
 namespace freecut {
@@ -503,7 +504,7 @@ private:
             for (std::size_t i = 0; i < n; ++i) {
                 cap_.positions.push_back(loops_.points[l][i]);
                 cap_.parameters.push_back(loops_.parameters[l][i]);
-                constraints_.push_back({offset + static_cast<std::uint32_t>(i), offset + static_cast<std::uint32_t>(i + 1 == n ? 0 : i + 1)});
+                constraints_.push_back({offset + static_cast<std::uint32_t>(i), offset + static_cast<std::uint32_t>(detail::nextInRing(i, n))});
                 constraintKeys_.push_back({edgeKey(constraints_.back()[0], constraints_.back()[1]),
                                            static_cast<std::uint32_t>(l), static_cast<std::uint32_t>(i)});
             }

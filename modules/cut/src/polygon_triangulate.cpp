@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ring_index.h"
+
 namespace freecut::detail {
 
 namespace {
@@ -45,20 +47,11 @@ struct Ear {
     }
 };
 
-// The neighbours of index i in a ring of n, without the division a `%` by a
-// run-time n costs (tens of cycles, several per ear of every crossed triangle).
-std::size_t after(std::size_t i, std::size_t n) {
-    return i + 1 == n ? 0 : i + 1;
-}
-std::size_t before(std::size_t i, std::size_t n) {
-    return i == 0 ? n - 1 : i - 1;
-}
-
 double signedArea(const glm::dvec2* points, const std::vector<int>& polygon) {
     double area = 0.0;
     for (std::size_t i = 0; i < polygon.size(); ++i) {
         const glm::dvec2& a = points[polygon[i]];
-        const glm::dvec2& b = points[polygon[after(i, polygon.size())]];
+        const glm::dvec2& b = points[polygon[nextInRing(i, polygon.size())]];
         area += a.x * b.y - a.y * b.x;
     }
     return 0.5 * area;
@@ -97,7 +90,7 @@ bool triangulatePolygon(const glm::dvec2* points, const int* polygon, std::size_
         std::size_t fallback = 0;
         double fallbackArea = -1.0;
         for (std::size_t i = 0; i < n; ++i) {
-            const int prev = ring[before(i, n)], cur = ring[i], next = ring[after(i, n)];
+            const int prev = ring[previousInRing(i, n)], cur = ring[i], next = ring[nextInRing(i, n)];
             const glm::dvec2 &a = points[prev], &b = points[cur], &c = points[next];
             const double area = cross(a, b, c);
             if (area > fallbackArea) {
@@ -126,7 +119,7 @@ bool triangulatePolygon(const glm::dvec2* points, const int* polygon, std::size_
         // No clean ear only happens through rounding on nearly degenerate
         // input; the largest convex corner keeps the fan going.
         const std::size_t ear = best < n ? best : fallback;
-        triangles.push_back({ring[before(ear, n)], ring[ear], ring[after(ear, n)]});
+        triangles.push_back({ring[previousInRing(ear, n)], ring[ear], ring[nextInRing(ear, n)]});
         ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(ear));
     }
     triangles.push_back({ring[0], ring[1], ring[2]});

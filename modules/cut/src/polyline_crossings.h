@@ -14,7 +14,9 @@ namespace freecut::detail {
 
 /// One proper crossing of segments i and j > i + 1 (segment i runs from
 /// points[i] to points[i + 1]), at first = i + s and second = j + t with s,
-/// t in (0, 1): positions along the polyline in segments.
+/// t in (0, 1): positions along the polyline in segments. The sums are
+/// doubles: one close to a segment's end can round up to the next whole
+/// number, at most the segment count (the polyline's last point).
 struct PolylineCrossing {
     double first = 0.0;
     double second = 0.0;

@@ -13,6 +13,7 @@
 #include "polygon_triangulate.h"
 #include "polyline_crossings.h"
 #include "radix_sort.h"
+#include "ring_index.h"
 #include "union_find.h"
 
 namespace freecut {
@@ -360,9 +361,9 @@ private:
         ringSize_ = static_cast<int>(s_.nodes.size());
     }
 
-    // Ring node i's neighbours (i in [0, ringSize_)), without a division by the ring's size.
-    [[nodiscard]] int ringAfter(int i) const { return i + 1 == ringSize_ ? 0 : i + 1; }
-    [[nodiscard]] int ringBefore(int i) const { return i == 0 ? ringSize_ - 1 : i - 1; }
+    // Ring node i's neighbours (i in [0, ringSize_)).
+    [[nodiscard]] int ringAfter(int i) const { return detail::nextInRing(i, ringSize_); }
+    [[nodiscard]] int ringBefore(int i) const { return detail::previousInRing(i, ringSize_); }
 
     int ringIndexOf(const PathNode& node) const {
         for (int i = 0; i < ringSize_; ++i) {
@@ -1483,7 +1484,7 @@ private:
             std::vector<glm::dvec3>& normals = boundary.loopSegmentNormals[l];
             normals.assign(n, glm::dvec3(0.0));
             for (std::size_t i = 0; i < n; ++i) {
-                const std::uint32_t wa = refined_.weldedOf(nodes[i]), wb = refined_.weldedOf(nodes[i + 1 == n ? 0 : i + 1]);
+                const std::uint32_t wa = refined_.weldedOf(nodes[i]), wb = refined_.weldedOf(nodes[detail::nextInRing(i, n)]);
                 const auto [first, last] = segmentEdges(wa, wb);
                 for (const FanEdge* e = first; e != last; ++e) {
                     if (e->from() == wa) normals[i] = loopTriangleNormal(e->localTriangle);
@@ -1534,7 +1535,7 @@ private:
             std::array<std::int64_t, 2> piece{-1, -1};
             bool consistent = true;
             for (std::size_t i = 0; i < n && consistent; ++i) {
-                const std::uint32_t wa = refined_.weldedOf(nodes[i]), wb = refined_.weldedOf(nodes[i + 1 == n ? 0 : i + 1]);
+                const std::uint32_t wa = refined_.weldedOf(nodes[i]), wb = refined_.weldedOf(nodes[detail::nextInRing(i, n)]);
                 const auto [first, last] = segmentEdges(wa, wb);
                 if (first == nullptr) {
                     consistent = false;
