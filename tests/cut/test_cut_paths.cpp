@@ -3,7 +3,10 @@
 // the chord tolerance (CutPathOptions::boundStraightChords): the paths must
 // be the same, point for point, as when every chord is sampled. It crosses
 // the edges and traces the triangles on both threads when asked
-// (CutPathOptions::parallel): the same paths, in the same order.
+// (CutPathOptions::parallel): the same paths, in the same order. And each
+// edge is crossed from its first candidate triangle, found through the
+// mesh's neighbours (SplitTopology::simpleEdges) or by a table of the edges
+// met: the same paths either way.
 
 #include <random>
 #include <string>
@@ -21,14 +24,16 @@ namespace freecut {
 namespace {
 
 CutPaths tracePaths(const Mesh& mesh, const PreparedMesh& prepared, const RuledSurface& surface, double chordTolerance,
-                    bool boundStraightChords, bool parallel = false) {
+                    bool boundStraightChords, bool parallel = false, bool byNeighbours = false) {
     const SurfaceImage image(surface);
     CutPathOptions options;
     options.snapDistance = kSnapRelative * prepared.bbox.diagonal();
     options.chordTolerance = chordTolerance;
     options.boundStraightChords = boundStraightChords;
     options.parallel = parallel;
-    return traceCutPaths(mesh, prepared.welding, findCandidates(mesh, image, prepared.tree), surface, image, options);
+    const CandidateResult candidates = findCandidates(mesh, image, prepared.tree);
+    if (byNeighbours) return traceCutPaths(mesh, prepared.welding, prepared.topology, candidates, surface, image, options);
+    return traceCutPaths(mesh, prepared.welding, candidates, surface, image, options);
 }
 
 void expectBoundedChordsKeepEveryPoint(const Mesh& mesh, const std::string& name) {
@@ -119,9 +124,13 @@ TEST(CutPaths, EdgesCrossedAndTrianglesTracedOnBothThreadsGiveTheSamePaths) {
         // The default tolerance, and one a hundred times finer, where chords bend enough to get interior points.
         for (const double relative : {kDefaultChordToleranceRelative, 0.01 * kDefaultChordToleranceRelative}) {
             const double tolerance = relative * prepared.bbox.diagonal();
+            const std::string label = "stroke " + std::to_string(i) + " tolerance " + std::to_string(relative);
             const CutPaths serial = tracePaths(sphere, prepared, surface.surface, tolerance, true, false);
-            const CutPaths parallel = tracePaths(sphere, prepared, surface.surface, tolerance, true, true);
-            expectSamePaths(parallel, serial, "stroke " + std::to_string(i) + " tolerance " + std::to_string(relative));
+            expectSamePaths(tracePaths(sphere, prepared, surface.surface, tolerance, true, true), serial, label);
+            expectSamePaths(tracePaths(sphere, prepared, surface.surface, tolerance, true, false, true), serial,
+                            label + " (by neighbours)");
+            expectSamePaths(tracePaths(sphere, prepared, surface.surface, tolerance, true, true, true), serial,
+                            label + " (both threads, by neighbours)");
             crossings += serial.crossings.size();
             interior += serial.interior.size();
         }
@@ -139,10 +148,47 @@ TEST(CutPaths, VerticesSnappedOnBothThreadsAreTheOnesOnePassSnaps) {
     const double tolerance = kDefaultChordToleranceRelative * prepared.bbox.diagonal();
     const CutPaths serial = tracePaths(box, prepared, plane, tolerance, true, false);
     const CutPaths parallel = tracePaths(box, prepared, plane, tolerance, true, true);
+    ASSERT_TRUE(prepared.topology.simpleEdges);
     ASSERT_GE(findCandidates(box, SurfaceImage(plane), prepared.tree).triangles.size(), 256u)
         << "enough candidates to trace on both threads";
     EXPECT_GT(serial.snappedVertices.size(), 100u) << "the plane runs through a column of vertices";
     expectSamePaths(parallel, serial, "plane through vertices");
+    expectSamePaths(tracePaths(box, prepared, plane, tolerance, true, true, true), serial,
+                    "plane through vertices (by neighbours)");
+}
+
+// Without simple edges a triangle with no neighbour across an edge may share
+// it with two others, and a triangle with two corners welded together has
+// one edge twice: the neighbours cannot tell an edge's first triangle, so the
+// table finds it. A fin (a third triangle on an edge of the box) and a
+// collapsed triangle, each on the plane's way.
+TEST(CutPaths, EdgesWithoutSimpleNeighboursAreFoundByTheTable) {
+    const Mesh box = test::makeBox(glm::dvec3(-1.0), glm::dvec3(1.0), 40);
+    const RuledSurface plane = test::surfaceOf(test::planeAtX(0.01));
+    for (const bool fin : {true, false}) {
+        Mesh mesh = box;
+        // The first candidate edge the plane crosses: a fin on it, or a triangle collapsed onto it.
+        std::uint32_t a = 0, b = 0;
+        for (std::uint32_t t : findCandidates(mesh, SurfaceImage(plane), prepareMesh(mesh).tree).triangles) {
+            a = mesh.indices[3 * t];
+            b = mesh.indices[3 * t + 1];
+            if ((mesh.positions[a].x - 0.01) * (mesh.positions[b].x - 0.01) < 0.0) break;
+        }
+        ASSERT_LT((mesh.positions[a].x - 0.01) * (mesh.positions[b].x - 0.01), 0.0) << "a crossed edge";
+        if (fin) {
+            mesh.positions.push_back(0.5 * (mesh.positions[a] + mesh.positions[b]) + glm::dvec3(0.0, 0.0, 0.3));
+            mesh.indices.insert(mesh.indices.end(), {a, b, static_cast<std::uint32_t>(mesh.positions.size() - 1)});
+        } else {
+            mesh.indices.insert(mesh.indices.end(), {a, b, a});
+        }
+        const PreparedMesh prepared = prepareMesh(mesh);
+        const std::string label = fin ? "fin" : "collapsed triangle";
+        EXPECT_FALSE(prepared.topology.simpleEdges) << label;
+        const double tolerance = kDefaultChordToleranceRelative * prepared.bbox.diagonal();
+        const CutPaths serial = tracePaths(mesh, prepared, plane, tolerance, true, false);
+        EXPECT_GT(serial.crossings.size(), 100u) << label;
+        expectSamePaths(tracePaths(mesh, prepared, plane, tolerance, true, true, true), serial, label);
+    }
 }
 
 }  // namespace

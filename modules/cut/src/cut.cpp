@@ -377,7 +377,7 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
     pathOptions.chordTolerance = options.chordTolerance * diagonal;
     pathOptions.newtonReference = options.newtonIntersection;
     pathOptions.parallel = parallel;
-    const CutPaths paths = traceCutPaths(mesh, welding, candidates, surface, image, pathOptions);
+    const CutPaths paths = traceCutPaths(mesh, welding, prepared.topology, candidates, surface, image, pathOptions);
     result.stats.ms.intersection = millisecondsSince(stage);
     result.stats.candidateEdges = paths.candidateEdges;
     switch (paths.status) {

@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "freecut/cut/assert.h"
+#include "freecut/cut/split.h"
 #include "freecut/cut/tolerances.h"
 
 #include "background.h"
@@ -88,25 +89,44 @@ private:
 /// traced on its own thread: handing them over would cost more than it saves.
 constexpr std::size_t kParallelCandidates = 256;
 
-// Crossings of every candidate edge, computed once per undirected welded edge.
+// Crossings of every candidate edge, computed once per undirected welded
+// edge, in the order a pass over the candidates meets the edges (each from
+// its first candidate triangle). Two ways to find an edge's first triangle:
+// with a simple-edged topology (SplitTopology::simpleEdges) through the
+// triangles' neighbours, so that both threads gather their parts' edges;
+// else by a table of the edges met so far, on one thread.
 class EdgeCrossingTable {
 public:
     struct Range {
         std::uint32_t begin = 0, end = 0;
     };
 
-    void build(const Mesh& mesh, const Welding& welding, const CandidateResult& candidates,
+    /// `topology`: null, or the mesh's (splitTopology).
+    void build(const Mesh& mesh, const Welding& welding, const SplitTopology* topology, const CandidateResult& candidates,
                const RuledSurface& surface, const SurfaceImage& image, const CutPathOptions& options, CutPaths& paths) {
+        mesh_ = &mesh;
+        welding_ = &welding;
+        candidates_ = &candidates.triangles;
+        const EdgeCrosser crosser{surface, image, options.snapDistance, options.newtonReference};
+        const bool parallel = options.parallel && candidates.triangles.size() >= kParallelCandidates;
+        const std::size_t partCount = parallel ? kParallelParts : 1;
+        const std::size_t perPart = (candidates.triangles.size() + partCount - 1) / partCount;
+        if (topology != nullptr && topology->simpleEdges) {
+            topology_ = topology;
+            markCandidates(mesh.triangleCount());
+            cornerRanges_.assign(3 * candidates.triangles.size(), Range{});
+            crossInParts(crosser, partCount, parallel, paths, [&](std::size_t part, std::vector<EdgeJob>& jobs) {
+                const std::size_t end = std::min(candidates.triangles.size(), (part + 1) * perPart);
+                for (std::size_t i = part * perPart; i < end; ++i) gatherOwnedEdges(i, jobs);
+            });
+            return;
+        }
         // Room for three edges per candidate, the most there can be: the
         // table never grows, so the jobs can point at their ranges.
         ranges_ = EdgeKeyTable<Range>(candidates.triangles.size() * 3);
         const std::size_t slots = ranges_.slotCount();
-        const EdgeCrosser crosser{surface, image, options.snapDistance, options.newtonReference};
-        // Each undirected welded edge once, from its lower welded end.
         std::vector<EdgeJob> jobs;
-        const bool parallel = options.parallel && candidates.triangles.size() >= kParallelCandidates;
-        if (parallel) jobs.reserve(candidates.triangles.size() * 2);
-        CrossingScratch scratch(surface.spans.size());
+        jobs.reserve(candidates.triangles.size() * 2);
         for (std::uint32_t t : candidates.triangles) {
             for (int k = 0; k < 3; ++k) {
                 const std::uint32_t ia = mesh.indices[3 * t + k];
@@ -114,27 +134,37 @@ public:
                 const std::uint32_t a = welding.canonical[ia], b = welding.canonical[ib];
                 if (a == b) continue;
                 auto [range, inserted] = ranges_.tryEmplace(edgeKey(a, b));
-                if (!inserted) continue;
-                const bool aLow = a < b;
-                const EdgeJob job{std::min(a, b), std::max(a, b), &mesh.positions[aLow ? ia : ib],
-                                  &mesh.positions[aLow ? ib : ia], range};
-                if (parallel) {
-                    jobs.push_back(job);
-                    continue;
-                }
-                range->begin = static_cast<std::uint32_t>(paths.crossings.size());
-                crosser.append(job, scratch, paths.crossings);
-                range->end = static_cast<std::uint32_t>(paths.crossings.size());
+                if (inserted) jobs.push_back(makeJob(ia, ib, a, b, range));
             }
         }
         FREECUT_ASSERT(ranges_.slotCount() == slots, "the edge table is sized for every candidate edge");
-        if (parallel) crossInParallel(crosser, jobs, paths);
-        paths.candidateEdges = ranges_.size();
+        const std::size_t perJobPart = (jobs.size() + partCount - 1) / partCount;
+        crossInParts(crosser, partCount, parallel, paths, [&](std::size_t part, std::vector<EdgeJob>& out) {
+            const std::size_t begin = std::min(jobs.size(), part * perJobPart);
+            out.assign(jobs.begin() + begin, jobs.begin() + std::min(jobs.size(), begin + perJobPart));
+        });
     }
 
-    [[nodiscard]] Range find(std::uint32_t a, std::uint32_t b) const {
-        const Range* range = ranges_.find(edgeKey(a, b));
-        return range == nullptr ? Range{} : *range;
+    /// The crossings on the edge (a, b) (welded) of candidate `candidate`'s corner k.
+    [[nodiscard]] Range find(std::size_t candidate, int k, std::uint32_t a, std::uint32_t b) const {
+        if (topology_ == nullptr) {
+            const Range* range = ranges_.find(edgeKey(a, b));
+            return range == nullptr ? Range{} : *range;
+        }
+        const std::uint32_t t = (*candidates_)[candidate];
+        if (ownsEdge(t, k)) return cornerRanges_[3 * candidate + k];
+        // The neighbour owns it: an earlier candidate (they are in increasing order).
+        const std::uint32_t n = topology_->neighbours[3 * std::size_t{t} + k];
+        const auto first = candidates_->begin();
+        const std::size_t owner = static_cast<std::size_t>(std::lower_bound(first, first + candidate, n) - first);
+        const std::uint64_t key = edgeKey(a, b);
+        for (int j = 0; j < 3; ++j) {
+            if (topology_->neighbours[3 * std::size_t{n} + j] == t && edgeKey(weldedCorner(n, j), weldedCorner(n, (j + 1) % 3)) == key) {
+                return cornerRanges_[3 * owner + j];
+            }
+        }
+        FREECUT_ASSERT(false, "a triangle's neighbour across an edge has that edge");
+        return {};
     }
 
 private:
@@ -142,7 +172,7 @@ private:
         std::uint32_t low, high;
         const glm::dvec3* p;  // the low end's position
         const glm::dvec3* q;
-        Range* range;         // the edge's entry in ranges_
+        Range* range;         // the edge's entry in ranges_ or cornerRanges_
     };
 
     struct CrossingScratch {
@@ -200,40 +230,93 @@ private:
     /// Parts the edges are crossed in, taken by either thread as it is free.
     static constexpr std::size_t kParallelParts = 8;
 
-    // The jobs in parts on both threads, then their crossings appended in job order (as the serial pass makes them).
-    void crossInParallel(const EdgeCrosser& crosser, const std::vector<EdgeJob>& jobs, CutPaths& paths) {
+    /// The job for edge (ia, ib) (stored vertices, welded a != b).
+    EdgeJob makeJob(std::uint32_t ia, std::uint32_t ib, std::uint32_t a, std::uint32_t b, Range* range) const {
+        const bool aLow = a < b;
+        return {std::min(a, b), std::max(a, b), &mesh_->positions[aLow ? ia : ib], &mesh_->positions[aLow ? ib : ia], range};
+    }
+
+    [[nodiscard]] std::uint32_t weldedCorner(std::uint32_t t, int k) const {
+        return welding_->canonical[mesh_->indices[3 * std::size_t{t} + k]];
+    }
+
+    void markCandidates(std::size_t triangleCount) {
+        isCandidate_.assign((triangleCount + 63) / 64, 0);
+        for (std::uint32_t t : *candidates_) isCandidate_[t >> 6] |= std::uint64_t{1} << (t & 63);
+    }
+
+    /// Whether candidate t crosses its corner-k edge: whether it is the
+    /// edge's first candidate, as no neighbour across it is an earlier one
+    /// (with simple edges a triangle without a neighbour there is the edge's only one).
+    [[nodiscard]] bool ownsEdge(std::uint32_t t, int k) const {
+        const std::uint32_t n = topology_->neighbours[3 * std::size_t{t} + k];
+        return n == ~0u || n > t || ((isCandidate_[n >> 6] >> (n & 63)) & 1U) == 0;
+    }
+
+    void gatherOwnedEdges(std::size_t candidate, std::vector<EdgeJob>& jobs) {
+        const std::uint32_t t = (*candidates_)[candidate];
+        const std::uint32_t* stored = &mesh_->indices[3 * std::size_t{t}];
+        const std::uint32_t welded[3] = {welding_->canonical[stored[0]], welding_->canonical[stored[1]],
+                                         welding_->canonical[stored[2]]};
+        for (int k = 0; k < 3; ++k) {
+            if (ownsEdge(t, k)) {
+                const int next = k == 2 ? 0 : k + 1;
+                jobs.push_back(makeJob(stored[k], stored[next], welded[k], welded[next], &cornerRanges_[3 * candidate + k]));
+            }
+        }
+    }
+
+    // Each part's jobs, gathered by `gather(part, jobs)`, crossed on either
+    // thread (one part on this one when not parallel), then their crossings
+    // appended in part order: the order of the jobs, as one pass makes them.
+    template <typename Gather>
+    void crossInParts(const EdgeCrosser& crosser, std::size_t partCount, bool parallel, CutPaths& paths, const Gather& gather) {
         struct Part {
             std::vector<EdgeCrossing> crossings;
+            std::vector<EdgeJob> jobs;
             std::vector<std::uint32_t> ends;  // per job: its crossings' end in `crossings`
         };
-        std::vector<Part> parts(kParallelParts);
-        const std::size_t perPart = (jobs.size() + kParallelParts - 1) / kParallelParts;
+        std::vector<Part> parts(partCount);
+        // The first part fills the paths' own (reserved) array: it needs no copy.
+        parts[0].crossings = std::move(paths.crossings);
         {
-            detail::TaskGroup tasks(true);
-            for (std::size_t part = 0; part < kParallelParts; ++part) {
+            detail::TaskGroup tasks(parallel);
+            for (std::size_t part = 0; part < partCount; ++part) {
                 tasks.run([&, part] {
                     CrossingScratch scratch(crosser.surface.spans.size());
                     Part& out = parts[part];
-                    for (std::size_t j = part * perPart; j < std::min(jobs.size(), (part + 1) * perPart); ++j) {
-                        crosser.append(jobs[j], scratch, out.crossings);
+                    gather(part, out.jobs);
+                    out.ends.reserve(out.jobs.size());
+                    for (const EdgeJob& job : out.jobs) {
+                        crosser.append(job, scratch, out.crossings);
                         out.ends.push_back(static_cast<std::uint32_t>(out.crossings.size()));
                     }
                 });
             }
             tasks.wait();
         }
-        std::size_t j = 0;
-        for (const Part& part : parts) {
-            const auto base = static_cast<std::uint32_t>(paths.crossings.size());
+        paths.crossings = std::move(parts[0].crossings);
+        paths.candidateEdges = 0;
+        for (Part& part : parts) {
+            const auto base = static_cast<std::uint32_t>(&part == &parts[0] ? 0 : paths.crossings.size());
             std::uint32_t begin = 0;
-            for (const std::uint32_t end : part.ends) {
-                *jobs[j++].range = {base + begin, base + end};
-                begin = end;
+            for (std::size_t j = 0; j < part.jobs.size(); ++j) {
+                *part.jobs[j].range = {base + begin, base + part.ends[j]};
+                begin = part.ends[j];
             }
-            paths.crossings.insert(paths.crossings.end(), part.crossings.begin(), part.crossings.end());
+            paths.candidateEdges += part.jobs.size();
+            if (&part != &parts[0]) paths.crossings.insert(paths.crossings.end(), part.crossings.begin(), part.crossings.end());
         }
     }
 
+    const Mesh* mesh_ = nullptr;
+    const Welding* welding_ = nullptr;
+    const std::vector<std::uint32_t>* candidates_ = nullptr;
+    // By neighbours (topology_ set):
+    const SplitTopology* topology_ = nullptr;
+    std::vector<std::uint64_t> isCandidate_;  ///< bit per mesh triangle
+    std::vector<Range> cornerRanges_;         ///< per candidate corner: its edge's crossings when it owns the edge
+    // By a table of the edges (topology_ null):
     EdgeKeyTable<Range> ranges_;
 };
 
@@ -365,20 +448,21 @@ public:
         }
     }
 
-    /// Traces each triangle in turn; stops at the first that leaves the path open (out.status).
-    void traceRun(const std::uint32_t* begin, const std::uint32_t* end, const EdgeCrossingTable& table) {
-        for (const std::uint32_t* t = begin; t != end && out_.status == CutPathStatus::Ok; ++t) traceTriangle(*t, table);
+    /// Traces candidates [begin, end) in turn; stops at the first that leaves the path open (out.status).
+    void traceRun(const std::vector<std::uint32_t>& candidates, std::size_t begin, std::size_t end,
+                  const EdgeCrossingTable& table) {
+        for (std::size_t i = begin; i != end && out_.status == CutPathStatus::Ok; ++i) traceTriangle(i, candidates[i], table);
     }
 
 private:
-    void traceTriangle(std::uint32_t t, const EdgeCrossingTable& table) {
+    void traceTriangle(std::size_t candidate, std::uint32_t t, const EdgeCrossingTable& table) {
         TriangleFrame tri;
         for (int k = 0; k < 3; ++k) {
             tri.corner[k] = mesh_.positions[mesh_.indices[3 * t + k]];
             tri.welded[k] = welding_.canonical[mesh_.indices[3 * t + k]];
         }
         tri.normal = glm::cross(tri.corner[1] - tri.corner[0], tri.corner[2] - tri.corner[0]);
-        collectEvents(tri, table);
+        collectEvents(candidate, tri, table);
         const double uStart = domainStart(surface_.curve), uEnd = domainEnd(surface_.curve);
         if (events_.empty()) {
             if (insideAt(0.5 * (uStart + uEnd), tri)) out_.status = CutPathStatus::OpenPath;
@@ -405,12 +489,12 @@ private:
         return generatorOnPlane(surface_, u, curveAt(u), tri, hit);
     }
 
-    void collectEvents(const TriangleFrame& tri, const EdgeCrossingTable& table) {
+    void collectEvents(std::size_t candidate, const TriangleFrame& tri, const EdgeCrossingTable& table) {
         events_.clear();
         for (int k = 0; k < 3; ++k) {
             const std::uint32_t a = tri.welded[k], b = tri.welded[(k + 1) % 3];
             if (a == b) continue;
-            const EdgeCrossingTable::Range range = table.find(a, b);
+            const EdgeCrossingTable::Range range = table.find(candidate, k, a, b);
             for (std::uint32_t c = range.begin; c < range.end; ++c) {
                 const EdgeCrossing& crossing = crossings_[c];
                 Event event;
@@ -602,7 +686,7 @@ std::unordered_map<std::uint32_t, std::size_t> traceTriangles(const Mesh& mesh, 
                 const std::size_t end = std::min(triangles.size(), begin + perPart);
                 if (p > 0) parts[p].chords.reserve(end - begin);
                 PathTracer tracer(mesh, welding, surface, options, paths.crossings, parts[p]);
-                tracer.traceRun(triangles.data() + begin, triangles.data() + end, table);
+                tracer.traceRun(triangles, begin, end, table);
             });
         }
         tasks.wait();
@@ -936,14 +1020,17 @@ void shrinkIfWasteful(std::vector<T>& items) {
 
 }  // namespace
 
-CutPaths traceCutPaths(const Mesh& mesh, const Welding& welding, const CandidateResult& candidates,
-                       const RuledSurface& surface, const SurfaceImage& image, const CutPathOptions& options) {
+namespace {
+
+CutPaths tracePaths(const Mesh& mesh, const Welding& welding, const SplitTopology* topology,
+                    const CandidateResult& candidates, const RuledSurface& surface, const SurfaceImage& image,
+                    const CutPathOptions& options) {
     CutPaths paths;
     // A crossed triangle has about two crossings, each shared with a neighbour, and one chord.
     paths.crossings.reserve(candidates.triangles.size());
     paths.chords.reserve(candidates.triangles.size());
     EdgeCrossingTable table;
-    table.build(mesh, welding, candidates, surface, image, options, paths);
+    table.build(mesh, welding, topology, candidates, surface, image, options, paths);
     const std::unordered_map<std::uint32_t, std::size_t> snappedIndex =
         traceTriangles(mesh, welding, candidates, surface, options, table, paths);
     if (paths.status != CutPathStatus::Ok) return paths;
@@ -960,6 +1047,19 @@ CutPaths traceCutPaths(const Mesh& mesh, const Welding& welding, const Candidate
     shrinkIfWasteful(paths.crossings);
     shrinkIfWasteful(paths.chords);
     return paths;
+}
+
+}  // namespace
+
+CutPaths traceCutPaths(const Mesh& mesh, const Welding& welding, const CandidateResult& candidates,
+                       const RuledSurface& surface, const SurfaceImage& image, const CutPathOptions& options) {
+    return tracePaths(mesh, welding, nullptr, candidates, surface, image, options);
+}
+
+CutPaths traceCutPaths(const Mesh& mesh, const Welding& welding, const SplitTopology& topology,
+                       const CandidateResult& candidates, const RuledSurface& surface, const SurfaceImage& image,
+                       const CutPathOptions& options) {
+    return tracePaths(mesh, welding, &topology, candidates, surface, image, options);
 }
 
 }  // namespace freecut

@@ -1649,6 +1649,12 @@ SplitTopology splitTopology(const Mesh& mesh, const Welding& welding, const Boun
     // The triangles' welded corners side by side: the neighbour search reads a fan's triangles, not the mesh.
     std::vector<std::uint32_t> corners(mesh.indices.size());
     for (std::size_t i = 0; i < mesh.indices.size(); ++i) corners[i] = welding.canonical[mesh.indices[i]];
+    topology.simpleEdges = true;
+    for (std::size_t i = 0; i < corners.size(); i += 3) {
+        if (corners[i] == corners[i + 1] || corners[i + 1] == corners[i + 2] || corners[i + 2] == corners[i]) {
+            topology.simpleEdges = false;
+        }
+    }
     auto weldedCorner = [&](std::uint32_t t, int k) { return corners[3 * std::size_t{t} + k]; };
     {
         struct Users {
@@ -1677,7 +1683,9 @@ SplitTopology splitTopology(const Mesh& mesh, const Welding& welding, const Boun
                 const std::uint32_t t = fan[i];
                 for (int k = 0; k < 3; ++k) {
                     const std::uint32_t b = weldedCorner(t, (k + 1) % 3);
-                    if (weldedCorner(t, k) != a || b == a || users[b].count != 2) continue;
+                    if (weldedCorner(t, k) != a || b == a) continue;
+                    if (users[b].count > 2) topology.simpleEdges = false;
+                    if (users[b].count != 2) continue;
                     topology.neighbours[3 * std::size_t{t} + k] = users[b].first == t ? users[b].second : users[b].first;
                 }
             }

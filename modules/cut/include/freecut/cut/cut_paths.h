@@ -133,4 +133,16 @@ struct LoopGeometry {
                                      const RuledSurface& surface, const SurfaceImage& image,
                                      const CutPathOptions& options);
 
+struct SplitTopology;  // split.h
+
+/// The same paths, bit for bit, finding each candidate edge's first
+/// candidate triangle (which crosses it) through the mesh's neighbours
+/// instead of a table of the edges met so far, so that both threads gather
+/// the edges as they cross them (options.parallel); a topology without
+/// SplitTopology::simpleEdges gets the table. Precondition as above, and
+/// topology = splitTopology(mesh, welding, ...) (prepareMesh's).
+[[nodiscard]] CutPaths traceCutPaths(const Mesh& mesh, const Welding& welding, const SplitTopology& topology,
+                                     const CandidateResult& candidates, const RuledSurface& surface,
+                                     const SurfaceImage& image, const CutPathOptions& options);
+
 }  // namespace freecut

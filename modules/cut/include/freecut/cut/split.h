@@ -85,6 +85,12 @@ struct SplitTopology {
     /// Per triangle, per edge k (corner k to k+1): the one other triangle on
     /// that welded edge; ~0u on a boundary, non-manifold or collapsed edge.
     std::vector<std::uint32_t> neighbours;
+    /// Every welded edge (two distinct ends) has one or two triangles and no
+    /// triangle has two corners welded together: then an edge without a
+    /// neighbour has one triangle only, and each edge of a triangle is
+    /// another edge (traceCutPaths crosses each edge from its first
+    /// candidate triangle, found through `neighbours` alone).
+    bool simpleEdges = false;
     /// Per triangle, bit k: corner k is a pinch, a welded vertex whose
     /// triangles are not all joined through `neighbours` across the edges at
     /// it (two sheets meeting at a point, a non-manifold edge). Empty when
