@@ -10,6 +10,7 @@
 
 #include "freecut/cut/assert.h"
 #include "freecut/cut/split.h"
+#include "edge_key_table.h"
 #include "freecut/cut/tolerances.h"
 
 #include "background.h"
@@ -33,57 +34,6 @@ constexpr double kStraightBoundMargin = 0.5;
 /// almost every triangle (two for a triangle a loop crosses once): the
 /// buffers rarely grow.
 constexpr std::size_t kTypicalEvents = 8;
-
-// Edge key -> value by open addressing (linear probing) in one array sized
-// once per cut: no allocation per edge, as a node-based map makes. Keys are
-// edgeKey()s of two different vertices, never 0 (the empty slot).
-template <typename Value>
-class EdgeKeyTable {
-public:
-    explicit EdgeKeyTable(std::size_t capacity = 0) {
-        std::size_t slots = 16;
-        while (slots < 2 * capacity) slots *= 2;
-        keys_.assign(slots, 0);
-        values_.resize(slots);
-        mask_ = slots - 1;
-    }
-    /// The value of `key` and whether it was inserted just now (then value-initialised).
-    std::pair<Value*, bool> tryEmplace(std::uint64_t key) {
-        if (2 * (size_ + 1) > keys_.size()) grow();
-        std::size_t i = slotOf(key);
-        for (; keys_[i] != 0; i = (i + 1) & mask_) {
-            if (keys_[i] == key) return {&values_[i], false};
-        }
-        keys_[i] = key;
-        values_[i] = Value{};
-        ++size_;
-        return {&values_[i], true};
-    }
-    [[nodiscard]] const Value* find(std::uint64_t key) const {
-        for (std::size_t i = slotOf(key); keys_[i] != 0; i = (i + 1) & mask_) {
-            if (keys_[i] == key) return &values_[i];
-        }
-        return nullptr;
-    }
-    [[nodiscard]] std::size_t size() const { return size_; }
-    /// Changes only when the table grows (which moves every value).
-    [[nodiscard]] std::size_t slotCount() const { return keys_.size(); }
-
-private:
-    [[nodiscard]] std::size_t slotOf(std::uint64_t key) const {
-        return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 32) & mask_;
-    }
-    void grow() {
-        EdgeKeyTable bigger(keys_.size());
-        for (std::size_t i = 0; i < keys_.size(); ++i) {
-            if (keys_[i] != 0) *bigger.tryEmplace(keys_[i]).first = values_[i];
-        }
-        *this = std::move(bigger);
-    }
-    std::vector<std::uint64_t> keys_;
-    std::vector<Value> values_;
-    std::size_t mask_ = 0, size_ = 0;
-};
 
 /// Below this many candidates a cut's edges are crossed and its triangles
 /// traced on its own thread: handing them over would cost more than it saves.
@@ -123,7 +73,7 @@ public:
         }
         // Room for three edges per candidate, the most there can be: the
         // table never grows, so the jobs can point at their ranges.
-        ranges_ = EdgeKeyTable<Range>(candidates.triangles.size() * 3);
+        ranges_ = detail::EdgeKeyTable<Range>(candidates.triangles.size() * 3);
         const std::size_t slots = ranges_.slotCount();
         std::vector<EdgeJob> jobs;
         jobs.reserve(candidates.triangles.size() * 2);
@@ -317,7 +267,7 @@ private:
     std::vector<std::uint64_t> isCandidate_;  ///< bit per mesh triangle
     std::vector<Range> cornerRanges_;         ///< per candidate corner: its edge's crossings when it owns the edge
     // By a table of the edges (topology_ null):
-    EdgeKeyTable<Range> ranges_;
+    detail::EdgeKeyTable<Range> ranges_;
 };
 
 struct Event {

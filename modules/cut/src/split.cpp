@@ -10,6 +10,7 @@
 #include "freecut/cut/assert.h"
 #include "freecut/cut/validate.h"
 #include "background.h"
+#include "edge_key_table.h"
 #include "polygon_triangulate.h"
 #include "polyline_crossings.h"
 #include "radix_sort.h"
@@ -781,7 +782,7 @@ public:
     }
 
 private:
-    // 16 bytes: a cut's fan edges and their sort's scratch are among its largest temporaries.
+    // 16 bytes: a cut's fan edges are among its largest temporaries.
     struct FanEdge {
         std::uint64_t key;
         std::uint32_t localTriangle;
@@ -856,9 +857,21 @@ private:
                 fanEdges_.push_back({pairKey(a, b), local, static_cast<std::uint8_t>(k), static_cast<std::uint8_t>(a < b ? 1 : 0)});
             }
         }
-        // Stable by key over edges made in (local triangle, corner) order: sorted by key, then triangle.
-        std::vector<FanEdge> scratch;
-        detail::radixSort(fanEdges_, scratch, [](const FanEdge& e) { return e.key; });
+        // Grouped by key (no sort: a table), each group's edges in the order made.
+        fanGroupOf_ = detail::EdgeKeyTable<std::uint32_t>(fanEdges_.size());  // at most one group an edge
+        fanGroups_.reserve(fanEdges_.size());
+        for (std::uint32_t i = 0; i < fanEdges_.size(); ++i) {
+            auto [group, inserted] = fanGroupOf_.tryEmplace(fanKey(fanEdges_[i].key));
+            if (inserted) {
+                *group = static_cast<std::uint32_t>(fanGroups_.size());
+                fanGroups_.push_back({i, 0, 0, false});
+            }
+            FanEdgeGroup& g = fanGroups_[*group];
+            if (g.count++ == 1) g.second = i;
+        }
+        for (std::uint64_t key : marked_) {
+            if (const std::uint32_t* group = fanGroupOf_.find(fanKey(key))) fanGroups_[*group].marked = true;
+        }
     }
 
     // Corners around a path vertex stay together across every unmarked
@@ -866,19 +879,11 @@ private:
     void splitFans() {
         detail::UnionFind& corners = fanCorners_;
         corners.reset(3 * loopTriangles_.size());
-        // Fan edges and marked edges are both sorted by key: walked together.
-        auto marked = marked_.begin();
-        auto isMarked = [&](std::uint64_t key) {
-            while (marked != marked_.end() && *marked < key) ++marked;
-            return marked != marked_.end() && *marked == key;
-        };
-        for (std::size_t i = 0; i + 1 < fanEdges_.size(); ++i) {
-            const FanEdge& e1 = fanEdges_[i];
-            const FanEdge& e2 = fanEdges_[i + 1];
-            if (e1.key != e2.key || (i + 2 < fanEdges_.size() && fanEdges_[i + 2].key == e1.key) ||
-                (i > 0 && fanEdges_[i - 1].key == e1.key) || isMarked(e1.key)) {
-                continue;
-            }
+        // The groups are not in key order, but the fans (the sets joined) do not depend on the order.
+        for (const FanEdgeGroup& group : fanGroups_) {
+            if (group.count != 2 || group.marked) continue;
+            const FanEdge& e1 = fanEdges_[group.first];
+            const FanEdge& e2 = fanEdges_[group.second];
             for (int end = 0; end < 2; ++end) {
                 const std::uint32_t vertex = weldedAtLoop(e1.localTriangle, (e1.corner + end) % 3);
                 if (!onLoop_[vertex]) continue;
@@ -1156,6 +1161,9 @@ private:
     // allocated: the cut's peak is there, with the caps being built beside
     // it (fandisk freeform 3.07x the mesh with them held).
     void releaseLabelling() {
+        std::vector<FanEdge>().swap(fanEdges_);
+        fanGroupOf_ = detail::EdgeKeyTable<std::uint32_t>{};
+        std::vector<FanEdgeGroup>().swap(fanGroups_);
         fanCorners_ = detail::UnionFind{};
         pieceNodes_ = detail::UnionFind{};
         std::vector<std::uint64_t>().swap(sortScratch_);
@@ -1468,26 +1476,25 @@ private:
         }
     }
 
-    // The two fan edges of loop segment wa-wb (an empty range when it is not exactly two).
-    [[nodiscard]] std::pair<const FanEdge*, const FanEdge*> segmentEdges(std::uint32_t wa, std::uint32_t wb) const {
-        const auto range = std::equal_range(fanEdges_.begin(), fanEdges_.end(), FanEdge{pairKey(wa, wb), 0, 0, 0},
-                                            [](const FanEdge& x, const FanEdge& y) { return x.key < y.key; });
-        if (range.second - range.first != 2) return {nullptr, nullptr};
-        return {&*range.first, &*range.first + 2};
-    }
-
-    void findSegmentNormals(const CutPaths& paths, SplitBoundary& boundary) const {
+    // The two fan edges of each loop segment, in the order made (segmentEdges_:
+    // localTriangle kNoFanEdge when it has not exactly two), and the segment's
+    // normal: its triangle's on the side the segment runs forward.
+    void findSegmentNormals(const CutPaths& paths, SplitBoundary& boundary) {
         boundary.loopSegmentNormals.resize(paths.loops.size());
+        segmentEdges_.resize(paths.loops.size());
         for (std::uint32_t l = 0; l < paths.loops.size(); ++l) {
             const std::vector<PathNode>& nodes = paths.loops[l].nodes;
             const std::size_t n = nodes.size();
             std::vector<glm::dvec3>& normals = boundary.loopSegmentNormals[l];
             normals.assign(n, glm::dvec3(0.0));
+            segmentEdges_[l].assign(n, {FanEdge{0, kNoFanEdge, 0, 0}, FanEdge{0, kNoFanEdge, 0, 0}});
             for (std::size_t i = 0; i < n; ++i) {
                 const std::uint32_t wa = refined_.weldedOf(nodes[i]), wb = refined_.weldedOf(nodes[detail::nextInRing(i, n)]);
-                const auto [first, last] = segmentEdges(wa, wb);
-                for (const FanEdge* e = first; e != last; ++e) {
-                    if (e->from() == wa) normals[i] = loopTriangleNormal(e->localTriangle);
+                const std::uint32_t* group = fanGroupOf_.find(fanKey(pairKey(wa, wb)));
+                if (group == nullptr || fanGroups_[*group].count != 2) continue;
+                segmentEdges_[l][i] = {fanEdges_[fanGroups_[*group].first], fanEdges_[fanGroups_[*group].second]};
+                for (const FanEdge& e : segmentEdges_[l][i]) {
+                    if (e.from() == wa) normals[i] = loopTriangleNormal(e.localTriangle);
                 }
             }
         }
@@ -1535,13 +1542,13 @@ private:
             std::array<std::int64_t, 2> piece{-1, -1};
             bool consistent = true;
             for (std::size_t i = 0; i < n && consistent; ++i) {
-                const std::uint32_t wa = refined_.weldedOf(nodes[i]), wb = refined_.weldedOf(nodes[detail::nextInRing(i, n)]);
-                const auto [first, last] = segmentEdges(wa, wb);
-                if (first == nullptr) {
+                const std::uint32_t wa = refined_.weldedOf(nodes[i]);
+                if (segmentEdges_[l][i][0].localTriangle == kNoFanEdge) {
                     consistent = false;
                     break;
                 }
-                for (const FanEdge* it = first; it != last; ++it) {
+                for (const FanEdge& edge : segmentEdges_[l][i]) {
+                    const FanEdge* it = &edge;
                     const std::uint32_t t = loopTriangles_[it->localTriangle];
                     const bool forward = it->from() == wa;
                     const int side = forward ? 0 : 1;
@@ -1583,7 +1590,19 @@ private:
     std::vector<std::uint8_t> onLoop_;
     std::vector<std::uint32_t> loopTriangles_;
     std::vector<std::uint32_t> loopCorners_;  // per loop triangle: its 3 corners (clones applied)
-    std::vector<FanEdge> fanEdges_;
+    std::vector<FanEdge> fanEdges_;               // in (loop triangle, corner) order
+    /// The fan edges of one key (an edge of one loop triangle, or shared): the first two of them.
+    struct FanEdgeGroup {
+        std::uint32_t first, second;  // indices into fanEdges_ (second: when count >= 2)
+        std::uint32_t count;
+        bool marked;                  // the edge is on a cut path (marked_)
+    };
+    std::vector<FanEdgeGroup> fanGroups_;
+    detail::EdgeKeyTable<std::uint32_t> fanGroupOf_;  // fanKey -> index into fanGroups_
+    /// fanGroupOf_'s key of a pairKey: one more, as the table's keys are never 0 (a collapsed edge at welded id 0 is).
+    static std::uint64_t fanKey(std::uint64_t key) { return key + 1; }
+    static constexpr std::uint32_t kNoFanEdge = ~0u;
+    std::vector<std::vector<std::array<FanEdge, 2>>> segmentEdges_;  // per loop, per segment (findSegmentNormals)
     std::vector<std::uint32_t> cornerTopology_;
     std::uint32_t topologyCount_ = 0;
     std::uint32_t inputLoopTriangles_ = 0;        // loopTriangles_ of the input (they come first there)
