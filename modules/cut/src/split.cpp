@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <ranges>
 
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
@@ -1438,42 +1439,33 @@ private:
     }
 
     // Piece p's vertices' attributes (verticesOfPiece_[p]), with room for
-    // the caps: tasks of up to kPieceChunkTriangles vertices.
+    // the caps: a task per array, which appends them (a sized array would be
+    // zero-filled first, on this thread: ~26 us of bunny-8k's pieces).
     void queueVertices(detail::TaskGroup& tasks, std::uint32_t p, const PieceSize& size, Mesh& mesh) const {
-        const std::size_t count = verticesOfPiece_[p].size();
-        const std::size_t capacity = count + static_cast<std::size_t>(size.room.verticesPerCutTriangle * double(size.cutTriangles()));
-        auto allocate = [&](auto member) {
+        const std::size_t capacity =
+            verticesOfPiece_[p].size() + static_cast<std::size_t>(size.room.verticesPerCutTriangle * double(size.cutTriangles()));
+        // A piece's vertices are increasing: the input's, then the added ones.
+        auto copy = [this, &mesh, p, capacity](auto member) {
             auto& array = mesh.*member;
             array.reserve(capacity);
-            array.resize(count);
-        };
-        // A piece's vertices are increasing: the input's, then the added ones.
-        auto fill = [this, &mesh, p](auto member, std::size_t begin, std::size_t end) {
-            auto* array = (mesh.*member).data();
-            const std::uint32_t* vertices = verticesOfPiece_[p].data();
+            const std::vector<std::uint32_t>& vertices = verticesOfPiece_[p];
             const std::uint32_t inputVertices = refined_.inputVertexCount();
-            const std::size_t added = static_cast<std::size_t>(
-                std::lower_bound(vertices + begin, vertices + end, inputVertices) - vertices);
-            const auto* input = (input_.*member).data();
-            for (std::size_t i = begin; i < added; ++i) array[i] = input[vertices[i]];
-            const auto* more = (refined_.added.*member).data();
-            for (std::size_t i = added; i < end; ++i) array[i] = more[vertices[i] - inputVertices];
+            const auto added = std::lower_bound(vertices.begin(), vertices.end(), inputVertices);
+            const auto& input = input_.*member;
+            const auto& more = refined_.added.*member;
+            const auto inputs = std::ranges::subrange(vertices.begin(), added) |
+                                std::views::transform([&](std::uint32_t v) -> const auto& { return input[v]; });
+            const auto news = std::ranges::subrange(added, vertices.end()) |
+                              std::views::transform([&](std::uint32_t v) -> const auto& { return more[v - inputVertices]; });
+            // Elements by reference: forward iterators, so each insert is sized once and copied.
+            array.insert(array.end(), inputs.begin(), inputs.end());
+            array.insert(array.end(), news.begin(), news.end());
         };
-        allocate(&Mesh::positions);
-        if (input_.hasNormals()) allocate(&Mesh::normals);
-        if (input_.hasUVs()) allocate(&Mesh::uvs);
-        if (input_.hasTangents()) allocate(&Mesh::tangents);
-        if (input_.hasColors()) allocate(&Mesh::colors);
-        for (std::size_t begin = 0; begin < count; begin += kPieceChunkTriangles) {
-            const std::size_t end = std::min(count, begin + kPieceChunkTriangles);
-            tasks.run([this, fill, begin, end] {
-                fill(&Mesh::positions, begin, end);
-                if (input_.hasNormals()) fill(&Mesh::normals, begin, end);
-                if (input_.hasUVs()) fill(&Mesh::uvs, begin, end);
-                if (input_.hasTangents()) fill(&Mesh::tangents, begin, end);
-                if (input_.hasColors()) fill(&Mesh::colors, begin, end);
-            });
-        }
+        tasks.run([copy] { copy(&Mesh::positions); });
+        if (input_.hasNormals()) tasks.run([copy] { copy(&Mesh::normals); });
+        if (input_.hasUVs()) tasks.run([copy] { copy(&Mesh::uvs); });
+        if (input_.hasTangents()) tasks.run([copy] { copy(&Mesh::tangents); });
+        if (input_.hasColors()) tasks.run([copy] { copy(&Mesh::colors); });
     }
 
     // The two fan edges of each loop segment, in the order made (segmentEdges_:
