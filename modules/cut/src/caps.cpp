@@ -372,6 +372,7 @@ private:
     // triangulated (scaled Ω, folds untangled).
     bool triangulate(std::vector<glm::dvec2>& planar, CapResult& result) {
         detail::CdtInput input;
+        input.points.reserve(cap_.parameters.size());
         for (const glm::dvec2& p : cap_.parameters) input.points.push_back(scale_.toScaled(p));
         input.segments = constraints_;
         detail::CdtResult cdt = detail::triangulateConstrained(input);
@@ -526,6 +527,7 @@ private:
 
     void addGridVertices() {
         std::vector<Segment> segments;
+        segments.reserve(constraints_.size());
         glm::dvec2 lo(1e300), hi(-1e300);
         double length3d = 0.0;
         for (const auto& [a, b] : constraints_) {

@@ -90,6 +90,18 @@ public:
         return v;
     }
 
+    /// Room for `count` more vertices (and as many seam copies) before an array grows.
+    void reserve(std::size_t count) {
+        const std::size_t total = added.positions.size() + count;
+        added.positions.reserve(total);
+        addedWelded_.reserve(total);
+        if (input_.hasNormals()) added.normals.reserve(total);
+        if (input_.hasUVs()) added.uvs.reserve(total);
+        if (input_.hasTangents()) added.tangents.reserve(total);
+        if (input_.hasColors()) added.colors.reserve(total);
+        copies_.reserve(copies_.size() + count);
+    }
+
     /// A copy of vertex v with the same attributes and a new topological id.
     std::uint32_t cloneVertex(std::uint32_t v, std::uint32_t topologicalId) {
         const std::uint32_t copy = addVertex(position(v), topologicalId);
@@ -592,6 +604,18 @@ struct SubdivisionRun {
     std::vector<std::array<int, 3>> faces;   // local node indices
     std::vector<std::uint32_t> chordEnds;    // per chord: one past its last node in chordNodes
     std::vector<int> chordNodes;
+
+    /// Room for `crossed` crossed triangles of the usual kind (one chord
+    /// between two edges: a ring of five, three new triangles), so that the
+    /// arrays rarely grow.
+    void reserve(std::size_t crossed) {
+        triangles.reserve(crossed);
+        nodes.reserve(kTypicalNodes * crossed);
+        faces.reserve(kTypicalFaces * crossed);
+        chordEnds.reserve(crossed);
+        chordNodes.reserve(kTypicalChordNodes * crossed);
+    }
+    static constexpr std::size_t kTypicalNodes = 5, kTypicalFaces = 3, kTypicalChordNodes = 2;
 };
 
 /// Crossed triangles subdivided by one task (bunny-8k: 303 in all, about
@@ -720,8 +744,10 @@ SplitStatus subdivideCrossedTriangles(SplitContext& ctx, const Welding& welding,
         detail::TaskGroup tasks(parallel && runs.size() > 1);
         for (std::size_t r = 0; r < runs.size(); ++r) {
             tasks.run([&, r] {
-                SubdivisionScratch scratch;
+                // Kept by each thread from run to run and cut to cut: once grown, a subdivision allocates nothing.
+                thread_local SubdivisionScratch scratch;
                 const std::size_t last = std::min(crossed, (r + 1) * kSubdivisionRunTriangles);
+                runs[r].reserve(last - r * kSubdivisionRunTriangles);
                 for (std::size_t i = r * kSubdivisionRunTriangles; i < last; ++i) {
                     subdivideTriangle(ctx.input, welding, paths, byEdge, firstChord[i], firstChord[i + 1], degenerateArea,
                                       scratch, runs[r]);
@@ -731,6 +757,17 @@ SplitStatus subdivideCrossedTriangles(SplitContext& ctx, const Welding& welding,
         if (onQueued) onQueued();
         tasks.wait();
     }
+    // The emit's arrays sized once: at most a vertex per node off the corners, a marked edge per chord segment.
+    std::size_t offCorners = 0, faces = 0, segments = 0;
+    for (const SubdivisionRun& run : runs) {
+        for (const SubdivisionRun::LocalNode& node : run.nodes) offCorners += node.corner < 0 ? 1 : 0;
+        faces += run.faces.size();
+        segments += run.chordNodes.size() - run.chordEnds.size();
+    }
+    ctx.refined.reserve(offCorners);
+    ctx.newIndices.reserve(3 * faces);
+    ctx.newMaterials.reserve(faces);
+    ctx.markedEdges.reserve(segments);
     for (const SubdivisionRun& run : runs) {
         for (std::size_t i = 0; i < run.triangles.size(); ++i) {
             if (run.triangles[i].status != SplitStatus::Ok) return run.triangles[i].status;
@@ -828,6 +865,7 @@ private:
         }
         std::sort(loopTriangles_.begin(), loopTriangles_.end());
         loopTriangles_.erase(std::unique(loopTriangles_.begin(), loopTriangles_.end()), loopTriangles_.end());
+        loopCorners_.reserve(3 * (loopTriangles_.size() + (triangleCount_ - inputTriangles_)));
         for (std::uint32_t t : loopTriangles_) {
             for (int k = 0; k < 3; ++k) loopCorners_.push_back(madeCorner(t, k));
         }
