@@ -538,16 +538,28 @@ void collectCandidates(const Mesh& mesh, const SurfaceImage& image, const Triang
 }
 
 /// Subtrees a parallel search shares between the threads: enough that the
-/// few the surface passes through are spread over both (the helper takes
-/// them as it is free), few enough that each is worth a task (~15 us).
+/// work is spread over both (the helper takes them as it is free), few
+/// enough that each is worth a task (~5-15 us).
 constexpr std::size_t kParallelSubtrees = 16;
 
-// The tree's nodes at the first depth with at least kParallelSubtrees of them (a leaf above it stands for itself).
-std::vector<std::uint32_t> subtreeRoots(const TriangleTree& tree) {
-    std::vector<std::uint32_t> roots{0};
-    for (bool split = true; split && roots.size() < kParallelSubtrees;) {
-        split = false;
-        std::vector<std::uint32_t> next;
+// The subtrees whose boxes the surface's image may meet, split level by
+// level until there are kParallelSubtrees of them (or only leaves): a task
+// per subtree the surface passes through, so that the work is spread by
+// where the candidates are, not by the tree's shape (with the tree's first
+// 16 nodes, bunny-8k's candidates ended on one thread's ~17 us subtree while
+// the other waited 14 us).
+std::vector<std::uint32_t> subtreeRoots(const TriangleTree& tree, const SurfaceImage& image) {
+    std::vector<std::uint32_t> roots{0}, next;
+    for (;;) {
+        next.clear();
+        for (std::uint32_t index : roots) {
+            const TriangleTree::Node& node = tree.nodes[index];
+            if (boxMayHoldCandidates(image, node.min, node.max, nullptr, nullptr) != BoxVerdict::None) next.push_back(index);
+        }
+        roots.swap(next);
+        if (roots.size() >= kParallelSubtrees) return roots;
+        next.clear();
+        bool split = false;
         for (std::uint32_t index : roots) {
             const TriangleTree::Node& node = tree.nodes[index];
             if (node.count > 0) {
@@ -558,9 +570,9 @@ std::vector<std::uint32_t> subtreeRoots(const TriangleTree& tree) {
             next.push_back(node.first);
             split = true;
         }
-        roots = std::move(next);
+        if (!split) return roots;
+        roots.swap(next);
     }
-    return roots;
 }
 
 }  // namespace
@@ -571,7 +583,7 @@ CandidateResult findCandidates(const Mesh& mesh, const SurfaceImage& image, cons
     if (!parallel) {
         collectCandidates(mesh, image, tree, 0, result.triangles);
     } else {
-        const std::vector<std::uint32_t> roots = subtreeRoots(tree);
+        const std::vector<std::uint32_t> roots = subtreeRoots(tree, image);
         std::vector<std::vector<std::uint32_t>> found(roots.size());
         detail::TaskGroup tasks(true);
         for (std::size_t i = 0; i < roots.size(); ++i) {

@@ -194,6 +194,7 @@ private:
 class CrossingsByEdge {
 public:
     explicit CrossingsByEdge(const CutPaths& paths) : used_(paths.crossings.size(), 0) {
+        ranges_.reserve(paths.crossings.size());
         for (const TriangleChord& chord : paths.chords) {
             for (const PathNode& node : {chord.start, chord.end}) {
                 if (node.kind == PathNode::Kind::Edge) used_[node.id] = 1;
@@ -733,6 +734,7 @@ SplitStatus subdivideCrossedTriangles(SplitContext& ctx, const Welding& welding,
     const CutPaths& paths = ctx.paths;
     // Each crossed triangle's chords are contiguous: the first of each.
     std::vector<std::uint32_t> firstChord;
+    firstChord.reserve(paths.chords.size() + 1);
     for (std::uint32_t c = 0; c < paths.chords.size(); ++c) {
         if (c == 0 || paths.chords[c].triangle != paths.chords[c - 1].triangle) firstChord.push_back(c);
     }
