@@ -388,10 +388,7 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
             return failure(std::move(result), CutStatus::EndsInsideMesh,
                            "the stroke ends inside the mesh's silhouette, so its cut is not closed");
     }
-    LoopGeometry loops = loopGeometry(paths);
-    result.stats.intersectionPoints = loops.pointCount();
     result.stats.loops = paths.loops.size();
-    result.loops = paths.loops;
 
     stage = Clock::now();
     PieceRoom room;
@@ -399,8 +396,12 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
     // The first grid's caps are built beside the split, queued behind its
     // subdivision of the crossed triangles (which the helper takes first):
     // their vertices and first triangulation need only the loops, the rest
-    // waits for the split's boundary (BoundaryHandoff).
-    const CrossedTriangles crossed = options.caps ? crossedTriangles(mesh, paths) : CrossedTriangles{};
+    // waits for the split's boundary (BoundaryHandoff). What they start from
+    // (the loops' points, the crossed triangles' area) is made in their task
+    // too: the split needs neither.
+    LoopGeometry loops;
+    bool loopsMade = false;
+    CrossedTriangles crossed;
     TimedCaps caps;
     BoundaryHandoff handoff;
     detail::TaskGroup capsTask(parallel);
@@ -410,6 +411,9 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
     if (options.caps) {
         startCaps = [&] {
             capsTask.run([&] {
+                loops = loopGeometry(paths);
+                loopsMade = true;
+                crossed = crossedTriangles(mesh, paths);
                 caps = capsAtLevel(surface, loops, crossed, [&](double& waitedMs) { return handoff.wait(waitedMs); },
                                    box, options, 0);
             });
@@ -422,6 +426,9 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
     result.stats.ms.split = millisecondsSince(stage);
     handoff.cancel();  // a failed split gave none
     capsTask.wait();
+    if (!loopsMade) loops = loopGeometry(paths);  // no caps, or the split stopped before it queued them
+    result.stats.intersectionPoints = loops.pointCount();
+    result.loops = paths.loops;
     if (split.status == SplitStatus::SelfIntersecting) {
         return failure(std::move(result), CutStatus::SelfIntersectingStroke,
                        "the stroke crosses itself over the mesh; draw it without a loop");
