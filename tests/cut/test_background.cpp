@@ -4,6 +4,7 @@
 // at wait(); a task waiting for another thread runs the tasks queued
 // meanwhile (runQueuedTask). Parallel and serial cuts must give the same pieces, bit for bit.
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <future>
@@ -116,6 +117,35 @@ TEST(TaskGroup, WaitRethrowsWhatATaskThrewAndTheGroupIsUsableAgain) {
         group.run([&] { ++runs; });
         group.wait();
         EXPECT_EQ(runs.load(), 2);
+    }
+}
+
+// The parts a group shares in order: every item once, in order; each part a
+// third of the rest but never below the minimum (the last may be the rest);
+// so long parts first and short ones last.
+TEST(TaskGroup, GuidedPartsCoverEveryItemInOrderAndShrink) {
+    EXPECT_EQ(detail::guidedPartEnds(0, 16), std::vector<std::size_t>{0});
+    EXPECT_EQ(detail::guidedPartEnds(5, 16), std::vector<std::size_t>{5});
+    EXPECT_EQ(detail::guidedPartEnds(5, 0), (std::vector<std::size_t>{1, 2, 3, 4, 5}));
+    for (const std::size_t count : {17u, 100u, 303u, 481u, 2286u, 100000u}) {
+        for (const std::size_t minPart : {1u, 8u, 16u}) {
+            const std::vector<std::size_t> ends = detail::guidedPartEnds(count, minPart);
+            ASSERT_FALSE(ends.empty());
+            EXPECT_EQ(ends.back(), count) << count << " items";
+            std::size_t begin = 0, previous = count;
+            for (std::size_t i = 0; i < ends.size(); ++i) {
+                ASSERT_GT(ends[i], begin) << count << " items, part " << i;
+                const std::size_t size = ends[i] - begin;
+                EXPECT_EQ(size, std::min(count - begin, std::max({std::size_t{1}, minPart, (count - begin) / 3})))
+                    << count << " items, part " << i;
+                EXPECT_LE(size, previous) << count << " items: the parts shrink, part " << i;
+                previous = size;
+                begin = ends[i];
+            }
+            if (count >= 100 && minPart <= 16) {
+                EXPECT_GT(ends.size(), 4u) << count << " items: more parts than threads";
+            }
+        }
     }
 }
 

@@ -189,6 +189,17 @@ void TaskGroup::wait() {
     HelperThread::instance().wait(*this);
 }
 
+std::vector<std::size_t> guidedPartEnds(std::size_t count, std::size_t minPart) {
+    constexpr std::size_t kShareOfRest = 3;  // each part a third of what is left
+    if (count == 0) return {0};
+    std::vector<std::size_t> ends;
+    for (std::size_t end = 0; end < count;) {
+        end += std::max({std::size_t{1}, minPart, (count - end) / kShareOfRest});
+        ends.push_back(std::min(end, count));
+    }
+    return ends;
+}
+
 bool runQueuedTask() {
     return HelperThread::instance().runQueued();
 }

@@ -44,6 +44,14 @@ private:
     std::exception_ptr error_;
 };
 
+/// Where the parts of `count` items end (exclusive, increasing, the last
+/// is `count`; one empty part for no items) when a group shares them in order: each
+/// part a third of the items left, and at least `minPart`, so that the
+/// first parts are long (few tasks to queue) and the last short, and both
+/// threads run out of work together (with eight equal parts, bunny-8k's
+/// tracing ended on one thread's last part while the other waited ~12 us).
+[[nodiscard]] std::vector<std::size_t> guidedPartEnds(std::size_t count, std::size_t minPart);
+
 /// Runs one task some group queued that no thread has taken yet, on the
 /// calling thread; false when there is none. For a task that must wait for
 /// another thread's progress (the caps waiting for the split's boundary):

@@ -59,15 +59,15 @@ public:
         candidates_ = &candidates.triangles;
         const EdgeCrosser crosser{surface, image, options.snapDistance, options.newtonReference};
         const bool parallel = options.parallel && candidates.triangles.size() >= kParallelCandidates;
-        const std::size_t partCount = parallel ? kParallelParts : 1;
-        const std::size_t perPart = (candidates.triangles.size() + partCount - 1) / partCount;
+        const std::size_t count = candidates.triangles.size();
+        const std::vector<std::size_t> candidateEnds =
+            parallel ? detail::guidedPartEnds(count, kMinPartCandidates) : std::vector<std::size_t>{count};
         if (topology != nullptr && topology->simpleEdges) {
             topology_ = topology;
             markCandidates(mesh.triangleCount());
             cornerRanges_.assign(3 * candidates.triangles.size(), Range{});
-            crossInParts(crosser, partCount, parallel, paths, [&](std::size_t part, std::vector<EdgeJob>& jobs) {
-                const std::size_t end = std::min(candidates.triangles.size(), (part + 1) * perPart);
-                for (std::size_t i = part * perPart; i < end; ++i) gatherOwnedEdges(i, jobs);
+            crossInParts(crosser, candidateEnds.size(), parallel, paths, [&](std::size_t part, std::vector<EdgeJob>& jobs) {
+                for (std::size_t i = part == 0 ? 0 : candidateEnds[part - 1]; i < candidateEnds[part]; ++i) gatherOwnedEdges(i, jobs);
             });
             return;
         }
@@ -88,10 +88,11 @@ public:
             }
         }
         FREECUT_ASSERT(ranges_.slotCount() == slots, "the edge table is sized for every candidate edge");
-        const std::size_t perJobPart = (jobs.size() + partCount - 1) / partCount;
-        crossInParts(crosser, partCount, parallel, paths, [&](std::size_t part, std::vector<EdgeJob>& out) {
-            const std::size_t begin = std::min(jobs.size(), part * perJobPart);
-            out.assign(jobs.begin() + begin, jobs.begin() + std::min(jobs.size(), begin + perJobPart));
+        const std::vector<std::size_t> jobEnds =
+            parallel ? detail::guidedPartEnds(jobs.size(), kMinPartCandidates) : std::vector<std::size_t>{jobs.size()};
+        crossInParts(crosser, jobEnds.size(), parallel, paths, [&](std::size_t part, std::vector<EdgeJob>& out) {
+            const auto begin = static_cast<std::ptrdiff_t>(part == 0 ? 0 : jobEnds[part - 1]);
+            out.assign(jobs.begin() + begin, jobs.begin() + static_cast<std::ptrdiff_t>(jobEnds[part]));
         });
     }
 
@@ -177,8 +178,9 @@ private:
         }
     };
 
-    /// Parts the edges are crossed in, taken by either thread as it is free.
-    static constexpr std::size_t kParallelParts = 8;
+    /// The fewest candidates (or their edges) a part of the crossings gets
+    /// (detail::guidedPartEnds): ~4 us of work against ~1 us of queuing it.
+    static constexpr std::size_t kMinPartCandidates = 16;
 
     /// The job for edge (ia, ib) (stored vertices, welded a != b).
     EdgeJob makeJob(std::uint32_t ia, std::uint32_t ib, std::uint32_t a, std::uint32_t b, Range* range) const {
@@ -588,10 +590,11 @@ private:
     std::vector<double> spanBending_;  // cylinder only: per span, the largest |C''| (per unit u squared)
 };
 
-/// Parts the candidate triangles are traced in on both threads, taken by
-/// either as it is free (a crossed triangle costs far more than one the
-/// surface misses, and they cluster: more parts than threads balance them).
-constexpr std::size_t kTraceParts = 8;
+/// The fewest candidate triangles a part of the tracing gets
+/// (detail::guidedPartEnds: long parts first, short ones last, taken by
+/// either thread as it is free; a crossed triangle costs far more than one
+/// the surface misses, and they cluster).
+constexpr std::size_t kMinTracePart = 16;
 
 // Appends a part's finds to what the parts before it found: its chords'
 // interior ranges move past the points before, and a vertex snapped in an
@@ -622,8 +625,9 @@ std::unordered_map<std::uint32_t, std::size_t> traceTriangles(const Mesh& mesh, 
                                                               const EdgeCrossingTable& table, CutPaths& paths) {
     const std::vector<std::uint32_t>& triangles = candidates.triangles;
     const bool parallel = options.parallel && triangles.size() >= kParallelCandidates;
-    const std::size_t partCount = parallel ? kTraceParts : 1;
-    const std::size_t perPart = (triangles.size() + partCount - 1) / partCount;
+    const std::vector<std::size_t> ends =
+        parallel ? detail::guidedPartEnds(triangles.size(), kMinTracePart) : std::vector<std::size_t>{triangles.size()};
+    const std::size_t partCount = ends.size();
     std::vector<TracedRun> parts(partCount);
     // The first part fills the paths' own (reserved) arrays: it needs no copy.
     parts[0].interior = std::move(paths.interior);
@@ -632,8 +636,7 @@ std::unordered_map<std::uint32_t, std::size_t> traceTriangles(const Mesh& mesh, 
         detail::TaskGroup tasks(parallel);
         for (std::size_t p = 0; p < partCount; ++p) {
             tasks.run([&, p] {
-                const std::size_t begin = std::min(triangles.size(), p * perPart);
-                const std::size_t end = std::min(triangles.size(), begin + perPart);
+                const std::size_t begin = p == 0 ? 0 : ends[p - 1], end = ends[p];
                 if (p > 0) parts[p].chords.reserve(end - begin);
                 PathTracer tracer(mesh, welding, surface, options, paths.crossings, parts[p]);
                 tracer.traceRun(triangles, begin, end, table);

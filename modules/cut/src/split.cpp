@@ -619,9 +619,10 @@ struct SubdivisionRun {
     static constexpr std::size_t kTypicalNodes = 5, kTypicalFaces = 3, kTypicalChordNodes = 2;
 };
 
-/// Crossed triangles subdivided by one task (bunny-8k: 303 in all, about
-/// 1 us each): a few tasks, each long against the ~1 us of queuing it.
-constexpr std::size_t kSubdivisionRunTriangles = 64;
+/// The fewest crossed triangles one task subdivides (bunny-8k: 303 in all,
+/// about 1 us each; detail::guidedPartEnds: long runs first, short last),
+/// each run long against the ~1 us of queuing it.
+constexpr std::size_t kMinRunTriangles = 8;
 
 // Where a node of crossed triangle t is: the position its output vertex gets (outputVertex).
 const glm::dvec3& nodePosition(const Mesh& mesh, const CutPaths& paths, std::uint32_t t,
@@ -741,16 +742,18 @@ SplitStatus subdivideCrossedTriangles(SplitContext& ctx, const Welding& welding,
     firstChord.push_back(static_cast<std::uint32_t>(paths.chords.size()));
     const std::size_t crossed = firstChord.size() - 1;
     const CrossingsByEdge byEdge(paths);
-    std::vector<SubdivisionRun> runs((crossed + kSubdivisionRunTriangles - 1) / kSubdivisionRunTriangles);
+    const std::vector<std::size_t> runEnds =
+        parallel ? detail::guidedPartEnds(crossed, kMinRunTriangles) : std::vector<std::size_t>{crossed};
+    std::vector<SubdivisionRun> runs(runEnds.size());
     {
         detail::TaskGroup tasks(parallel && runs.size() > 1);
         for (std::size_t r = 0; r < runs.size(); ++r) {
             tasks.run([&, r] {
                 // Kept by each thread from run to run and cut to cut: once grown, a subdivision allocates nothing.
                 thread_local SubdivisionScratch scratch;
-                const std::size_t last = std::min(crossed, (r + 1) * kSubdivisionRunTriangles);
-                runs[r].reserve(last - r * kSubdivisionRunTriangles);
-                for (std::size_t i = r * kSubdivisionRunTriangles; i < last; ++i) {
+                const std::size_t first = r == 0 ? 0 : runEnds[r - 1];
+                runs[r].reserve(runEnds[r] - first);
+                for (std::size_t i = first; i < runEnds[r]; ++i) {
                     subdivideTriangle(ctx.input, welding, paths, byEdge, firstChord[i], firstChord[i + 1], degenerateArea,
                                       scratch, runs[r]);
                 }
