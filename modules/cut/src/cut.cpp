@@ -103,13 +103,12 @@ public:
         changed_.notify_all();
     }
     /// Blocks until given or cancelled, running the split's queued tasks
-    /// while it waits: the split's queued work is on the cut's path, the
-    /// rest of the caps is not (the merge needs them only after the split).
-    /// Once given it takes no more of them: the split runs its own, in its
-    /// warm cache (in a traced bunny-8k cut the dirty-patch joins took 112 us
-    /// here against 45 us on the split's thread, which then sat waiting for
-    /// them 86 us), and the caps go on at once. The milliseconds it took
-    /// (those tasks included) are added to `waitedMs`.
+    /// while it waits, and those queued when it is given: the split's queued
+    /// work (its clean patches' flood) is on the cut's path, the rest of the
+    /// caps is not (the merge needs them only after the split; bunny-8k's
+    /// cutting thread, which ran the flood itself while the caps went on,
+    /// reached its pieces ~25 us later than the caps' end). The milliseconds
+    /// it took (those tasks included) are added to `waitedMs`.
     CapMeshSide wait(double& waitedMs) {
         const Clock::time_point start = Clock::now();
         std::unique_lock<std::mutex> lock(mutex_);
@@ -118,6 +117,12 @@ public:
             const bool ran = detail::runQueuedTask();
             lock.lock();
             if (!ran) changed_.wait_for(lock, kHandoffPoll, [this] { return state_ != State::Waiting; });
+        }
+        if (state_ == State::Given) {
+            lock.unlock();
+            while (detail::runQueuedTask()) {
+            }
+            lock.lock();
         }
         waitedMs += millisecondsSince(start);
         if (state_ != State::Given) return {};
