@@ -19,45 +19,47 @@ public:
     explicit EdgeKeyTable(std::size_t capacity = 0) {
         std::size_t slots = 16;
         while (slots < 2 * capacity) slots *= 2;
-        keys_.assign(slots, 0);
-        values_.resize(slots);
+        slots_.assign(slots, Slot{});
         mask_ = slots - 1;
     }
     /// The value of `key` and whether it was inserted just now (then value-initialised).
     std::pair<Value*, bool> tryEmplace(std::uint64_t key) {
-        if (2 * (size_ + 1) > keys_.size()) grow();
+        if (2 * (size_ + 1) > slots_.size()) grow();
         std::size_t i = slotOf(key);
-        for (; keys_[i] != 0; i = (i + 1) & mask_) {
-            if (keys_[i] == key) return {&values_[i], false};
+        for (; slots_[i].key != 0; i = (i + 1) & mask_) {
+            if (slots_[i].key == key) return {&slots_[i].value, false};
         }
-        keys_[i] = key;
-        values_[i] = Value{};
+        slots_[i] = {key, Value{}};
         ++size_;
-        return {&values_[i], true};
+        return {&slots_[i].value, true};
     }
     [[nodiscard]] const Value* find(std::uint64_t key) const {
-        for (std::size_t i = slotOf(key); keys_[i] != 0; i = (i + 1) & mask_) {
-            if (keys_[i] == key) return &values_[i];
+        for (std::size_t i = slotOf(key); slots_[i].key != 0; i = (i + 1) & mask_) {
+            if (slots_[i].key == key) return &slots_[i].value;
         }
         return nullptr;
     }
     [[nodiscard]] std::size_t size() const { return size_; }
     /// Changes only when the table grows (which moves every value).
-    [[nodiscard]] std::size_t slotCount() const { return keys_.size(); }
+    [[nodiscard]] std::size_t slotCount() const { return slots_.size(); }
 
 private:
     [[nodiscard]] std::size_t slotOf(std::uint64_t key) const {
         return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 32) & mask_;
     }
     void grow() {
-        EdgeKeyTable bigger(keys_.size());
-        for (std::size_t i = 0; i < keys_.size(); ++i) {
-            if (keys_[i] != 0) *bigger.tryEmplace(keys_[i]).first = values_[i];
+        EdgeKeyTable bigger(slots_.size());
+        for (const Slot& slot : slots_) {
+            if (slot.key != 0) *bigger.tryEmplace(slot.key).first = slot.value;
         }
         *this = std::move(bigger);
     }
-    std::vector<std::uint64_t> keys_;
-    std::vector<Value> values_;
+    // A key beside its value: a lookup reads one cache line, not two.
+    struct Slot {
+        std::uint64_t key = 0;
+        Value value{};
+    };
+    std::vector<Slot> slots_;
     std::size_t mask_ = 0, size_ = 0;
 };
 

@@ -192,41 +192,40 @@ private:
 // only one of them is subdivided.
 class CrossingsByEdge {
 public:
-    explicit CrossingsByEdge(const CutPaths& paths) : used_(paths.crossings.size(), 0) {
-        ranges_.reserve(paths.crossings.size());
+    explicit CrossingsByEdge(const CutPaths& paths) : used_(paths.crossings.size(), 0), ranges_(paths.crossings.size()) {
         for (const TriangleChord& chord : paths.chords) {
             for (const PathNode& node : {chord.start, chord.end}) {
                 if (node.kind == PathNode::Kind::Edge) used_[node.id] = 1;
             }
         }
+        // Keys are unique: the intersection stage crosses each edge once, into one range.
         for (std::uint32_t c = 0; c < paths.crossings.size();) {
             std::uint32_t end = c + 1;
             while (end < paths.crossings.size() && paths.crossings[end].low == paths.crossings[c].low &&
                    paths.crossings[end].high == paths.crossings[c].high) {
                 ++end;
             }
-            ranges_.push_back({pairKey(paths.crossings[c].low, paths.crossings[c].high), c, end});
+            *ranges_.tryEmplace(pairKey(paths.crossings[c].low, paths.crossings[c].high)).first = {c, end};
             c = end;
         }
-        // Keys are unique: the intersection stage crosses each edge once, into one range.
-        std::vector<Range> scratch;
-        detail::radixSort(ranges_, scratch, [](const Range& r) { return r.key; });
     }
+    /// The crossings on the edge between welded vertices a != b: [first, second), empty when none.
     [[nodiscard]] std::pair<std::uint32_t, std::uint32_t> find(std::uint32_t a, std::uint32_t b) const {
-        const std::uint64_t key = pairKey(a, b);
-        const auto it = std::lower_bound(ranges_.begin(), ranges_.end(), key,
-                                         [](const Range& r, std::uint64_t k) { return r.key < k; });
-        return it == ranges_.end() || it->key != key ? std::pair{0u, 0u} : std::pair{it->begin, it->end};
+        const Range* range = ranges_.find(pairKey(a, b));
+        return range == nullptr ? std::pair{0u, 0u} : std::pair{range->begin, range->end};
     }
     [[nodiscard]] bool used(std::uint32_t crossing) const { return used_[crossing] != 0; }
 
 private:
     struct Range {
-        std::uint64_t key;  // pairKey of the edge's welded ends
-        std::uint32_t begin, end;
+        std::uint32_t begin = 0, end = 0;
     };
-    std::vector<Range> ranges_;  // by key
     std::vector<std::uint8_t> used_;  // per crossing: a chord ends there
+    // By pairKey of the edge's welded ends (never 0: the ends differ). A
+    // crossed triangle looks up its three edges: a table, not a bisection
+    // of the sorted edges (bunny-8k's rings, 260 k instructions a cut, were
+    // mostly those bisections).
+    detail::EdgeKeyTable<Range> ranges_;
 };
 
 struct HalfEdge {
@@ -781,6 +780,10 @@ SplitStatus subdivideCrossedTriangles(SplitContext& ctx, const Welding& welding,
     return SplitStatus::Ok;
 }
 
+/// Fan edge groups beyond half the fan edges that their table holds before
+/// it grows (a few edges of one loop triangle each, on a mesh with a boundary).
+constexpr std::size_t kFanGroupSlack = 16;
+
 /// Triangles (or vertices) one task of the pieces' copy handles at most:
 /// bunny-8k's larger piece makes several, so both threads share it, and
 /// each is ~5 us of work against the ~0.3 us of queuing it.
@@ -903,8 +906,12 @@ private:
             }
         }
         // Grouped by key (no sort: a table), each group's edges in the order made.
-        fanGroupOf_ = detail::EdgeKeyTable<std::uint32_t>(fanEdges_.size());  // at most one group an edge
-        fanGroups_.reserve(fanEdges_.size());
+        // On a closed mesh each fan edge is one of two (its edge's two loop
+        // triangles): half as many groups (the table grows if not), and a
+        // table half the size to fill (bunny-8k's: 64 KiB, not 128).
+        const std::size_t groups = fanEdges_.size() / 2 + kFanGroupSlack;
+        fanGroupOf_ = detail::EdgeKeyTable<std::uint32_t>(groups);
+        fanGroups_.reserve(groups);
         for (std::uint32_t i = 0; i < fanEdges_.size(); ++i) {
             auto [group, inserted] = fanGroupOf_.tryEmplace(fanKey(fanEdges_[i].key));
             if (inserted) {
