@@ -958,8 +958,10 @@ private:
             vertexCorners.push_back((static_cast<std::uint64_t>(vertex) << 32) | c);
         }
         // A stored vertex used by several groups stays with the group of its
-        // first corner and is cloned once for each other group.
-        detail::radixSort(vertexCorners, sortScratch_);
+        // first corner and is cloned once for each other group. The corners
+        // were listed in order, so a stable sort by vertex alone keeps them
+        // in order within each vertex (two byte passes, not four).
+        detail::radixSort(vertexCorners, sortScratch_, [](std::uint64_t entry) { return entry >> 32; });
         std::vector<std::pair<std::uint32_t, std::uint32_t>> clones;  // one vertex's (group, clone)
         for (std::size_t i = 0; i < vertexCorners.size();) {
             const auto vertex = static_cast<std::uint32_t>(vertexCorners[i] >> 32);
