@@ -52,6 +52,20 @@ private:
 /// tracing ended on one thread's last part while the other waited ~12 us).
 [[nodiscard]] std::vector<std::size_t> guidedPartEnds(std::size_t count, std::size_t minPart);
 
+/// The parts of `count` items a group runs in order: guidedPartEnds when
+/// parallel, else one part of them all (a serial group gains nothing from more).
+class PartRanges {
+public:
+    PartRanges(std::size_t count, std::size_t minPart, bool parallel)
+        : ends_(parallel ? guidedPartEnds(count, minPart) : std::vector<std::size_t>{count}) {}
+    [[nodiscard]] std::size_t size() const { return ends_.size(); }
+    [[nodiscard]] std::size_t begin(std::size_t part) const { return part == 0 ? 0 : ends_[part - 1]; }
+    [[nodiscard]] std::size_t end(std::size_t part) const { return ends_[part]; }
+
+private:
+    std::vector<std::size_t> ends_;
+};
+
 /// Runs one task some group queued that no thread has taken yet, on the
 /// calling thread; false when there is none. For a task that must wait for
 /// another thread's progress (the caps waiting for the split's boundary):

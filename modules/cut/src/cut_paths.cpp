@@ -59,15 +59,13 @@ public:
         candidates_ = &candidates.triangles;
         const EdgeCrosser crosser{surface, image, options.snapDistance, options.newtonReference};
         const bool parallel = options.parallel && candidates.triangles.size() >= kParallelCandidates;
-        const std::size_t count = candidates.triangles.size();
-        const std::vector<std::size_t> candidateEnds =
-            parallel ? detail::guidedPartEnds(count, kMinPartCandidates) : std::vector<std::size_t>{count};
         if (topology != nullptr && topology->simpleEdges) {
             topology_ = topology;
             markCandidates(mesh.triangleCount());
             cornerRanges_.assign(3 * candidates.triangles.size(), Range{});
-            crossInParts(crosser, candidateEnds.size(), parallel, paths, [&](std::size_t part, std::vector<EdgeJob>& jobs) {
-                for (std::size_t i = part == 0 ? 0 : candidateEnds[part - 1]; i < candidateEnds[part]; ++i) gatherOwnedEdges(i, jobs);
+            const detail::PartRanges parts(candidates.triangles.size(), kMinPartCandidates, parallel);
+            crossInParts(crosser, parts.size(), parallel, paths, [&](std::size_t part, std::vector<EdgeJob>& jobs) {
+                for (std::size_t i = parts.begin(part); i < parts.end(part); ++i) gatherOwnedEdges(i, jobs);
             });
             return;
         }
@@ -88,11 +86,10 @@ public:
             }
         }
         FREECUT_ASSERT(ranges_.slotCount() == slots, "the edge table is sized for every candidate edge");
-        const std::vector<std::size_t> jobEnds =
-            parallel ? detail::guidedPartEnds(jobs.size(), kMinPartCandidates) : std::vector<std::size_t>{jobs.size()};
-        crossInParts(crosser, jobEnds.size(), parallel, paths, [&](std::size_t part, std::vector<EdgeJob>& out) {
-            const auto begin = static_cast<std::ptrdiff_t>(part == 0 ? 0 : jobEnds[part - 1]);
-            out.assign(jobs.begin() + begin, jobs.begin() + static_cast<std::ptrdiff_t>(jobEnds[part]));
+        const detail::PartRanges parts(jobs.size(), kMinPartCandidates, parallel);
+        crossInParts(crosser, parts.size(), parallel, paths, [&](std::size_t part, std::vector<EdgeJob>& out) {
+            out.assign(jobs.begin() + static_cast<std::ptrdiff_t>(parts.begin(part)),
+                       jobs.begin() + static_cast<std::ptrdiff_t>(parts.end(part)));
         });
     }
 
@@ -625,9 +622,8 @@ std::unordered_map<std::uint32_t, std::size_t> traceTriangles(const Mesh& mesh, 
                                                               const EdgeCrossingTable& table, CutPaths& paths) {
     const std::vector<std::uint32_t>& triangles = candidates.triangles;
     const bool parallel = options.parallel && triangles.size() >= kParallelCandidates;
-    const std::vector<std::size_t> ends =
-        parallel ? detail::guidedPartEnds(triangles.size(), kMinTracePart) : std::vector<std::size_t>{triangles.size()};
-    const std::size_t partCount = ends.size();
+    const detail::PartRanges ranges(triangles.size(), kMinTracePart, parallel);
+    const std::size_t partCount = ranges.size();
     std::vector<TracedRun> parts(partCount);
     // The first part fills the paths' own (reserved) arrays: it needs no copy.
     parts[0].interior = std::move(paths.interior);
@@ -636,7 +632,7 @@ std::unordered_map<std::uint32_t, std::size_t> traceTriangles(const Mesh& mesh, 
         detail::TaskGroup tasks(parallel);
         for (std::size_t p = 0; p < partCount; ++p) {
             tasks.run([&, p] {
-                const std::size_t begin = p == 0 ? 0 : ends[p - 1], end = ends[p];
+                const std::size_t begin = ranges.begin(p), end = ranges.end(p);
                 if (p > 0) parts[p].chords.reserve(end - begin);
                 PathTracer tracer(mesh, welding, surface, options, paths.crossings, parts[p]);
                 tracer.traceRun(triangles, begin, end, table);

@@ -740,18 +740,16 @@ SplitStatus subdivideCrossedTriangles(SplitContext& ctx, const Welding& welding,
     firstChord.push_back(static_cast<std::uint32_t>(paths.chords.size()));
     const std::size_t crossed = firstChord.size() - 1;
     const CrossingsByEdge byEdge(paths);
-    const std::vector<std::size_t> runEnds =
-        parallel ? detail::guidedPartEnds(crossed, kMinRunTriangles) : std::vector<std::size_t>{crossed};
-    std::vector<SubdivisionRun> runs(runEnds.size());
+    const detail::PartRanges runRanges(crossed, kMinRunTriangles, parallel);
+    std::vector<SubdivisionRun> runs(runRanges.size());
     {
         detail::TaskGroup tasks(parallel && runs.size() > 1);
         for (std::size_t r = 0; r < runs.size(); ++r) {
             tasks.run([&, r] {
                 // Kept by each thread from run to run and cut to cut: once grown, a subdivision allocates nothing.
                 thread_local SubdivisionScratch scratch;
-                const std::size_t first = r == 0 ? 0 : runEnds[r - 1];
-                runs[r].reserve(runEnds[r] - first);
-                for (std::size_t i = first; i < runEnds[r]; ++i) {
+                runs[r].reserve(runRanges.end(r) - runRanges.begin(r));
+                for (std::size_t i = runRanges.begin(r); i < runRanges.end(r); ++i) {
                     subdivideTriangle(ctx.input, welding, paths, byEdge, firstChord[i], firstChord[i + 1], degenerateArea,
                                       scratch, runs[r]);
                 }
@@ -784,7 +782,7 @@ SplitStatus subdivideCrossedTriangles(SplitContext& ctx, const Welding& welding,
 /// it grows (a few edges of one loop triangle each, on a mesh with a boundary).
 constexpr std::size_t kFanGroupSlack = 16;
 
-/// Triangles (or vertices) one task of the pieces' copy handles at most:
+/// Triangles one task of the pieces' clean-patch copy handles at most:
 /// bunny-8k's larger piece makes several, so both threads share it, and
 /// each is ~5 us of work against the ~0.3 us of queuing it.
 constexpr std::uint32_t kPieceChunkTriangles = 2048;
