@@ -66,6 +66,20 @@ private:
     std::vector<std::size_t> ends_;
 };
 
+/// Bytes between what two threads write for their data to stay on separate
+/// cache lines: two lines, as x86's adjacent-line prefetcher fetches them in
+/// pairs.
+inline constexpr std::size_t kFalseSharingBytes = 128;
+
+/// A value on cache lines of its own: for outputs of parallel tasks kept side
+/// by side (one per part, in a vector). A task's push_backs write its
+/// vectors' ends as it goes; with a neighbour's on the same line, the line
+/// would move between the two cores on every write (false sharing).
+template <typename T>
+struct alignas(kFalseSharingBytes) CacheLinePadded {
+    T value;
+};
+
 /// Runs one task some group queued that no thread has taken yet, on the
 /// calling thread; false when there is none. For a task that must wait for
 /// another thread's progress (the caps waiting for the split's boundary):

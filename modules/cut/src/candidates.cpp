@@ -584,16 +584,16 @@ CandidateResult findCandidates(const Mesh& mesh, const SurfaceImage& image, cons
         collectCandidates(mesh, image, tree, 0, result.triangles);
     } else {
         const std::vector<std::uint32_t> roots = subtreeRoots(tree, image);
-        std::vector<std::vector<std::uint32_t>> found(roots.size());
+        std::vector<detail::CacheLinePadded<std::vector<std::uint32_t>>> found(roots.size());
         detail::TaskGroup tasks(true);
         for (std::size_t i = 0; i < roots.size(); ++i) {
-            tasks.run([&, i] { collectCandidates(mesh, image, tree, roots[i], found[i]); });
+            tasks.run([&, i] { collectCandidates(mesh, image, tree, roots[i], found[i].value); });
         }
         tasks.wait();
         std::size_t count = 0;
-        for (const auto& part : found) count += part.size();
+        for (const auto& [part] : found) count += part.size();
         result.triangles.reserve(count);
-        for (const auto& part : found) result.triangles.insert(result.triangles.end(), part.begin(), part.end());
+        for (const auto& [part] : found) result.triangles.insert(result.triangles.end(), part.begin(), part.end());
     }
     // A radix sort: the indices agree in their upper bytes, so a few linear passes.
     std::vector<std::uint32_t> scratch;

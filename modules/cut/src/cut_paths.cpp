@@ -225,15 +225,15 @@ private:
             std::vector<EdgeJob> jobs;
             std::vector<std::uint32_t> ends;  // per job: its crossings' end in `crossings`
         };
-        std::vector<Part> parts(partCount);
+        std::vector<detail::CacheLinePadded<Part>> parts(partCount);
         // The first part fills the paths' own (reserved) array: it needs no copy.
-        parts[0].crossings = std::move(paths.crossings);
+        parts[0].value.crossings = std::move(paths.crossings);
         {
             detail::TaskGroup tasks(parallel);
             for (std::size_t part = 0; part < partCount; ++part) {
                 tasks.run([&, part] {
                     CrossingScratch scratch(crosser.surface.spans.size());
-                    Part& out = parts[part];
+                    Part& out = parts[part].value;
                     gather(part, out.jobs);
                     out.ends.reserve(out.jobs.size());
                     for (const EdgeJob& job : out.jobs) {
@@ -244,17 +244,17 @@ private:
             }
             tasks.wait();
         }
-        paths.crossings = std::move(parts[0].crossings);
+        paths.crossings = std::move(parts[0].value.crossings);
         paths.candidateEdges = 0;
-        for (Part& part : parts) {
-            const auto base = static_cast<std::uint32_t>(&part == &parts[0] ? 0 : paths.crossings.size());
+        for (auto& [part] : parts) {
+            const auto base = static_cast<std::uint32_t>(&part == &parts[0].value ? 0 : paths.crossings.size());
             std::uint32_t begin = 0;
             for (std::size_t j = 0; j < part.jobs.size(); ++j) {
                 *part.jobs[j].range = {base + begin, base + part.ends[j]};
                 begin = part.ends[j];
             }
             paths.candidateEdges += part.jobs.size();
-            if (&part != &parts[0]) paths.crossings.insert(paths.crossings.end(), part.crossings.begin(), part.crossings.end());
+            if (&part != &parts[0].value) paths.crossings.insert(paths.crossings.end(), part.crossings.begin(), part.crossings.end());
         }
     }
 
@@ -624,34 +624,35 @@ std::unordered_map<std::uint32_t, std::size_t> traceTriangles(const Mesh& mesh, 
     const bool parallel = options.parallel && triangles.size() >= kParallelCandidates;
     const detail::PartRanges ranges(triangles.size(), kMinTracePart, parallel);
     const std::size_t partCount = ranges.size();
-    std::vector<TracedRun> parts(partCount);
+    std::vector<detail::CacheLinePadded<TracedRun>> padded(partCount);
     // The first part fills the paths' own (reserved) arrays: it needs no copy.
-    parts[0].interior = std::move(paths.interior);
-    parts[0].chords = std::move(paths.chords);
+    padded[0].value.interior = std::move(paths.interior);
+    padded[0].value.chords = std::move(paths.chords);
     {
         detail::TaskGroup tasks(parallel);
         for (std::size_t p = 0; p < partCount; ++p) {
             tasks.run([&, p] {
                 const std::size_t begin = ranges.begin(p), end = ranges.end(p);
-                if (p > 0) parts[p].chords.reserve(end - begin);
-                PathTracer tracer(mesh, welding, surface, options, paths.crossings, parts[p]);
+                if (p > 0) padded[p].value.chords.reserve(end - begin);
+                PathTracer tracer(mesh, welding, surface, options, paths.crossings, padded[p].value);
                 tracer.traceRun(triangles, begin, end, table);
             });
         }
         tasks.wait();
     }
-    paths.interior = std::move(parts[0].interior);
-    paths.chords = std::move(parts[0].chords);
+    TracedRun& first = padded[0].value;
+    paths.interior = std::move(first.interior);
+    paths.chords = std::move(first.chords);
     std::unordered_map<std::uint32_t, std::size_t> snappedIndex;
-    for (std::size_t i = 0; i < parts[0].snappedVertices.size(); ++i) snappedIndex.emplace(parts[0].snappedVertices[i], i);
-    paths.snappedVertices = std::move(parts[0].snappedVertices);
-    paths.snappedHits = std::move(parts[0].snappedHits);
-    for (const TracedRun& part : parts) {
+    for (std::size_t i = 0; i < first.snappedVertices.size(); ++i) snappedIndex.emplace(first.snappedVertices[i], i);
+    paths.snappedVertices = std::move(first.snappedVertices);
+    paths.snappedHits = std::move(first.snappedHits);
+    for (const auto& [part] : padded) {
         if (part.status != CutPathStatus::Ok) {
             paths.status = part.status;
             return snappedIndex;
         }
-        if (&part != &parts[0]) appendRun(part, paths, snappedIndex);
+        if (&part != &first) appendRun(part, paths, snappedIndex);
     }
     return snappedIndex;
 }

@@ -616,18 +616,24 @@ MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, const Ca
     std::vector<std::uint32_t> mergedIndex(pieces.size());  // found before the tasks: find() writes
     for (std::uint32_t p = 0; p < pieces.size(); ++p) mergedIndex[p] = mergedOf.at(together.find(p));
     // A merged piece's caps, in the order of its pieces and their uses, then its coincident triangles cancelled.
+    // Each task works on its piece and lists moved out to its own stack and
+    // back: they sit side by side with the other task's, and the appends
+    // write their ends all the time (false sharing, detail::CacheLinePadded).
     auto finish = [&](std::uint32_t m) {
-        MergedPiece& merged = result.pieces[m];
+        MergedPiece merged = std::move(result.pieces[m]);
+        std::vector<std::uint32_t> loopOnly = std::move(loopOnlyCaps[m]);
+        std::vector<std::uint32_t> seam = std::move(seams[m]);
         for (std::uint32_t p = 0; p < pieces.size(); ++p) {
             if (mergedIndex[p] != m) continue;
             for (const CapUse& use : uses[p]) {
                 const std::size_t before = merged.mesh.triangleCount();
-                appendCap(merged.mesh, merged.moments, cap, regions[use.region], use, loopOnlyCaps[m], seams[m]);
+                appendCap(merged.mesh, merged.moments, cap, regions[use.region], use, loopOnly, seam);
                 merged.capTriangles += merged.mesh.triangleCount() - before;
             }
         }
-        cancelCoincidentTriangles(merged, cutCounts[m], loopOnlyCaps[m], std::move(seams[m]), options);
+        cancelCoincidentTriangles(merged, cutCounts[m], loopOnly, std::move(seam), options);
         if (options.checkSeams) merged.seam = checkSeam(merged.mesh, merged.seamTriangles);
+        result.pieces[m] = std::move(merged);
     };
     {
         detail::TaskGroup tasks(options.parallel && result.pieces.size() > 1);

@@ -741,17 +741,18 @@ SplitStatus subdivideCrossedTriangles(SplitContext& ctx, const Welding& welding,
     const std::size_t crossed = firstChord.size() - 1;
     const CrossingsByEdge byEdge(paths);
     const detail::PartRanges runRanges(crossed, kMinRunTriangles, parallel);
-    std::vector<SubdivisionRun> runs(runRanges.size());
+    std::vector<detail::CacheLinePadded<SubdivisionRun>> runs(runRanges.size());
     {
         detail::TaskGroup tasks(parallel && runs.size() > 1);
         for (std::size_t r = 0; r < runs.size(); ++r) {
             tasks.run([&, r] {
                 // Kept by each thread from run to run and cut to cut: once grown, a subdivision allocates nothing.
                 thread_local SubdivisionScratch scratch;
-                runs[r].reserve(runRanges.end(r) - runRanges.begin(r));
+                SubdivisionRun& run = runs[r].value;
+                run.reserve(runRanges.end(r) - runRanges.begin(r));
                 for (std::size_t i = runRanges.begin(r); i < runRanges.end(r); ++i) {
                     subdivideTriangle(ctx.input, welding, paths, byEdge, firstChord[i], firstChord[i + 1], degenerateArea,
-                                      scratch, runs[r]);
+                                      scratch, run);
                 }
             });
         }
@@ -760,7 +761,7 @@ SplitStatus subdivideCrossedTriangles(SplitContext& ctx, const Welding& welding,
     }
     // The emit's arrays sized once: at most a vertex per node off the corners, a marked edge per chord segment.
     std::size_t offCorners = 0, faces = 0, segments = 0;
-    for (const SubdivisionRun& run : runs) {
+    for (const auto& [run] : runs) {
         for (const SubdivisionRun::LocalNode& node : run.nodes) offCorners += node.corner < 0 ? 1 : 0;
         faces += run.faces.size();
         segments += run.chordNodes.size() - run.chordEnds.size();
@@ -769,7 +770,7 @@ SplitStatus subdivideCrossedTriangles(SplitContext& ctx, const Welding& welding,
     ctx.newIndices.reserve(3 * faces);
     ctx.newMaterials.reserve(faces);
     ctx.markedEdges.reserve(segments);
-    for (const SubdivisionRun& run : runs) {
+    for (const auto& [run] : runs) {
         for (std::size_t i = 0; i < run.triangles.size(); ++i) {
             if (run.triangles[i].status != SplitStatus::Ok) return run.triangles[i].status;
             emitSubdivision(ctx, welding, run, i, result);
@@ -1239,7 +1240,8 @@ private:
     // then the new ones); its triangles are gathered already renumbered, in
     // chunks (disjoint elements everywhere), on both threads when parallel.
     void buildPieces(const CutPaths& paths, const PieceRoom& room, bool parallel, SplitResult& result) {
-        result.pieces.resize(pieceCount_);
+        // Built on lines of their own (both threads fill them at once), then moved to the result.
+        std::vector<detail::CacheLinePadded<SplitPiece>> pieces(pieceCount_);
         bool anyInterior = std::any_of(newMaterials_.begin(), newMaterials_.end(),
                                        [](MaterialSlot m) { return m != MaterialSlot::Surface; });
         for (std::uint32_t t = 0; t < input_.materials.size() && !anyInterior; ++t) {
@@ -1262,7 +1264,7 @@ private:
         auto sizeOf = [&](std::uint32_t p) {
             return PieceSize{room, cutByPiece.data() + cutBegin[p], cutByPiece.data() + cutBegin[p + 1], anyInterior};
         };
-        for (std::uint32_t p = 0; p < pieceCount_; ++p) allocatePiece(p, sizeOf(p), result.pieces[p]);
+        for (std::uint32_t p = 0; p < pieceCount_; ++p) allocatePiece(p, sizeOf(p), pieces[p].value);
         markCutVertices(cutByPiece, cutBegin);
         numberVertices(parallel);
         {
@@ -1270,12 +1272,12 @@ private:
             // The long tasks first (each piece's other triangles, the loops),
             // the chunks after them: the threads run out of work together.
             detail::TaskGroup tasks(parallel);
-            for (std::uint32_t p = 0; p < pieceCount_; ++p) tasks.run([&, p] { gatherOthers(p, sizeOf(p), result.pieces[p]); });
-            tasks.run([&] { attachLoops(paths, result.pieces); });  // their loops: only the pieces' `loops`
+            for (std::uint32_t p = 0; p < pieceCount_; ++p) tasks.run([&, p] { gatherOthers(p, sizeOf(p), pieces[p].value); });
+            tasks.run([&] { attachLoops(paths, pieces); });  // their loops: only the pieces' `loops`
             for (const CleanRun& run : cleanRuns) {
-                tasks.run([this, &result, run] { copyCleanPatches(run.piece, run.firstPatch, run.endPatch, run.out, result.pieces[run.piece]); });
+                tasks.run([this, &pieces, run] { copyCleanPatches(run.piece, run.firstPatch, run.endPatch, run.out, pieces[run.piece].value); });
             }
-            for (std::uint32_t p = 0; p < pieceCount_; ++p) queueVertices(tasks, p, sizeOf(p), result.pieces[p].mesh);
+            for (std::uint32_t p = 0; p < pieceCount_; ++p) queueVertices(tasks, p, sizeOf(p), pieces[p].value.mesh);
             tasks.wait();
         }
         std::vector<std::vector<std::uint32_t>>().swap(verticesOfPiece_);
@@ -1283,9 +1285,8 @@ private:
         std::vector<std::uint32_t> order(pieceCount_);
         std::iota(order.begin(), order.end(), 0u);
         std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return firstOfPiece_[a] < firstOfPiece_[b]; });
-        std::vector<SplitPiece> ordered(pieceCount_);
-        for (std::uint32_t i = 0; i < pieceCount_; ++i) ordered[i] = std::move(result.pieces[order[i]]);
-        result.pieces = std::move(ordered);
+        result.pieces.resize(pieceCount_);
+        for (std::uint32_t i = 0; i < pieceCount_; ++i) result.pieces[i] = std::move(pieces[order[i]].value);
     }
 
     struct CutTriangle {
@@ -1386,15 +1387,16 @@ private:
     // Piece p's clean patches in [firstPatch, endPatch), written from its triangle `out` on.
     void copyCleanPatches(std::uint32_t p, std::uint32_t firstPatch, std::uint32_t endPatch, std::uint32_t out,
                           SplitPiece& piece) {
-        Mesh& mesh = piece.mesh;
+        std::uint32_t* indices = piece.mesh.indices.data();  // read once: see gatherOthers
+        MaterialSlot* allMaterials = piece.mesh.materials.empty() ? nullptr : piece.mesh.materials.data();
         for (std::uint32_t patch = firstPatch; patch < endPatch; ++patch) {
             if (slotOffset_[patch] != ~0u || pieceOfNode_[patch] != p) continue;
             const std::uint32_t* first = topology_.patchTriangles.data() + topology_.patchBegin[patch];
             const std::uint32_t* last = topology_.patchTriangles.data() + topology_.patchBegin[patch + 1];
-            std::uint32_t* corners = mesh.indices.data() + 3 * std::size_t{out};
+            std::uint32_t* corners = indices + 3 * std::size_t{out};
             for (const std::uint32_t* t = first; t != last; ++t, corners += 3) copyCorners(&input_.indices[3 * std::size_t{*t}], corners);
-            if (!mesh.materials.empty()) {
-                MaterialSlot* materials = mesh.materials.data() + out;
+            if (allMaterials != nullptr) {
+                MaterialSlot* materials = allMaterials + out;
                 for (const std::uint32_t* t = first; t != last; ++t) *materials++ = input_.material(*t);
             }
             out += static_cast<std::uint32_t>(last - first);
@@ -1406,13 +1408,18 @@ private:
     // new ones in order). Their volume moments are added to its clean
     // patches' in that order (the same sums whichever thread adds them).
     void gatherOthers(std::uint32_t p, const PieceSize& size, SplitPiece& piece) {
-        Mesh& mesh = piece.mesh;
+        // The piece's fields are read once and written once: its other
+        // tasks, on the other thread, write the vertex arrays beside them.
+        std::uint32_t* indices = piece.mesh.indices.data();
+        MaterialSlot* materials = size.materials ? piece.mesh.materials.data() : nullptr;
+        VolumeMoments moments = piece.moments;
+        std::vector<std::uint32_t> cutTriangles = std::move(piece.cutTriangles);  // reserved
         std::uint32_t triangles = cleanTrianglesOfPiece_[p];
         auto add = [&](std::uint32_t t, const std::uint32_t* corners) {
             const std::uint32_t local = triangles++;
-            copyCorners(corners, mesh.indices.data() + 3 * std::size_t{local});
-            if (size.materials) mesh.materials[local] = materialOf(t);
-            piece.moments += momentsOf(t);
+            copyCorners(corners, indices + 3 * std::size_t{local});
+            if (materials != nullptr) materials[local] = materialOf(t);
+            moments += momentsOf(t);
             return local;
         };
         const auto patches = static_cast<std::uint32_t>(slotOffset_.size());
@@ -1432,9 +1439,11 @@ private:
             const std::uint32_t t = cut->triangle;
             const std::uint32_t* corners =
                 cut->onLoop >= 0 ? &loopCorners_[3 * cut->onLoop] : &newIndices_[3 * std::size_t{t - inputTriangles_}];
-            piece.cutTriangles.push_back(add(t, corners));
+            cutTriangles.push_back(add(t, corners));
         }
         FREECUT_ASSERT(triangles == trianglesOfPiece_[p], "every triangle of a piece is written once");
+        piece.moments = moments;
+        piece.cutTriangles = std::move(cutTriangles);
     }
 
     [[nodiscard]] VolumeMoments momentsOf(std::uint32_t t) const {
@@ -1497,7 +1506,10 @@ private:
             verticesOfPiece_[p].size() + static_cast<std::size_t>(size.room.verticesPerCutTriangle * double(size.cutTriangles()));
         // A piece's vertices are increasing: the input's, then the added ones.
         auto copy = [this, &mesh, p, capacity](auto member) {
-            auto& array = mesh.*member;
+            // Filled aside and moved in: the array's end, written on every
+            // push_back, shares lines with the piece's other arrays, which
+            // other tasks fill at the same time.
+            std::remove_reference_t<decltype(mesh.*member)> array;
             array.reserve(capacity);
             const std::vector<std::uint32_t>& vertices = verticesOfPiece_[p];
             const std::uint32_t inputVertices = refined_.inputVertexCount();
@@ -1507,6 +1519,7 @@ private:
             // Within the reserve: a push_back is a copy and a compare.
             for (auto v = vertices.begin(); v != added; ++v) array.push_back(input[*v]);
             for (auto v = added; v != vertices.end(); ++v) array.push_back(more[*v - inputVertices]);
+            mesh.*member = std::move(array);
         };
         tasks.run([copy] { copy(&Mesh::positions); });
         if (input_.hasNormals()) tasks.run([copy] { copy(&Mesh::normals); });
@@ -1573,7 +1586,7 @@ private:
 
     // For every loop and each side of it: the piece on that side (pieces as
     // labelled, before they are put in order) and its vertex per node.
-    void attachLoops(const CutPaths& paths, std::vector<SplitPiece>& pieces) const {
+    void attachLoops(const CutPaths& paths, std::vector<detail::CacheLinePadded<SplitPiece>>& pieces) const {
         for (std::uint32_t l = 0; l < paths.loops.size(); ++l) {
             const std::vector<PathNode>& nodes = paths.loops[l].nodes;
             const std::size_t n = nodes.size();
@@ -1604,7 +1617,7 @@ private:
                 loop.loop = l;
                 loop.side = static_cast<std::uint8_t>(side);
                 for (std::uint32_t v : sides[side].vertices) loop.vertices.push_back(vertexSlot_[v]);
-                pieces[piece[side]].loops.push_back(std::move(loop));
+                pieces[piece[side]].value.loops.push_back(std::move(loop));
             }
         }
     }
