@@ -813,12 +813,19 @@ public:
         // (in its warm cache: 45 us here against 112 us there in a traced
         // bunny-8k cut) and splits the fans.
         prepareLabels();
+        // The loop point edges too, first: the caps need them with the
+        // boundary, and they read only what is made by now (nothing this
+        // thread writes until the fans clone vertices). When this thread is
+        // the slower one (the caps waiting 50-80 us for the boundary in
+        // traced bunny-8k cuts), the caps' thread makes them meanwhile.
+        detail::TaskGroup pointEdges(parallel);
+        pointEdges.run([&] { findLoopPointEdges(paths, result.boundary); });
         detail::TaskGroup offLoops(parallel);
         offLoops.run([this] { floodCleanPatches(); });
         joinDirtyPatchTriangles();
         collectFanEdges();
         findSegmentNormals(paths, result.boundary);
-        findLoopPointEdges(paths, result.boundary);
+        pointEdges.wait();
         if (onBoundary) onBoundary(result.boundary);
         splitFans();
         offLoops.wait();
