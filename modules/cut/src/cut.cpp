@@ -285,11 +285,22 @@ TimedCaps capsAtLevel(const RuledSurface& surface, const LoopGeometry& loops, co
 void recordCaps(const TimedCaps& timed, const SplitResult& split, CutResult& result) {
     result.stats.ms.caps += timed.ms;
     if (timed.caps.status != CapStatus::Ok) return;
-    const Cap& cap = timed.caps.cap;
-    result.stats.capVertices = cap.gridVertices;
-    result.capPositions = cap.positions;
-    result.capParameters = cap.parameters;
+    result.stats.capVertices = timed.caps.cap.gridVertices;
     result.stats.degenerateFaces = split.degenerateTriangles + timed.degenerateTriangles;
+}
+
+/// The cap's vertices in the result (CutResult::capPositions): moved once
+/// the merge is done with them (a cut), copied when it returns a failure.
+/// After the merge rather than before it: the copy read the caps' arrays,
+/// which the other thread wrote, on the cutting thread alone (~2 us).
+void keepCapVertices(Cap& cap, bool mergedForGood, CutResult& result) {
+    if (mergedForGood) {
+        result.capPositions = std::move(cap.positions);
+        result.capParameters = std::move(cap.parameters);
+    } else {
+        result.capPositions = cap.positions;
+        result.capParameters = cap.parameters;
+    }
 }
 
 /// The merge of one try; fills result.pieces (with volumes). Open: a piece
@@ -459,7 +470,11 @@ CutResult cutMesh(const Mesh& mesh, const PreparedMesh& prepared, const RuledSur
             }
             const SeamOutcome outcome =
                 mergeAndCheck(caps, split, paths.loops.size(), box, attempt % kMergeTries == 1, parallel, result);
-            if (outcome == SeamOutcome::Closed) break;
+            if (outcome == SeamOutcome::Closed) {
+                keepCapVertices(caps.caps.cap, true, result);
+                break;
+            }
+            keepCapVertices(caps.caps.cap, false, result);
             if (outcome == SeamOutcome::Failed) return result;
             if (attempt + 1 == kCapAttempts * kMergeTries) {
                 return failure(std::move(result), CutStatus::GeometryFailure,
