@@ -123,6 +123,16 @@ TEST(TaskGroup, WaitRethrowsWhatATaskThrewAndTheGroupIsUsableAgain) {
 // The parts a group shares in order: every item once, in order; each part a
 // third of the rest but never below the minimum (the last may be the rest);
 // so long parts first and short ones last.
+TEST(TaskGroup, PaddedOutputsSideBySideShareNoCacheLine) {
+    // The parts' outputs in a vector: each starts kFalseSharingBytes after the one before, whatever its size.
+    std::vector<detail::CacheLinePadded<std::vector<int>>> parts(3);
+    for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+        const auto gap = reinterpret_cast<const char*>(&parts[i + 1].value) - reinterpret_cast<const char*>(&parts[i].value);
+        EXPECT_GE(gap, static_cast<std::ptrdiff_t>(detail::kFalseSharingBytes));
+    }
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(&parts[0].value) % detail::kFalseSharingBytes, 0u);
+}
+
 TEST(TaskGroup, GuidedPartsCoverEveryItemInOrderAndShrink) {
     EXPECT_EQ(detail::guidedPartEnds(0, 16), std::vector<std::size_t>{0});
     EXPECT_EQ(detail::guidedPartEnds(5, 16), std::vector<std::size_t>{5});

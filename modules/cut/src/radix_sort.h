@@ -27,21 +27,32 @@ void radixSort(std::vector<T>& items, std::vector<T>& scratch, KeyOf keyOf) {
         }
         return;
     }
-    std::array<std::array<std::uint32_t, 256>, 8> counts{};
+    // The bytes in which some keys differ, found first: only those are
+    // counted and passed over (the split's keys vary in two to four of eight).
     std::uint64_t any = 0, all = ~std::uint64_t{0};
     for (const T& item : items) {
         const std::uint64_t key = keyOf(item);
         any |= key;
         all &= key;
-        for (int byte = 0; byte < 8; ++byte) ++counts[byte][(key >> (8 * byte)) & 0xffu];
     }
-    const std::uint64_t varying = any ^ all;  // the bits in which some keys differ
-    scratch.resize(items.size());
+    const std::uint64_t varying = any ^ all;
+    std::array<int, 8> shifts{};
+    int passes = 0;
     for (int byte = 0; byte < 8; ++byte) {
-        if (((varying >> (8 * byte)) & 0xffu) == 0) continue;
+        if (((varying >> (8 * byte)) & 0xffu) != 0) shifts[passes++] = 8 * byte;
+    }
+    std::array<std::array<std::uint32_t, 256>, 8> counts;
+    for (int pass = 0; pass < passes; ++pass) counts[pass].fill(0);
+    for (const T& item : items) {
+        const std::uint64_t key = keyOf(item);
+        for (int pass = 0; pass < passes; ++pass) ++counts[pass][(key >> shifts[pass]) & 0xffu];
+    }
+    scratch.resize(items.size());
+    for (int pass = 0; pass < passes; ++pass) {
         std::uint32_t offset = 0;
-        for (std::uint32_t& count : counts[byte]) offset += std::exchange(count, offset);
-        for (const T& item : items) scratch[counts[byte][(keyOf(item) >> (8 * byte)) & 0xffu]++] = item;
+        for (std::uint32_t& count : counts[pass]) offset += std::exchange(count, offset);
+        const int shift = shifts[pass];
+        for (const T& item : items) scratch[counts[pass][(keyOf(item) >> shift) & 0xffu]++] = item;
         items.swap(scratch);
     }
 }
