@@ -10,10 +10,11 @@
 
 #include "freecut/cut/assert.h"
 #include "freecut/cut/split.h"
-#include "edge_key_table.h"
 #include "freecut/cut/tolerances.h"
 
 #include "background.h"
+#include "edge_key_table.h"
+#include "ring_index.h"
 
 namespace freecut {
 
@@ -209,7 +210,7 @@ private:
                                          welding_->canonical[stored[2]]};
         for (int k = 0; k < 3; ++k) {
             if (ownsEdge(t, k)) {
-                const int next = k == 2 ? 0 : k + 1;
+                const int next = detail::nextInRing(k, 3);
                 jobs.push_back(makeJob(stored[k], stored[next], welded[k], welded[next], &cornerRanges_[3 * candidate + k]));
             }
         }
@@ -624,30 +625,30 @@ std::unordered_map<std::uint32_t, std::size_t> traceTriangles(const Mesh& mesh, 
     const bool parallel = options.parallel && triangles.size() >= kParallelCandidates;
     const detail::PartRanges ranges(triangles.size(), kMinTracePart, parallel);
     const std::size_t partCount = ranges.size();
-    std::vector<detail::CacheLinePadded<TracedRun>> padded(partCount);
+    std::vector<detail::CacheLinePadded<TracedRun>> parts(partCount);
     // The first part fills the paths' own (reserved) arrays: it needs no copy.
-    padded[0].value.interior = std::move(paths.interior);
-    padded[0].value.chords = std::move(paths.chords);
+    parts[0].value.interior = std::move(paths.interior);
+    parts[0].value.chords = std::move(paths.chords);
     {
         detail::TaskGroup tasks(parallel);
         for (std::size_t p = 0; p < partCount; ++p) {
             tasks.run([&, p] {
                 const std::size_t begin = ranges.begin(p), end = ranges.end(p);
-                if (p > 0) padded[p].value.chords.reserve(end - begin);
-                PathTracer tracer(mesh, welding, surface, options, paths.crossings, padded[p].value);
+                if (p > 0) parts[p].value.chords.reserve(end - begin);
+                PathTracer tracer(mesh, welding, surface, options, paths.crossings, parts[p].value);
                 tracer.traceRun(triangles, begin, end, table);
             });
         }
         tasks.wait();
     }
-    TracedRun& first = padded[0].value;
+    TracedRun& first = parts[0].value;
     paths.interior = std::move(first.interior);
     paths.chords = std::move(first.chords);
     std::unordered_map<std::uint32_t, std::size_t> snappedIndex;
     for (std::size_t i = 0; i < first.snappedVertices.size(); ++i) snappedIndex.emplace(first.snappedVertices[i], i);
     paths.snappedVertices = std::move(first.snappedVertices);
     paths.snappedHits = std::move(first.snappedHits);
-    for (const auto& [part] : padded) {
+    for (const auto& [part] : parts) {
         if (part.status != CutPathStatus::Ok) {
             paths.status = part.status;
             return snappedIndex;

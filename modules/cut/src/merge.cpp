@@ -586,17 +586,14 @@ MergeResult mergeCaps(std::vector<SplitPiece>&& pieces, const Cap& cap, const Ca
             cutTriangles.emplace_back();
         }
         MergedPiece& merged = result.pieces[it->second];
-        const auto offset = static_cast<std::uint32_t>(merged.mesh.triangleCount());
         if (fresh) {
             // Moved, not read: the split's tasks wrote them, likely on the other thread.
             cutTriangles[it->second] = std::move(pieces[p].cutTriangles);
-        } else {
-            for (std::uint32_t t : pieces[p].cutTriangles) cutTriangles[it->second].push_back(offset + t);
-        }
-        if (fresh) {
             merged.mesh = std::move(pieces[p].mesh);
             merged.moments = pieces[p].moments;
         } else {
+            const auto offset = static_cast<std::uint32_t>(merged.mesh.triangleCount());
+            for (std::uint32_t t : pieces[p].cutTriangles) cutTriangles[it->second].push_back(offset + t);
             appendMesh(merged.mesh, pieces[p].mesh);
             merged.moments += pieces[p].moments;
         }

@@ -1607,15 +1607,14 @@ private:
                     break;
                 }
                 for (const FanEdge& edge : segmentEdges_[l][i]) {
-                    const FanEdge* it = &edge;
-                    const std::uint32_t t = loopTriangles_[it->localTriangle];
-                    const bool forward = it->from() == wa;
+                    const std::uint32_t t = loopTriangles_[edge.localTriangle];
+                    const bool forward = edge.from() == wa;
                     const int side = forward ? 0 : 1;
-                    const int cornerA = forward ? it->corner : (it->corner + 1) % 3;
-                    const std::int64_t p = pieceOf(t, it->localTriangle);
+                    const int cornerA = forward ? edge.corner : (edge.corner + 1) % 3;
+                    const std::int64_t p = pieceOf(t, edge.localTriangle);
                     if (piece[side] < 0) piece[side] = p;
                     if (piece[side] != p) consistent = false;
-                    sides[side].vertices.push_back(loopCorners_[3 * it->localTriangle + cornerA]);
+                    sides[side].vertices.push_back(loopCorners_[3 * edge.localTriangle + cornerA]);
                 }
             }
             if (!consistent) continue;
