@@ -21,6 +21,29 @@ namespace {
 /// 2-core bench machine, as long as a burst's tasks.
 constexpr std::chrono::microseconds kSpinBeforeSleep{200};
 
+/// Attempts at the helper's mutex before blocking on it: it is held for
+/// well under a microsecond (a task pushed or taken), while a thread that
+/// blocks on it sleeps, and waking it costs 8-100 us here (traced bunny-8k
+/// cuts showed the caller waiting ~90-100 us for a helper that had finished
+/// its task but slept on the mutex the caller kept taking).
+constexpr int kLockAttemptsBeforeBlocking = 256;
+
+// `lock` (not owning its mutex) made to own it, spinning a while before blocking.
+void lockSpinning(std::unique_lock<std::mutex>& lock) {
+    for (int attempt = 0; attempt < kLockAttemptsBeforeBlocking; ++attempt) {
+        if (lock.try_lock()) return;
+        std::this_thread::yield();
+    }
+    lock.lock();
+}
+
+// The helper's mutex, taken by lockSpinning.
+std::unique_lock<std::mutex> spinLocked(std::mutex& mutex) {
+    std::unique_lock<std::mutex> lock(mutex, std::defer_lock);
+    lockSpinning(lock);
+    return lock;
+}
+
 }  // namespace
 
 // The process's helper thread and the groups it may take tasks from.
@@ -46,7 +69,7 @@ public:
     void run(TaskGroup& group, std::function<void()> task) {
         bool wake = false;
         {
-            const std::lock_guard<std::mutex> lock(mutex_);
+            const std::unique_lock<std::mutex> lock = spinLocked(mutex_);
             group.tasks_.push_back(std::move(task));
             if (group.parallel_ && !group.queued_ && started()) {
                 group.queued_ = true;
@@ -60,31 +83,34 @@ public:
 
     /// The oldest group's next task, run on the calling thread; false when no task is queued.
     bool runQueued() {
-        std::unique_lock<std::mutex> lock(mutex_);
+        std::unique_lock<std::mutex> lock = spinLocked(mutex_);
         if (groups_.empty()) return false;
         runTaken(*groups_.front(), lock);
         return true;
     }
 
     void wait(TaskGroup& group) {
-        std::unique_lock<std::mutex> lock(mutex_);
+        std::unique_lock<std::mutex> lock = spinLocked(mutex_);
         while (group.next_ < group.tasks_.size()) {
             std::function<void()> task = take(group);
             lock.unlock();
             std::exception_ptr error = runTask(task);
-            lock.lock();
+            lockSpinning(lock);
             if (error && !group.error_) group.error_ = error;
         }
         // The helper's last task of the group usually ends within a few
         // microseconds; sleeping on finished_ would cost a wake (8-50 us
-        // here), so the caller looks again for a while first.
-        const auto until = std::chrono::steady_clock::now() + kSpinBeforeSleep;
-        while (group.running_ != 0 && std::chrono::steady_clock::now() <= until) {
+        // here), so the caller looks again for a while first, without the
+        // mutex the helper needs to say it is done.
+        if (group.running_.load(std::memory_order_acquire) != 0) {
             lock.unlock();
-            std::this_thread::yield();
-            lock.lock();
+            const auto until = std::chrono::steady_clock::now() + kSpinBeforeSleep;
+            while (group.running_.load(std::memory_order_acquire) != 0 && std::chrono::steady_clock::now() <= until) {
+                std::this_thread::yield();
+            }
+            lockSpinning(lock);
         }
-        finished_.wait(lock, [&] { return group.running_ == 0; });
+        finished_.wait(lock, [&] { return group.running_.load(std::memory_order_relaxed) == 0; });
         group.tasks_.clear();
         group.next_ = 0;
         if (std::exception_ptr error = std::exchange(group.error_, nullptr)) {
@@ -137,12 +163,12 @@ private:
     }
 
     void serve() {
-        std::unique_lock<std::mutex> lock(mutex_);
+        std::unique_lock<std::mutex> lock = spinLocked(mutex_);
         for (;;) {
             if (groups_.empty() && !quit_) {
                 lock.unlock();
                 spinForWork();
-                lock.lock();
+                lockSpinning(lock);
             }
             wake_.wait(lock, [this] { return quit_ || !groups_.empty(); });
             if (quit_) return;
@@ -153,13 +179,13 @@ private:
     // Takes the group's next task and runs it without the lock (held on entry and on return).
     void runTaken(TaskGroup& group, std::unique_lock<std::mutex>& lock) {
         std::function<void()> task = take(group);
-        ++group.running_;
+        group.running_.fetch_add(1, std::memory_order_relaxed);
         lock.unlock();
         std::exception_ptr error = runTask(task);
         task = nullptr;  // its captures go before the group may end
-        lock.lock();
+        lockSpinning(lock);
         if (error && !group.error_) group.error_ = error;
-        if (--group.running_ == 0) finished_.notify_all();
+        if (group.running_.fetch_sub(1, std::memory_order_release) == 1) finished_.notify_all();
     }
 
     std::mutex mutex_;

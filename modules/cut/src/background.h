@@ -10,6 +10,7 @@
 // group never waits for a busy helper (another thread's cut) and never
 // deadlocks, and a serial group runs everything at wait().
 
+#include <atomic>
 #include <cstddef>
 #include <exception>
 #include <functional>
@@ -39,7 +40,9 @@ private:
     // Guarded by the helper's mutex.
     std::vector<std::function<void()>> tasks_;
     std::size_t next_ = 0;      // tasks_[next_..] are not taken yet
-    std::size_t running_ = 0;   // taken by the helper and not finished
+    // Taken by the helper and not finished: changed under the mutex, read
+    // without it while the caller waits for the helper's last task.
+    std::atomic<std::size_t> running_{0};
     bool queued_ = false;       // in the helper's list of groups with tasks to take
     std::exception_ptr error_;
 };
