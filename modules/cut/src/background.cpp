@@ -14,13 +14,6 @@ namespace freecut::detail {
 
 namespace {
 
-/// How long the helper keeps looking for work before it sleeps, and a
-/// group's caller for the helper's last task: a cut hands over work in
-/// bursts (candidates, crossings, caps, pieces, seam checks) tens of
-/// microseconds apart, and waking a sleeping thread costs 8-50 us on the
-/// 2-core bench machine, as long as a burst's tasks.
-constexpr std::chrono::microseconds kSpinBeforeSleep{200};
-
 /// Attempts at the helper's mutex before blocking on it: it is held for
 /// well under a microsecond (a task pushed or taken), while a thread that
 /// blocks on it sleeps, and waking it costs 8-100 us here (traced bunny-8k

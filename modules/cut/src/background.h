@@ -11,12 +11,21 @@
 // deadlocks, and a serial group runs everything at wait().
 
 #include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <exception>
 #include <functional>
 #include <vector>
 
 namespace freecut::detail {
+
+/// How long a thread waiting for another's work keeps looking before it
+/// sleeps (the helper for tasks, a group's caller for the helper's last
+/// task, the caps for the split's boundary): a cut hands over work in
+/// bursts (candidates, crossings, caps, pieces, seam checks) tens of
+/// microseconds apart, and waking a sleeping thread costs 8-100 us on the
+/// 2-core bench machine, as long as a burst's tasks.
+inline constexpr std::chrono::microseconds kSpinBeforeSleep{200};
 
 class TaskGroup {
 public:

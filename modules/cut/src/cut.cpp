@@ -1,11 +1,13 @@
 #include "freecut/cut/cut.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
+#include <thread>
 
 #include <glm/geometric.hpp>
 
@@ -76,8 +78,9 @@ double typicalEdgeLength(const CrossedTriangles& crossed) {
 }
 
 /// How often the caps' thread, waiting for the split's boundary with no
-/// task of the split's to run, looks again for one: the split queues its
-/// work for the other thread tens of microseconds apart.
+/// task of the split's to run, looks again for one once it has stopped
+/// spinning (detail::kSpinBeforeSleep): the split queues its work for the
+/// other thread tens of microseconds apart.
 constexpr std::chrono::microseconds kHandoffPoll{20};
 
 /// The split's boundary handed to the first caps, which are built beside
@@ -91,14 +94,16 @@ public:
         {
             const std::lock_guard<std::mutex> lock(mutex_);
             boundary_ = boundary;  // a copy: the split's result moves on
-            state_ = State::Given;
+            state_.store(State::Given, std::memory_order_release);
         }
         changed_.notify_all();
     }
     void cancel() {
         {
             const std::lock_guard<std::mutex> lock(mutex_);
-            if (state_ == State::Waiting) state_ = State::Cancelled;
+            if (state_.load(std::memory_order_relaxed) == State::Waiting) {
+                state_.store(State::Cancelled, std::memory_order_release);
+            }
         }
         changed_.notify_all();
     }
@@ -107,25 +112,30 @@ public:
     /// work (its clean patches' flood) is on the cut's path, the rest of the
     /// caps is not (the merge needs them only after the split; bunny-8k's
     /// cutting thread, which ran the flood itself while the caps went on,
-    /// reached its pieces ~25 us later than the caps' end). The milliseconds
-    /// it took (those tasks included) are added to `waitedMs`.
+    /// reached its pieces ~25 us later than the caps' end). It spins for
+    /// detail::kSpinBeforeSleep after its last task before it sleeps between
+    /// looks (a sleeping thread wakes 8-100 us after the boundary is given).
+    /// The milliseconds it took (those tasks included) are added to `waitedMs`.
     CapMeshSide wait(double& waitedMs) {
         const Clock::time_point start = Clock::now();
-        std::unique_lock<std::mutex> lock(mutex_);
-        while (state_ == State::Waiting) {
-            lock.unlock();
-            const bool ran = detail::runQueuedTask();
-            lock.lock();
-            if (!ran) changed_.wait_for(lock, kHandoffPoll, [this] { return state_ != State::Waiting; });
+        Clock::time_point lastTask = start;
+        while (state_.load(std::memory_order_acquire) == State::Waiting) {
+            if (detail::runQueuedTask()) {
+                lastTask = Clock::now();
+            } else if (Clock::now() - lastTask < detail::kSpinBeforeSleep) {
+                std::this_thread::yield();
+            } else {
+                std::unique_lock<std::mutex> lock(mutex_);
+                changed_.wait_for(lock, kHandoffPoll, [this] { return state_.load(std::memory_order_relaxed) != State::Waiting; });
+            }
         }
-        if (state_ == State::Given) {
-            lock.unlock();
+        const State state = state_.load(std::memory_order_acquire);
+        if (state == State::Given) {
             while (detail::runQueuedTask()) {
             }
-            lock.lock();
         }
         waitedMs += millisecondsSince(start);
-        if (state_ != State::Given) return {};
+        if (state != State::Given) return {};
         return {&boundary_.loopSegmentNormals, &boundary_.loopPointEdges};
     }
 
@@ -133,7 +143,7 @@ private:
     enum class State { Waiting, Given, Cancelled };
     std::mutex mutex_;
     std::condition_variable changed_;
-    State state_ = State::Waiting;
+    std::atomic<State> state_{State::Waiting};  // set under mutex_, read without it while spinning
     SplitBoundary boundary_;
 };
 
