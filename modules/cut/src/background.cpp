@@ -14,20 +14,16 @@ namespace freecut::detail {
 
 namespace {
 
-/// Attempts at the helper's mutex before blocking on it: it is held for
-/// well under a microsecond (a task pushed or taken), while a thread that
-/// blocks on it sleeps, and waking it costs 8-100 us here (traced bunny-8k
-/// cuts showed the caller waiting ~90-100 us for a helper that had finished
-/// its task but slept on the mutex the caller kept taking).
-constexpr int kLockAttemptsBeforeBlocking = 256;
+/// How long a thread tries the helper's mutex before blocking on it: it is
+/// held for well under a microsecond (a task pushed or taken), while a
+/// thread that blocks on it sleeps, and waking it costs 8-100 us here
+/// (traced bunny-8k cuts showed the caller waiting ~90-100 us for a helper
+/// that had finished its task but slept on the mutex the caller kept taking).
+constexpr std::chrono::microseconds kLockSpin{50};
 
 // `lock` (not owning its mutex) made to own it, spinning a while before blocking.
 void lockSpinning(std::unique_lock<std::mutex>& lock) {
-    for (int attempt = 0; attempt < kLockAttemptsBeforeBlocking; ++attempt) {
-        if (lock.try_lock()) return;
-        std::this_thread::yield();
-    }
-    lock.lock();
+    if (!spinUntil([&] { return lock.try_lock(); }, kLockSpin)) lock.lock();
 }
 
 // The helper's mutex, taken by lockSpinning.
@@ -76,6 +72,7 @@ public:
 
     /// The oldest group's next task, run on the calling thread; false when no task is queued.
     bool runQueued() {
+        if (queuedGroups_.load(std::memory_order_acquire) == 0) return false;  // spinners poll this: no lock
         std::unique_lock<std::mutex> lock = spinLocked(mutex_);
         if (groups_.empty()) return false;
         runTaken(*groups_.front(), lock);
@@ -97,10 +94,7 @@ public:
         // mutex the helper needs to say it is done.
         if (group.running_.load(std::memory_order_acquire) != 0) {
             lock.unlock();
-            const auto until = std::chrono::steady_clock::now() + kSpinBeforeSleep;
-            while (group.running_.load(std::memory_order_acquire) != 0 && std::chrono::steady_clock::now() <= until) {
-                std::this_thread::yield();
-            }
+            spinUntil([&] { return group.running_.load(std::memory_order_acquire) == 0; }, kSpinBeforeSleep);
             lockSpinning(lock);
         }
         finished_.wait(lock, [&] { return group.running_.load(std::memory_order_relaxed) == 0; });
@@ -149,10 +143,7 @@ private:
 
     // Looks for queued work without the lock for up to kSpinBeforeSleep (the caller then checks under it).
     void spinForWork() const {
-        const auto until = std::chrono::steady_clock::now() + kSpinBeforeSleep;
-        while (queuedGroups_.load(std::memory_order_acquire) == 0 && std::chrono::steady_clock::now() <= until) {
-            std::this_thread::yield();
-        }
+        spinUntil([this] { return queuedGroups_.load(std::memory_order_acquire) != 0; }, kSpinBeforeSleep);
     }
 
     void serve() {

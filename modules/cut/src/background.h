@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <exception>
 #include <functional>
+#include <thread>
 #include <vector>
 
 namespace freecut::detail {
@@ -26,6 +27,42 @@ namespace freecut::detail {
 /// microseconds apart, and waking a sleeping thread costs 8-100 us on the
 /// 2-core bench machine, as long as a burst's tasks.
 inline constexpr std::chrono::microseconds kSpinBeforeSleep{200};
+
+/// A spinning thread's pause: tells the core it is waiting (cheaper for
+/// the sibling hyper-thread, no memory-order mis-speculation when the
+/// awaited value changes).
+inline void relaxCpu() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#elif defined(__aarch64__)
+    asm volatile("yield");
+#endif
+}
+
+/// How long a spinning thread only pauses between looks before it yields
+/// instead: a yield is a system call (~1.5 us on the bench machine, so a
+/// thread yielding between looks saw the other's work up to that late),
+/// while most handoffs come within a few microseconds; past this, the
+/// spinner yields so that another thread on its core can run.
+inline constexpr std::chrono::microseconds kPauseSpin{20};
+
+/// Spins until `done()` is true or `limit` has passed, pausing for
+/// kPauseSpin and yielding after it; returns done()'s last value.
+template <typename Done>
+bool spinUntil(const Done& done, std::chrono::microseconds limit) {
+    using Clock = std::chrono::steady_clock;
+    const Clock::time_point start = Clock::now();
+    while (!done()) {
+        const Clock::duration spun = Clock::now() - start;
+        if (spun > limit) return false;
+        if (spun < kPauseSpin) {
+            relaxCpu();
+        } else {
+            std::this_thread::yield();
+        }
+    }
+    return true;
+}
 
 class TaskGroup {
 public:

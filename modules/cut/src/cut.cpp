@@ -122,7 +122,12 @@ public:
         while (state_.load(std::memory_order_acquire) == State::Waiting) {
             if (detail::runQueuedTask()) {
                 lastTask = Clock::now();
-            } else if (Clock::now() - lastTask < detail::kSpinBeforeSleep) {
+                continue;
+            }
+            const Clock::duration spun = Clock::now() - lastTask;
+            if (spun < detail::kPauseSpin) {
+                detail::relaxCpu();
+            } else if (spun < detail::kSpinBeforeSleep) {
                 std::this_thread::yield();
             } else {
                 std::unique_lock<std::mutex> lock(mutex_);
