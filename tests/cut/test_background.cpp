@@ -120,9 +120,6 @@ TEST(TaskGroup, WaitRethrowsWhatATaskThrewAndTheGroupIsUsableAgain) {
     }
 }
 
-// The parts a group shares in order: every item once, in order; each part a
-// third of the rest but never below the minimum (the last may be the rest);
-// so long parts first and short ones last.
 TEST(TaskGroup, PaddedOutputsSideBySideShareNoCacheLine) {
     // The parts' outputs in a vector: each starts kFalseSharingBytes after the one before, whatever its size.
     std::vector<detail::CacheLinePadded<std::vector<int>>> parts(3);
@@ -133,6 +130,9 @@ TEST(TaskGroup, PaddedOutputsSideBySideShareNoCacheLine) {
     EXPECT_EQ(reinterpret_cast<std::uintptr_t>(&parts[0].value) % detail::kFalseSharingBytes, 0u);
 }
 
+// The parts a group shares in order: every item once, in order; each part a
+// third of the rest but never below the minimum (the last may be the rest);
+// so long parts first and short ones last.
 TEST(TaskGroup, GuidedPartsCoverEveryItemInOrderAndShrink) {
     EXPECT_EQ(detail::guidedPartEnds(0, 16), std::vector<std::size_t>{0});
     EXPECT_EQ(detail::guidedPartEnds(5, 16), std::vector<std::size_t>{5});
@@ -169,6 +169,40 @@ TEST(TaskGroup, DestructorWaitsForTheTasks) {
         });
     }
     EXPECT_EQ(runs.load(), 1);
+}
+
+// A caller whose helper task outlasts the spin (kSpinBeforeSleep) sleeps
+// until the helper says it is done, and returns only then.
+TEST(TaskGroup, WaitOutlastingTheSpinReturnsOnlyOnceTheHelpersTaskEnds) {
+    std::atomic<bool> started{false}, finished{false};
+    std::thread::id ranOn;
+    detail::TaskGroup group(true);
+    group.run([&] {
+        ranOn = std::this_thread::get_id();
+        started = true;
+        std::this_thread::sleep_for(10 * detail::kSpinBeforeSleep);
+        finished = true;
+    });
+    // The caller does not wait before the helper has the task, so that wait() has nothing to run itself.
+    ASSERT_TRUE(detail::spinUntil([&] { return started.load(); }, std::chrono::seconds(10))) << "the helper never took the task";
+    group.wait();
+    EXPECT_TRUE(finished.load());
+    EXPECT_NE(ranOn, std::this_thread::get_id());
+}
+
+// spinUntil looks until the condition holds, exactly as often as it takes,
+// and gives up (false) no sooner than its limit when it never does, past
+// both its pausing and its yielding stretch.
+TEST(SpinUntil, LooksUntilDoneAndGivesUpNoSoonerThanItsLimit) {
+    int looks = 0;
+    EXPECT_TRUE(detail::spinUntil([&] { return ++looks == 1000; }, std::chrono::seconds(10)));
+    EXPECT_EQ(looks, 1000);
+    const auto limit = 5 * detail::kPauseSpin;
+    const auto start = std::chrono::steady_clock::now();
+    looks = 0;
+    EXPECT_FALSE(detail::spinUntil([&] { return ++looks < 0; }, limit));
+    EXPECT_GE(std::chrono::steady_clock::now() - start, limit);
+    EXPECT_GT(looks, 1);
 }
 
 void expectParallelAndSerialCutsAgree(const Mesh& mesh, const std::string& name) {
