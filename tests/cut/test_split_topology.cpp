@@ -3,7 +3,8 @@
 // over each vertex's triangles), on closed meshes, a mesh with a flipped
 // triangle, two solids touching at a vertex (a pinch) and a fin on an edge
 // (a non-manifold edge): the per-vertex counting and the walk around a
-// closed fan must find what the direct search finds.
+// closed fan must find what the direct search finds; and the patches' edge
+// lists must hold those neighbours.
 
 #include <algorithm>
 #include <map>
@@ -73,12 +74,47 @@ ReferenceTopology referenceTopology(const Mesh& mesh, const Welding& welding) {
     return reference;
 }
 
+// The patches' edge lists hold every neighbour pair of the patch's
+// triangles: inside the patch once, by slots (lower first), to other patches
+// by the neighbour, as the plain pass over the neighbours lists them.
+void expectPatchEdgesMatchTheNeighbours(const SplitTopology& topology) {
+    const auto patches = static_cast<std::uint32_t>(topology.patchBegin.size() - 1);
+    ASSERT_EQ(topology.patchInnerEdgeBegin.size(), std::size_t{patches} + 1);
+    ASSERT_EQ(topology.patchOuterEdgeBegin.size(), std::size_t{patches} + 1);
+    for (std::uint32_t p = 0; p < patches; ++p) {
+        std::multiset<std::pair<int, int>> inner, expectedInner;
+        std::multiset<std::pair<std::uint32_t, int>> outer, expectedOuter;
+        for (std::uint32_t e = topology.patchInnerEdgeBegin[p]; e < topology.patchInnerEdgeBegin[p + 1]; ++e) {
+            inner.insert({topology.patchInnerEdges[e][0], topology.patchInnerEdges[e][1]});
+        }
+        for (std::uint32_t e = topology.patchOuterEdgeBegin[p]; e < topology.patchOuterEdgeBegin[p + 1]; ++e) {
+            outer.insert({topology.patchOuterEdges[e].neighbour, topology.patchOuterEdges[e].slot});
+        }
+        for (std::uint32_t i = topology.patchBegin[p]; i < topology.patchBegin[p + 1]; ++i) {
+            const std::uint32_t t = topology.patchTriangles[i];
+            ASSERT_EQ(topology.patchSlot[t], i - topology.patchBegin[p]);
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t n = topology.neighbours[3 * std::size_t{t} + k];
+                if (n == ~0u) continue;
+                if (topology.patchOf[n] != p) {
+                    expectedOuter.insert({n, topology.patchSlot[t]});
+                } else if (topology.patchSlot[t] < topology.patchSlot[n]) {
+                    expectedInner.insert({topology.patchSlot[t], topology.patchSlot[n]});
+                }
+            }
+        }
+        EXPECT_EQ(inner, expectedInner) << "patch " << p;
+        EXPECT_EQ(outer, expectedOuter) << "patch " << p;
+    }
+}
+
 void expectTopologyMatchesTheReference(const Mesh& mesh) {
     const Welding welding = weldByPosition(mesh.positions);
     const SplitTopology topology = splitTopology(mesh, welding, boundingBox(mesh));
     const ReferenceTopology reference = referenceTopology(mesh, welding);
     EXPECT_EQ(topology.neighbours, reference.neighbours);
     EXPECT_EQ(topology.pinchedCorners, reference.pinchedCorners);
+    expectPatchEdgesMatchTheNeighbours(topology);
 }
 
 Mesh merged(const Mesh& a, const Mesh& b) {

@@ -1134,7 +1134,10 @@ private:
     }
 
     // The other triangles of dirty patches, across their edges (they have no
-    // loop vertex, so the cut separates no edge of theirs) and pinches.
+    // loop vertex, so the cut separates no edge of theirs) and pinches: by
+    // the patches' edge lists, an edge inside a patch once, its triangles'
+    // nodes read from the patch's slots (against each triangle's three
+    // neighbours, each looked up in the patches: bunny-8k's ~45 us here).
     // Touches slot and local nodes only: joins with a clean patch's node are
     // listed in deferredUnions_ (labelPieces makes them).
     void joinDirtyPatchTriangles() {
@@ -1150,17 +1153,26 @@ private:
         };
         const bool pinches = !topology_.pinchedCorners.empty();
         for (std::uint32_t p : dirty_) {
-            for (std::uint32_t i = topology_.patchBegin[p]; i < topology_.patchBegin[p + 1]; ++i) {
-                const std::uint32_t node = slotNode_[slotOffset_[p] + (i - topology_.patchBegin[p])];
+            const std::uint32_t* slots = slotNode_.data() + slotOffset_[p];
+            // An edge between two triangles the cut leaves (neither replaced), unless both are
+            // local: their joins are by topological id (labelPieces).
+            for (std::uint32_t e = topology_.patchInnerEdgeBegin[p]; e < topology_.patchInnerEdgeBegin[p + 1]; ++e) {
+                const std::uint32_t a = slots[topology_.patchInnerEdges[e][0]], b = slots[topology_.patchInnerEdges[e][1]];
+                if (a == ~0u || b == ~0u || (a < slotBase && b < slotBase)) continue;
+                nodes.unite(a, b);
+            }
+            for (std::uint32_t e = topology_.patchOuterEdgeBegin[p]; e < topology_.patchOuterEdgeBegin[p + 1]; ++e) {
+                const SplitTopology::OuterEdge& edge = topology_.patchOuterEdges[e];
+                const std::uint32_t node = slots[edge.slot];
                 if (node == ~0u || node < slotBase) continue;  // replaced or local
+                const std::uint32_t n = nodeOf(edge.neighbour);
+                if (n != ~0u) join(node, n);
+            }
+            if (!pinches) continue;
+            for (std::uint32_t i = topology_.patchBegin[p]; i < topology_.patchBegin[p + 1]; ++i) {
                 const std::uint32_t t = topology_.patchTriangles[i];
-                for (int k = 0; k < 3; ++k) {
-                    const std::uint32_t m = topology_.neighbours[3 * std::size_t{t} + k];
-                    if (m == ~0u) continue;
-                    const std::uint32_t n = nodeOf(m);
-                    if (n != ~0u) join(node, n);
-                }
-                if (!pinches || topology_.pinchedCorners[t] == 0) continue;
+                const std::uint32_t node = slots[i - topology_.patchBegin[p]];
+                if (node == ~0u || node < slotBase || topology_.pinchedCorners[t] == 0) continue;
                 for (int k = 0; k < 3; ++k) {
                     if (((topology_.pinchedCorners[t] >> k) & 1u) == 0) continue;
                     forEachNodeAround(refined_.welded(input_.indices[3 * std::size_t{t} + k]), [&](std::uint32_t n) { join(node, n); });
@@ -1691,6 +1703,37 @@ private:
 /// from 42.7 to 41.7 M (armadillo +0.1 M); 16 gains nothing more.
 constexpr std::size_t kPatchTriangles = 32;
 
+namespace {
+
+// The patches' inner and outer edges (SplitTopology::patchInnerEdges,
+// patchOuterEdges), from the neighbours and the patches.
+void listPatchEdges(SplitTopology& topology) {
+    const auto patches = static_cast<std::uint32_t>(topology.patchBegin.size() - 1);
+    topology.patchInnerEdgeBegin.assign(1, 0);
+    topology.patchOuterEdgeBegin.assign(1, 0);
+    topology.patchInnerEdgeBegin.reserve(std::size_t{patches} + 1);
+    topology.patchOuterEdgeBegin.reserve(std::size_t{patches} + 1);
+    for (std::uint32_t p = 0; p < patches; ++p) {
+        for (std::uint32_t i = topology.patchBegin[p]; i < topology.patchBegin[p + 1]; ++i) {
+            const std::uint32_t t = topology.patchTriangles[i];
+            const std::uint8_t slot = topology.patchSlot[t];
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t n = topology.neighbours[3 * std::size_t{t} + k];
+                if (n == ~0u) continue;
+                if (topology.patchOf[n] != p) {
+                    topology.patchOuterEdges.push_back({n, slot});
+                } else if (slot < topology.patchSlot[n]) {
+                    topology.patchInnerEdges.push_back({slot, topology.patchSlot[n]});
+                }
+            }
+        }
+        topology.patchInnerEdgeBegin.push_back(static_cast<std::uint32_t>(topology.patchInnerEdges.size()));
+        topology.patchOuterEdgeBegin.push_back(static_cast<std::uint32_t>(topology.patchOuterEdges.size()));
+    }
+}
+
+}  // namespace
+
 SplitTopology splitTopology(const Mesh& mesh, const Welding& welding, const BoundingBox& box) {
     SplitTopology topology;
     const auto triangles = static_cast<std::uint32_t>(mesh.triangleCount());
@@ -1853,6 +1896,7 @@ SplitTopology splitTopology(const Mesh& mesh, const Welding& welding, const Boun
         }
     }
     const auto patches = static_cast<std::uint32_t>(topology.patchBegin.size() - 1);
+    listPatchEdges(topology);
     // Patch moments about the bounding-box centre: near every triangle, so the sums stay well conditioned.
     topology.momentReference = box.valid ? 0.5 * (box.min + box.max) : glm::dvec3(0.0);
     topology.patchMoments.assign(patches, {0.0, glm::dvec3(0.0), topology.momentReference});

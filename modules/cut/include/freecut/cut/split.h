@@ -110,6 +110,19 @@ struct SplitTopology {
     /// Per patch: the patches it shares an edge or a pinch with (CSR, like aroundBegin/around).
     std::vector<std::uint32_t> patchNeighbourBegin;
     std::vector<std::uint32_t> patchNeighbours;
+    /// Per patch (CSR by patchInnerEdgeBegin): its triangles' `neighbours`
+    /// within the patch, as the two triangles' slots, each pair once (the
+    /// lower slot first; none of a triangle with itself).
+    std::vector<std::uint32_t> patchInnerEdgeBegin;
+    std::vector<std::array<std::uint8_t, 2>> patchInnerEdges;
+    /// Per patch (CSR by patchOuterEdgeBegin): its triangles' `neighbours`
+    /// in other patches, in the patch's slot order.
+    struct OuterEdge {
+        std::uint32_t neighbour;  ///< the other patch's triangle
+        std::uint8_t slot;        ///< this patch's triangle, by its slot
+    };
+    std::vector<std::uint32_t> patchOuterEdgeBegin;
+    std::vector<OuterEdge> patchOuterEdges;
     /// Per patch: its triangles' volume moments about momentReference (the
     /// mesh's bounding-box centre), from which the split sums each piece's.
     glm::dvec3 momentReference{0.0};
