@@ -953,6 +953,7 @@ private:
         const auto cornerCount = static_cast<std::uint32_t>(3 * loopTriangles_.size());
         std::vector<std::uint32_t> groupOfRoot(cornerCount, ~0u);
         std::vector<std::uint64_t> vertexCorners;  // (stored vertex << 32 | corner) of every corner on a loop
+        vertexCorners.reserve(cornerCount);
         cornerTopology_.assign(cornerCount, ~0u);
         std::uint32_t nextId = refined_.weldedCount;
         for (std::uint32_t c = 0; c < cornerCount; ++c) {
