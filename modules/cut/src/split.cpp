@@ -1284,8 +1284,16 @@ private:
         auto sizeOf = [&](std::uint32_t p) {
             return PieceSize{room, cutByPiece.data() + cutBegin[p], cutByPiece.data() + cutBegin[p + 1], anyInterior};
         };
-        for (std::uint32_t p = 0; p < pieceCount_; ++p) allocatePiece(p, sizeOf(p), pieces[p].value);
-        markCutVertices(cutByPiece, cutBegin);
+        {
+            // The pieces' arrays (their index arrays zero-filled: bunny-8k's ~200 KiB, ~4 us) by
+            // the other thread, idle here, as this one marks the cut's vertices: disjoint data.
+            detail::TaskGroup allocation(parallel);
+            allocation.run([&] {
+                for (std::uint32_t p = 0; p < pieceCount_; ++p) allocatePiece(p, sizeOf(p), pieces[p].value);
+            });
+            markCutVertices(cutByPiece, cutBegin);
+            allocation.wait();
+        }
         numberVertices(parallel);
         {
             const std::vector<CleanRun> cleanRuns = planCleanPatches();
