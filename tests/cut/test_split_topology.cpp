@@ -4,11 +4,12 @@
 // triangle, two solids touching at a vertex (a pinch) and a fin on an edge
 // (a non-manifold edge): the per-vertex counting and the walk around a
 // closed fan must find what the direct search finds; and the patches' edge
-// lists must hold those neighbours.
+// lists and the around entries' patches must hold those neighbours.
 
 #include <algorithm>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -83,12 +84,13 @@ void expectPatchEdgesMatchTheNeighbours(const SplitTopology& topology) {
     ASSERT_EQ(topology.patchOuterEdgeBegin.size(), std::size_t{patches} + 1);
     for (std::uint32_t p = 0; p < patches; ++p) {
         std::multiset<std::pair<int, int>> inner, expectedInner;
-        std::multiset<std::pair<std::uint32_t, int>> outer, expectedOuter;
+        std::multiset<std::tuple<std::uint32_t, int, int>> outer, expectedOuter;
         for (std::uint32_t e = topology.patchInnerEdgeBegin[p]; e < topology.patchInnerEdgeBegin[p + 1]; ++e) {
             inner.insert({topology.patchInnerEdges[e][0], topology.patchInnerEdges[e][1]});
         }
         for (std::uint32_t e = topology.patchOuterEdgeBegin[p]; e < topology.patchOuterEdgeBegin[p + 1]; ++e) {
-            outer.insert({topology.patchOuterEdges[e].neighbour, topology.patchOuterEdges[e].slot});
+            const SplitTopology::OuterEdge& edge = topology.patchOuterEdges[e];
+            outer.insert({edge.neighbourPatch, edge.neighbourSlot, edge.slot});
         }
         for (std::uint32_t i = topology.patchBegin[p]; i < topology.patchBegin[p + 1]; ++i) {
             const std::uint32_t t = topology.patchTriangles[i];
@@ -97,7 +99,7 @@ void expectPatchEdgesMatchTheNeighbours(const SplitTopology& topology) {
                 const std::uint32_t n = topology.neighbours[3 * std::size_t{t} + k];
                 if (n == ~0u) continue;
                 if (topology.patchOf[n] != p) {
-                    expectedOuter.insert({n, topology.patchSlot[t]});
+                    expectedOuter.insert({topology.patchOf[n], topology.patchSlot[n], topology.patchSlot[t]});
                 } else if (topology.patchSlot[t] < topology.patchSlot[n]) {
                     expectedInner.insert({topology.patchSlot[t], topology.patchSlot[n]});
                 }
@@ -105,6 +107,12 @@ void expectPatchEdgesMatchTheNeighbours(const SplitTopology& topology) {
         }
         EXPECT_EQ(inner, expectedInner) << "patch " << p;
         EXPECT_EQ(outer, expectedOuter) << "patch " << p;
+    }
+    ASSERT_EQ(topology.aroundPatch.size(), topology.around.size());
+    ASSERT_EQ(topology.aroundSlot.size(), topology.around.size());
+    for (std::size_t i = 0; i < topology.around.size(); ++i) {
+        EXPECT_EQ(topology.aroundPatch[i], topology.patchOf[topology.around[i]]) << "around entry " << i;
+        EXPECT_EQ(topology.aroundSlot[i], topology.patchSlot[topology.around[i]]) << "around entry " << i;
     }
 }
 

@@ -1036,10 +1036,11 @@ private:
     // Node of an input triangle in the union-find: its patch while the patch
     // is clean, else its own (a local triangle's, or one per slot of a dirty
     // patch); ~0u when replaced.
-    [[nodiscard]] std::uint32_t nodeOf(std::uint32_t t) const {
-        const std::uint32_t patch = topology_.patchOf[t];
+    [[nodiscard]] std::uint32_t nodeOf(std::uint32_t t) const { return nodeAt(topology_.patchOf[t], topology_.patchSlot[t]); }
+    /// The node of the triangle in slot `slot` of patch `patch`.
+    [[nodiscard]] std::uint32_t nodeAt(std::uint32_t patch, std::uint8_t slot) const {
         const std::uint32_t offset = slotOffset_[patch];
-        return offset == ~0u ? patch : slotNode_[offset + topology_.patchSlot[t]];
+        return offset == ~0u ? patch : slotNode_[offset + slot];
     }
 
     [[nodiscard]] std::uint32_t patchCount() const { return static_cast<std::uint32_t>(topology_.patchBegin.size() - 1); }
@@ -1048,7 +1049,7 @@ private:
     template <typename Join>
     void forEachNodeAround(std::uint32_t w, const Join& join) const {
         for (std::uint32_t k = topology_.aroundBegin[w]; k < topology_.aroundBegin[w + 1]; ++k) {
-            const std::uint32_t n = nodeOf(topology_.around[k]);
+            const std::uint32_t n = nodeAt(topology_.aroundPatch[k], topology_.aroundSlot[k]);
             if (n != ~0u) join(n);
         }
     }
@@ -1166,7 +1167,7 @@ private:
                 const SplitTopology::OuterEdge& edge = topology_.patchOuterEdges[e];
                 const std::uint32_t node = slots[edge.slot];
                 if (node == ~0u || node < slotBase) continue;  // replaced or local
-                const std::uint32_t n = nodeOf(edge.neighbour);
+                const std::uint32_t n = nodeAt(edge.neighbourPatch, edge.neighbourSlot);
                 if (n != ~0u) join(node, n);
             }
             if (!pinches) continue;
@@ -1715,7 +1716,7 @@ constexpr std::size_t kPatchTriangles = 32;
 namespace {
 
 // The patches' inner and outer edges (SplitTopology::patchInnerEdges,
-// patchOuterEdges), from the neighbours and the patches.
+// patchOuterEdges) and the around entries' patches, from the neighbours and the patches.
 void listPatchEdges(SplitTopology& topology) {
     const auto patches = static_cast<std::uint32_t>(topology.patchBegin.size() - 1);
     topology.patchInnerEdgeBegin.assign(1, 0);
@@ -1730,7 +1731,7 @@ void listPatchEdges(SplitTopology& topology) {
                 const std::uint32_t n = topology.neighbours[3 * std::size_t{t} + k];
                 if (n == ~0u) continue;
                 if (topology.patchOf[n] != p) {
-                    topology.patchOuterEdges.push_back({n, slot});
+                    topology.patchOuterEdges.push_back({topology.patchOf[n], topology.patchSlot[n], slot});
                 } else if (slot < topology.patchSlot[n]) {
                     topology.patchInnerEdges.push_back({slot, topology.patchSlot[n]});
                 }
@@ -1738,6 +1739,12 @@ void listPatchEdges(SplitTopology& topology) {
         }
         topology.patchInnerEdgeBegin.push_back(static_cast<std::uint32_t>(topology.patchInnerEdges.size()));
         topology.patchOuterEdgeBegin.push_back(static_cast<std::uint32_t>(topology.patchOuterEdges.size()));
+    }
+    topology.aroundPatch.resize(topology.around.size());
+    topology.aroundSlot.resize(topology.around.size());
+    for (std::size_t i = 0; i < topology.around.size(); ++i) {
+        topology.aroundPatch[i] = topology.patchOf[topology.around[i]];
+        topology.aroundSlot[i] = topology.patchSlot[topology.around[i]];
     }
 }
 

@@ -100,6 +100,11 @@ struct SplitTopology {
     /// cut that does not touch them leaves together (one label each).
     std::vector<std::uint32_t> patchOf;        ///< per triangle
     std::vector<std::uint8_t> patchSlot;       ///< per triangle: its place in its patch
+    /// Per entry of `around`: its triangle's patch and slot, read in order
+    /// with it (the split looks up the triangles around a vertex by patch,
+    /// and patchOf/patchSlot by triangle would be two scattered reads each).
+    std::vector<std::uint32_t> aroundPatch;
+    std::vector<std::uint8_t> aroundSlot;
     std::vector<std::uint32_t> patchBegin;     ///< per patch, and one past the last: offsets into patchTriangles
     std::vector<std::uint32_t> patchTriangles;
     /// Per stored vertex: the patch of a triangle using it, ~0u when none
@@ -118,8 +123,9 @@ struct SplitTopology {
     /// Per patch (CSR by patchOuterEdgeBegin): its triangles' `neighbours`
     /// in other patches, in the patch's slot order.
     struct OuterEdge {
-        std::uint32_t neighbour;  ///< the other patch's triangle
-        std::uint8_t slot;        ///< this patch's triangle, by its slot
+        std::uint32_t neighbourPatch;  ///< the neighbour's patch (patchOf)
+        std::uint8_t neighbourSlot;    ///< the neighbour's slot there (patchSlot)
+        std::uint8_t slot;             ///< this patch's triangle, by its slot
     };
     std::vector<std::uint32_t> patchOuterEdgeBegin;
     std::vector<OuterEdge> patchOuterEdges;
