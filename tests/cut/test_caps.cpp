@@ -1,9 +1,11 @@
 // Caps on analytic cases: areas against closed forms and integrals, holes,
 // several regions, and what the resolution changes.
 
+#include <algorithm>
 #include <cmath>
 #include <future>
 #include <numbers>
+#include <string>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -154,6 +156,54 @@ TEST(Caps, ResolutionChangesOnlyTheCapInterior) {
     // rim, leaves about pi/4 of 48^2 points inside.
     EXPECT_GT(interior.back(), 1200u);
     EXPECT_LT(interior.back(), 48u * 48u);
+}
+
+// The grid's and the added interior points are R(u, v) of their parameters
+// exactly (the caps evaluate the directrix once per grid column, with
+// RuledSurface::point's arithmetic), and their normals are the surface's,
+// on a curved cylinder and a curved cone with a fine grid (many columns).
+TEST(Caps, InteriorCapVerticesAreExactlyTheSurfaceAtTheirParameters) {
+    Mesh sphere = test::makeIcosphere(1.0, 4);
+    for (const glm::dvec3& p : sphere.positions) sphere.normals.emplace_back(glm::normalize(p));  // so the pieces carry normals
+    const std::vector<glm::dvec3> wavy{{-2.0, -0.2, 2.0}, {-1.0, 0.3, 2.0}, {0.0, -0.2, 2.0}, {1.0, 0.3, 2.0}, {2.0, -0.1, 2.0}};
+    const RuledSurface cylinder = makeCylinder(makeUniformBSpline(wavy, 3), {0.0, 0.0, -1.0});
+    const RuledSurface cone = makeCone(makeUniformBSpline(wavy, 3), {0.0, 0.0, 6.0});
+    for (const RuledSurface* surface : {&cylinder, &cone}) {
+        const std::string name = surface == &cylinder ? "cylinder" : "cone";
+        CutOptions options;
+        options.capResolution = 32;
+        const CutResult result = cutMesh(sphere, *surface, options);
+        test::expectValidSolidCut(sphere, *surface, result, name);
+        ASSERT_EQ(result.status, CutStatus::Cut) << name;
+        ASSERT_EQ(result.capPositions.size(), result.capParameters.size()) << name;
+        ASSERT_GT(result.stats.capVertices, 200u) << name << ": a fine grid";
+        ASSERT_LE(result.stats.capVertices, result.capPositions.size()) << name;
+        const std::size_t first = result.capPositions.size() - result.stats.capVertices;
+        for (std::size_t i = first; i < result.capPositions.size(); ++i) {
+            const glm::dvec2& uv = result.capParameters[i];
+            EXPECT_EQ(result.capPositions[i], surface->point(uv.x, uv.y)) << name << " cap vertex " << i;
+        }
+        // Each piece's cap vertices carry the surface's unit normal, up to the piece's side.
+        std::size_t checked = 0;
+        for (const Piece& piece : result.pieces) {
+            ASSERT_EQ(piece.mesh.normals.size(), piece.mesh.positions.size()) << name;
+            for (std::size_t t = 0; t < piece.mesh.triangleCount(); ++t) {
+                if (piece.mesh.material(t) != MaterialSlot::Interior) continue;
+                for (int k = 0; k < 3; ++k) {
+                    const std::uint32_t v = piece.mesh.indices[3 * t + k];
+                    const auto at = std::find(result.capPositions.begin() + std::ptrdiff_t(first), result.capPositions.end(),
+                                              piece.mesh.positions[v]);
+                    if (at == result.capPositions.end()) continue;
+                    const glm::dvec2& uv = result.capParameters[std::size_t(at - result.capPositions.begin())];
+                    const glm::dvec3 expected = glm::normalize(surface->normal(uv.x, uv.y));
+                    const double alignment = std::abs(glm::dot(glm::dvec3(piece.mesh.normals[v]), expected));
+                    EXPECT_NEAR(alignment, 1.0, 1e-5) << name << " cap vertex at " << v;
+                    ++checked;
+                }
+            }
+        }
+        EXPECT_GT(checked, 200u) << name;
+    }
 }
 
 TEST(Caps, CapUVsAreWorldUnitsAlongTheStrokeAndTheGenerator) {

@@ -78,9 +78,13 @@ private:
     std::vector<double> cumulative_;
 };
 
+// dR/du from C'(u): C' on a cylinder, v C' on a cone.
+glm::dvec3 partialUFrom(const RuledSurface& surface, const glm::dvec3& curveDerivative, double v) {
+    return surface.kind == SurfaceKind::Cylinder ? curveDerivative : v * curveDerivative;
+}
+
 glm::dvec3 partialU(const RuledSurface& surface, double u, double v) {
-    const glm::dvec3 dc = surface.curveDerivative(u);
-    return surface.kind == SurfaceKind::Cylinder ? dc : v * dc;
+    return partialUFrom(surface, surface.curveDerivative(u), v);
 }
 
 glm::dvec3 partialV(const RuledSurface& surface, double u) {
@@ -148,15 +152,25 @@ double distanceToSegment(const glm::dvec2& p, const Segment& s) {
     return glm::length(p - (s.a + t * ab));
 }
 
+// Cell centres of the caps' grid, row by row, with their columns: a
+// column's centres share their u exactly (the same expression of the
+// column), so what depends on u alone is found once per column.
+struct GridPoints {
+    std::vector<glm::dvec2> points;
+    std::vector<std::uint32_t> columns;  // per point
+    std::size_t columnCount = 0;
+};
+
 // Steiner points: cell centres of a square grid that are inside the loops
 // (even-odd, by scanline) and clear of every loop segment.
-std::vector<glm::dvec2> gridPoints(const std::vector<Segment>& segments, double spacing, glm::dvec2 lo,
-                                   glm::dvec2 hi) {
-    std::vector<glm::dvec2> points;
-    if (!(spacing > 0.0)) return points;
+GridPoints gridPoints(const std::vector<Segment>& segments, double spacing, glm::dvec2 lo, glm::dvec2 hi) {
+    GridPoints grid;
+    std::vector<glm::dvec2>& points = grid.points;
+    if (!(spacing > 0.0)) return grid;
     const auto columns = static_cast<std::size_t>(std::ceil((hi.x - lo.x) / spacing));
     const auto rows = static_cast<std::size_t>(std::ceil((hi.y - lo.y) / spacing));
-    if (columns == 0 || rows == 0 || columns * rows > 4 * kMaxGridPoints) return points;
+    if (columns == 0 || rows == 0 || columns * rows > 4 * kMaxGridPoints) return grid;
+    grid.columnCount = columns;
     std::vector<std::uint8_t> blocked(columns * rows, 0);
     const double clearance = kGridClearance * spacing;
     auto cellCentre = [&](std::size_t i, std::size_t j) {
@@ -200,10 +214,13 @@ std::vector<glm::dvec2> gridPoints(const std::vector<Segment>& segments, double 
             if (blocked[j * columns + i]) continue;
             const glm::dvec2 c = cellCentre(i, j);
             while (before < rowEnd && crossings[before].second < c.x) ++before;
-            if ((before - rowBegin) % 2 == 1) points.push_back(c);
+            if ((before - rowBegin) % 2 == 1) {
+                points.push_back(c);
+                grid.columns.push_back(static_cast<std::uint32_t>(i));
+            }
         }
     }
-    return points;
+    return grid;
 }
 
 std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b) {
@@ -544,10 +561,22 @@ private:
             spacing = std::max(spacing, bendingSpacing(surface_, scale_, lo, hi, options_.chordTolerance));
             if (!std::isfinite(spacing)) return;  // a flat cap: its loops alone triangulate it exactly
         }
-        for (const glm::dvec2& q : gridPoints(segments, spacing, lo, hi)) {
-            const glm::dvec2 uv = scale_.toParameters(q);
+        const GridPoints grid = gridPoints(segments, spacing, lo, hi);
+        firstGridVertex_ = cap_.parameters.size();
+        gridColumns_ = grid.columns;
+        gridColumnCount_ = grid.columnCount;
+        // surface_.point(u, v), its directrix point evaluated once per column.
+        std::vector<glm::dvec3> curveAt(gridColumnCount_);
+        std::vector<std::uint8_t> evaluated(gridColumnCount_, 0);
+        for (std::size_t i = 0; i < grid.points.size(); ++i) {
+            const glm::dvec2 uv = scale_.toParameters(grid.points[i]);
+            const std::uint32_t column = grid.columns[i];
+            if (evaluated[column] == 0) {
+                curveAt[column] = evaluate(surface_.curve, uv.x);
+                evaluated[column] = 1;
+            }
             cap_.parameters.push_back(uv);
-            cap_.positions.push_back(surface_.point(uv.x, uv.y));
+            cap_.positions.push_back(surface_.pointFrom(curveAt[column], uv.y));
             ++cap_.gridVertices;
         }
     }
@@ -742,19 +771,43 @@ private:
         return true;
     }
 
+    // What a vertex's attributes take from its u alone (partialU before its
+    // v, partialV, the arc length), the same for a grid column's vertices.
+    struct AlongU {
+        glm::dvec3 curveDerivative, dv;
+        double along = 0.0;
+    };
+    [[nodiscard]] AlongU alongU(const ArcLength& arc, double u) const {
+        return {surface_.curveDerivative(u), partialV(surface_, u), arc.at(u)};
+    }
+
     void liftAttributes() {
         const ArcLength arc(surface_);
         const std::size_t n = cap_.positions.size();
         cap_.normals.resize(n);
         cap_.uvs.resize(n);
         cap_.tangents.resize(n);
+        std::vector<AlongU> columnAlongU(gridColumnCount_);
+        std::vector<std::uint8_t> found(gridColumnCount_, 0);
         for (std::size_t i = 0; i < n; ++i) {
             const glm::dvec2& p = cap_.parameters[i];
-            const glm::dvec3 du = partialU(surface_, p.x, p.y), dv = partialV(surface_, p.x);
+            AlongU atU;
+            if (i >= firstGridVertex_ && i - firstGridVertex_ < gridColumns_.size()) {
+                const std::uint32_t column = gridColumns_[i - firstGridVertex_];
+                if (found[column] == 0) {
+                    columnAlongU[column] = alongU(arc, p.x);
+                    found[column] = 1;
+                }
+                atU = columnAlongU[column];
+            } else {
+                atU = alongU(arc, p.x);
+            }
+            const glm::dvec3 du = partialUFrom(surface_, atU.curveDerivative, p.y);
+            const glm::dvec3& dv = atU.dv;
             const glm::dvec3 normal = glm::cross(du, dv);
             const double length = glm::length(normal);
             cap_.normals[i] = length > 0.0 ? glm::vec3(normal / length) : glm::vec3(0.0f, 0.0f, 1.0f);
-            const double along = arc.at(p.x);
+            const double along = atU.along;
             const double generator = p.y * glm::length(dv);
             cap_.uvs[i] = glm::vec2(static_cast<float>(along * options_.uvScale), static_cast<float>(generator * options_.uvScale));
             const double duLength = glm::length(du);
@@ -771,6 +824,10 @@ private:
     std::vector<std::array<std::uint32_t, 2>> constraints_;
     std::vector<ConstraintKey> constraintKeys_;  // sorted by key, one per loop segment's edge
     std::vector<std::uint32_t> boundaryFace_;  // per constraint: the inside triangle on it
+    // The grid's vertices: cap_ vertices [firstGridVertex_, + gridColumns_.size()), by column.
+    std::size_t firstGridVertex_ = 0;
+    std::vector<std::uint32_t> gridColumns_;
+    std::size_t gridColumnCount_ = 0;
 };
 
 }  // namespace

@@ -279,10 +279,7 @@ glm::dvec3 RuledSurface::curveDerivative(double u) const {
     return (a[1] + s * (2.0 * a[2] + 3.0 * s * a[3])) / (span.u1 - span.u0);
 }
 
-glm::dvec3 RuledSurface::point(double u, double v) const {
-    const glm::dvec3 c = evaluate(curve, u);
-    return kind == SurfaceKind::Cylinder ? c + v * direction : apex + v * (c - apex);
-}
+glm::dvec3 RuledSurface::point(double u, double v) const { return pointFrom(evaluate(curve, u), v); }
 
 glm::dvec3 RuledSurface::normal(double u, double v) const {
     const glm::dvec3 tangent = derivative(curve, u);
