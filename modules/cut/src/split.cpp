@@ -1716,36 +1716,56 @@ constexpr std::size_t kPatchTriangles = 32;
 namespace {
 
 // The patches' inner and outer edges (SplitTopology::patchInnerEdges,
-// patchOuterEdges) and the around entries' patches, from the neighbours and the patches.
+// patchOuterEdges) and the around entries' patches, from the neighbours and
+// the patches. The arrays are read through local pointers and the lists
+// filled aside: a store of the byte-sized slots may alias any of the
+// topology's arrays, which the compiler would otherwise reload after each.
 void listPatchEdges(SplitTopology& topology) {
     const auto patches = static_cast<std::uint32_t>(topology.patchBegin.size() - 1);
-    topology.patchInnerEdgeBegin.assign(1, 0);
-    topology.patchOuterEdgeBegin.assign(1, 0);
-    topology.patchInnerEdgeBegin.reserve(std::size_t{patches} + 1);
-    topology.patchOuterEdgeBegin.reserve(std::size_t{patches} + 1);
+    const std::uint32_t* neighbours = topology.neighbours.data();
+    const std::uint32_t* patchOf = topology.patchOf.data();
+    const std::uint8_t* patchSlot = topology.patchSlot.data();
+    const std::uint32_t* patchBegin = topology.patchBegin.data();
+    const std::uint32_t* patchTriangles = topology.patchTriangles.data();
+    std::vector<std::uint32_t> innerBegin, outerBegin;
+    std::vector<std::array<std::uint8_t, 2>> inner;
+    std::vector<SplitTopology::OuterEdge> outer;
+    innerBegin.reserve(std::size_t{patches} + 1);
+    outerBegin.reserve(std::size_t{patches} + 1);
+    inner.reserve(3 * topology.patchTriangles.size() / 2);  // each inner edge once: at most 1.5 a triangle
+    innerBegin.push_back(0);
+    outerBegin.push_back(0);
     for (std::uint32_t p = 0; p < patches; ++p) {
-        for (std::uint32_t i = topology.patchBegin[p]; i < topology.patchBegin[p + 1]; ++i) {
-            const std::uint32_t t = topology.patchTriangles[i];
-            const std::uint8_t slot = topology.patchSlot[t];
+        for (std::uint32_t i = patchBegin[p]; i < patchBegin[p + 1]; ++i) {
+            const std::uint32_t t = patchTriangles[i];
+            const std::uint8_t slot = patchSlot[t];
             for (int k = 0; k < 3; ++k) {
-                const std::uint32_t n = topology.neighbours[3 * std::size_t{t} + k];
+                const std::uint32_t n = neighbours[3 * std::size_t{t} + k];
                 if (n == ~0u) continue;
-                if (topology.patchOf[n] != p) {
-                    topology.patchOuterEdges.push_back({topology.patchOf[n], topology.patchSlot[n], slot});
-                } else if (slot < topology.patchSlot[n]) {
-                    topology.patchInnerEdges.push_back({slot, topology.patchSlot[n]});
+                if (patchOf[n] != p) {
+                    outer.push_back({patchOf[n], patchSlot[n], slot});
+                } else if (slot < patchSlot[n]) {
+                    inner.push_back({slot, patchSlot[n]});
                 }
             }
         }
-        topology.patchInnerEdgeBegin.push_back(static_cast<std::uint32_t>(topology.patchInnerEdges.size()));
-        topology.patchOuterEdgeBegin.push_back(static_cast<std::uint32_t>(topology.patchOuterEdges.size()));
+        innerBegin.push_back(static_cast<std::uint32_t>(inner.size()));
+        outerBegin.push_back(static_cast<std::uint32_t>(outer.size()));
     }
-    topology.aroundPatch.resize(topology.around.size());
-    topology.aroundSlot.resize(topology.around.size());
-    for (std::size_t i = 0; i < topology.around.size(); ++i) {
-        topology.aroundPatch[i] = topology.patchOf[topology.around[i]];
-        topology.aroundSlot[i] = topology.patchSlot[topology.around[i]];
+    const std::size_t entries = topology.around.size();
+    const std::uint32_t* around = topology.around.data();
+    std::vector<std::uint32_t> aroundPatch(entries);
+    std::vector<std::uint8_t> aroundSlot(entries);
+    for (std::size_t i = 0; i < entries; ++i) {
+        aroundPatch[i] = patchOf[around[i]];
+        aroundSlot[i] = patchSlot[around[i]];
     }
+    topology.patchInnerEdgeBegin = std::move(innerBegin);
+    topology.patchInnerEdges = std::move(inner);
+    topology.patchOuterEdgeBegin = std::move(outerBegin);
+    topology.patchOuterEdges = std::move(outer);
+    topology.aroundPatch = std::move(aroundPatch);
+    topology.aroundSlot = std::move(aroundSlot);
 }
 
 }  // namespace
