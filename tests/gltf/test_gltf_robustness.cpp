@@ -3,12 +3,14 @@
 // fail with a message naming the file.
 
 #include <cstdint>
+#include <string>
 
 #include <gtest/gtest.h>
 
 #include "freecut/gltf/gltf.h"
 #include "draco_test_file.h"
 #include "gltf_test_meshes.h"
+#include "test_support.h"
 
 namespace freecut::test {
 namespace {
@@ -104,6 +106,20 @@ TEST(GltfRobustness, GlbDeclaringLessThanItsHeadersFailsCleanly) {
     const gltf::ReadResult read = gltf::readGltfMemory(bytes, "short.glb");
     EXPECT_FALSE(read.ok);
     EXPECT_FALSE(read.error.empty());
+}
+
+// Found by fuzz_gltf (tests/data/malformed/glb-bin-chunk-past-declared-length.glb,
+// also in the fuzz corpus): a GLB whose BIN chunk runs 7 bytes past the
+// length its header declares, with a Draco bufferView naming a buffer that
+// does not exist. The chunk split refused it, so the Draco preflight was
+// skipped, while tinygltf read the file to its real end and indexed the
+// missing buffer in its Draco decoding (heap-buffer-overflow).
+TEST(GltfRobustness, GlbWhoseBinChunkRunsPastTheDeclaredLengthFailsCleanly) {
+    const std::string path = testDataPath("malformed/glb-bin-chunk-past-declared-length.glb").string();
+    const gltf::ReadResult read = gltf::readGltfFile(path);
+    EXPECT_FALSE(read.ok);
+    EXPECT_NE(read.error.find("malformed GLB"), std::string::npos) << read.error;
+    EXPECT_TRUE(read.mesh.empty());
 }
 
 }  // namespace

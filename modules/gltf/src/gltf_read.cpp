@@ -77,10 +77,17 @@ void checkGlbHeader(const std::vector<unsigned char>& bytes) {
     }
 }
 
+/// The JSON (and BIN chunk) the Draco preflight checks. A GLB whose chunks
+/// do not fit the length its header declares fails here: tinygltf reads
+/// such a file up to the real end, so a preflight that skipped it would let
+/// its Draco references reach tinygltf unchecked (found by fuzz_gltf:
+/// tests/data/malformed/glb-bin-chunk-past-declared-length.glb, a BIN chunk
+/// past the declared length and a bufferView naming a buffer that does not
+/// exist, read out of bounds in tinygltf's Draco decoding).
 detail::PreflightInput preflightInput(const std::vector<unsigned char>& bytes, bool binary) {
     if (!binary) return {std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size())};
     const auto chunks = detail::splitGlb(bytes);
-    if (!chunks) return {};
+    if (!chunks) fail("malformed GLB: its JSON or BIN chunk runs past the length its header declares");
     return {chunks->json, chunks->bin, chunks->binSize};
 }
 
