@@ -161,6 +161,25 @@ struct GridPoints {
     std::size_t columnCount = 0;
 };
 
+// A value per grid column, made at its first use.
+template <typename T>
+class PerColumn {
+public:
+    explicit PerColumn(std::size_t columns) : values_(columns), made_(columns, 0) {}
+    template <typename Make>
+    const T& get(std::uint32_t column, const Make& make) {
+        if (made_[column] == 0) {
+            values_[column] = make();
+            made_[column] = 1;
+        }
+        return values_[column];
+    }
+
+private:
+    std::vector<T> values_;
+    std::vector<std::uint8_t> made_;
+};
+
 // Steiner points: cell centres of a square grid that are inside the loops
 // (even-odd, by scanline) and clear of every loop segment.
 GridPoints gridPoints(const std::vector<Segment>& segments, double spacing, glm::dvec2 lo, glm::dvec2 hi) {
@@ -561,22 +580,17 @@ private:
             spacing = std::max(spacing, bendingSpacing(surface_, scale_, lo, hi, options_.chordTolerance));
             if (!std::isfinite(spacing)) return;  // a flat cap: its loops alone triangulate it exactly
         }
-        const GridPoints grid = gridPoints(segments, spacing, lo, hi);
+        GridPoints grid = gridPoints(segments, spacing, lo, hi);
         firstGridVertex_ = cap_.parameters.size();
-        gridColumns_ = grid.columns;
+        gridColumns_ = std::move(grid.columns);
         gridColumnCount_ = grid.columnCount;
         // surface_.point(u, v), its directrix point evaluated once per column.
-        std::vector<glm::dvec3> curveAt(gridColumnCount_);
-        std::vector<std::uint8_t> evaluated(gridColumnCount_, 0);
+        PerColumn<glm::dvec3> curveAt(gridColumnCount_);
         for (std::size_t i = 0; i < grid.points.size(); ++i) {
             const glm::dvec2 uv = scale_.toParameters(grid.points[i]);
-            const std::uint32_t column = grid.columns[i];
-            if (evaluated[column] == 0) {
-                curveAt[column] = evaluate(surface_.curve, uv.x);
-                evaluated[column] = 1;
-            }
+            const glm::dvec3& c = curveAt.get(gridColumns_[i], [&] { return evaluate(surface_.curve, uv.x); });
             cap_.parameters.push_back(uv);
-            cap_.positions.push_back(surface_.pointFrom(curveAt[column], uv.y));
+            cap_.positions.push_back(surface_.pointFrom(c, uv.y));
             ++cap_.gridVertices;
         }
     }
@@ -787,21 +801,12 @@ private:
         cap_.normals.resize(n);
         cap_.uvs.resize(n);
         cap_.tangents.resize(n);
-        std::vector<AlongU> columnAlongU(gridColumnCount_);
-        std::vector<std::uint8_t> found(gridColumnCount_, 0);
+        PerColumn<AlongU> columnAlongU(gridColumnCount_);
         for (std::size_t i = 0; i < n; ++i) {
             const glm::dvec2& p = cap_.parameters[i];
-            AlongU atU;
-            if (i >= firstGridVertex_ && i - firstGridVertex_ < gridColumns_.size()) {
-                const std::uint32_t column = gridColumns_[i - firstGridVertex_];
-                if (found[column] == 0) {
-                    columnAlongU[column] = alongU(arc, p.x);
-                    found[column] = 1;
-                }
-                atU = columnAlongU[column];
-            } else {
-                atU = alongU(arc, p.x);
-            }
+            const bool onGrid = i >= firstGridVertex_ && i - firstGridVertex_ < gridColumns_.size();
+            const AlongU atU = onGrid ? columnAlongU.get(gridColumns_[i - firstGridVertex_], [&] { return alongU(arc, p.x); })
+                                      : alongU(arc, p.x);
             const glm::dvec3 du = partialUFrom(surface_, atU.curveDerivative, p.y);
             const glm::dvec3& dv = atU.dv;
             const glm::dvec3 normal = glm::cross(du, dv);

@@ -65,8 +65,15 @@ bool looksLikeJson(const std::vector<unsigned char>& bytes) {
     return first != bytes.end() && *first == '{';
 }
 
-/// Clear messages for the container problems tinygltf only calls "Invalid glTF binary".
-void checkGlbHeader(const std::vector<unsigned char>& bytes) {
+/// A GLB's chunks, with clear messages for the container problems tinygltf
+/// only calls "Invalid glTF binary". A GLB whose chunks do not fit the
+/// length its header declares fails too: tinygltf reads such a file up to
+/// its real end, so the Draco preflight (which reads the chunks as split
+/// here) must not be skipped for it (found by fuzz_gltf:
+/// tests/data/malformed/glb-bin-chunk-past-declared-length.glb, a BIN chunk
+/// past the declared length and a bufferView naming a buffer that does not
+/// exist, read out of bounds in tinygltf's Draco decoding).
+detail::GlbChunks glbChunks(const std::vector<unsigned char>& bytes) {
     constexpr std::size_t kMinimalGlb = 20;  // header + JSON chunk header
     if (bytes.size() < kMinimalGlb) fail("truncated GLB: only " + std::to_string(bytes.size()) + " bytes");
     std::uint32_t declared = 0;
@@ -75,20 +82,16 @@ void checkGlbHeader(const std::vector<unsigned char>& bytes) {
         fail("truncated GLB: the header declares " + std::to_string(declared) + " bytes but the file has " +
              std::to_string(bytes.size()));
     }
-}
-
-/// The JSON (and BIN chunk) the Draco preflight checks. A GLB whose chunks
-/// do not fit the length its header declares fails here: tinygltf reads
-/// such a file up to the real end, so a preflight that skipped it would let
-/// its Draco references reach tinygltf unchecked (found by fuzz_gltf:
-/// tests/data/malformed/glb-bin-chunk-past-declared-length.glb, a BIN chunk
-/// past the declared length and a bufferView naming a buffer that does not
-/// exist, read out of bounds in tinygltf's Draco decoding).
-detail::PreflightInput preflightInput(const std::vector<unsigned char>& bytes, bool binary) {
-    if (!binary) return {std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size())};
     const auto chunks = detail::splitGlb(bytes);
     if (!chunks) fail("malformed GLB: its JSON or BIN chunk runs past the length its header declares");
-    return {chunks->json, chunks->bin, chunks->binSize};
+    return *chunks;
+}
+
+/// The JSON (and BIN chunk) the Draco preflight checks.
+detail::PreflightInput preflightInput(const std::vector<unsigned char>& bytes, bool binary) {
+    if (!binary) return {std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size())};
+    const detail::GlbChunks chunks = glbChunks(bytes);
+    return {chunks.json, chunks.bin, chunks.binSize};
 }
 
 tinygltf::Model parseModel(const std::vector<unsigned char>& bytes, const std::string& baseDir,
@@ -99,7 +102,6 @@ tinygltf::Model parseModel(const std::vector<unsigned char>& bytes, const std::s
     if (!binary && !looksLikeJson(bytes)) {
         fail("not a glTF file: bad magic (expected a 'glTF' binary header or a JSON object)");
     }
-    if (binary) checkGlbHeader(bytes);
     if (std::string problem = detail::checkDracoPrimitives(preflightInput(bytes, binary)); !problem.empty()) {
         fail(problem);
     }

@@ -39,7 +39,7 @@ struct RuledSurface {
     /// point(u, v) from C(u) (as point() evaluates it: de Boor): for points
     /// sharing u, evaluated once.
     [[nodiscard]] glm::dvec3 pointFrom(const glm::dvec3& curvePoint, double v) const {
-        return kind == SurfaceKind::Cylinder ? curvePoint + v * direction : apex + v * (curvePoint - apex);
+        return generatorOrigin(curvePoint) + v * generatorDirection(curvePoint);
     }
     /// C(u) and C'(u) from the power basis (cheaper than de Boor; same values
     /// to rounding). Precondition: spans filled; u is clamped to the domain.
