@@ -60,6 +60,33 @@ TEST(TaskGroup, SerialTasksRunOnTheCallersThreadInOrderAtWait) {
     EXPECT_EQ(ranOn, std::this_thread::get_id());
 }
 
+TEST(TaskGroup, SerialTaskQueuingAnotherInItsGroupHasItRunBeforeWaitReturns) {
+    std::vector<int> order;
+    detail::TaskGroup group(false);
+    group.run([&] {
+        order.push_back(0);
+        // Enough to make the group's task list grow while this task runs.
+        for (int i = 1; i <= 16; ++i) group.run([&, i] { order.push_back(i); });
+    });
+    group.wait();
+    std::vector<int> expected(17);
+    for (int i = 0; i <= 16; ++i) expected[i] = i;
+    EXPECT_EQ(order, expected);
+}
+
+TEST(TaskGroup, SerialPartRangesAreOnePartOfEveryItem) {
+    for (const std::size_t count : {std::size_t{0}, std::size_t{1}, std::size_t{1000}}) {
+        const detail::PartRanges serial(count, 16, false);
+        ASSERT_EQ(serial.size(), 1u);
+        EXPECT_EQ(serial.begin(0), 0u);
+        EXPECT_EQ(serial.end(0), count);
+        const detail::PartRanges parallel(count, 16, true);
+        ASSERT_GE(parallel.size(), 1u);
+        EXPECT_EQ(parallel.end(parallel.size() - 1), count) << "the parts end at the last item";
+        for (std::size_t p = 1; p < parallel.size(); ++p) EXPECT_EQ(parallel.begin(p), parallel.end(p - 1));
+    }
+}
+
 TEST(TaskGroup, GroupWhoseTasksTheBusyHelperCannotTakeRunsThemItself) {
     std::promise<void> release;
     std::shared_future<void> released = release.get_future().share();

@@ -191,12 +191,38 @@ TaskGroup::~TaskGroup() {
     }
 }
 
+// A serial group is never in the helper's list, so its tasks are the
+// caller's alone: no lock to take (a small cut's stages run several groups).
 void TaskGroup::run(std::function<void()> task) {
+    if (!parallel_) {
+        tasks_.push_back(std::move(task));
+        return;
+    }
     HelperThread::instance().run(*this, std::move(task));
 }
 
 void TaskGroup::wait() {
+    if (!parallel_) {
+        runOwnTasks();
+        return;
+    }
     HelperThread::instance().wait(*this);
+}
+
+void TaskGroup::runOwnTasks() {
+    std::exception_ptr error;
+    while (next_ < tasks_.size()) {
+        // Moved out: a task may queue another in this group (tasks_ may grow).
+        const std::function<void()> task = std::move(tasks_[next_++]);
+        try {
+            task();
+        } catch (...) {
+            if (!error) error = std::current_exception();
+        }
+    }
+    tasks_.clear();
+    next_ = 0;
+    if (error) std::rethrow_exception(error);
 }
 
 std::vector<std::size_t> guidedPartEnds(std::size_t count, std::size_t minPart) {

@@ -82,6 +82,7 @@ public:
 
 private:
     friend class HelperThread;
+    void runOwnTasks();  // a serial group's wait()
     bool parallel_;
     // Guarded by the helper's mutex.
     std::vector<std::function<void()>> tasks_;
@@ -106,13 +107,14 @@ private:
 class PartRanges {
 public:
     PartRanges(std::size_t count, std::size_t minPart, bool parallel)
-        : ends_(parallel ? guidedPartEnds(count, minPart) : std::vector<std::size_t>{count}) {}
-    [[nodiscard]] std::size_t size() const { return ends_.size(); }
+        : count_(count), ends_(parallel ? guidedPartEnds(count, minPart) : std::vector<std::size_t>{}) {}
+    [[nodiscard]] std::size_t size() const { return ends_.empty() ? 1 : ends_.size(); }
     [[nodiscard]] std::size_t begin(std::size_t part) const { return part == 0 ? 0 : ends_[part - 1]; }
-    [[nodiscard]] std::size_t end(std::size_t part) const { return ends_[part]; }
+    [[nodiscard]] std::size_t end(std::size_t part) const { return ends_.empty() ? count_ : ends_[part]; }
 
 private:
-    std::vector<std::size_t> ends_;
+    std::size_t count_;
+    std::vector<std::size_t> ends_;  // empty for one part (serial: no allocation for a small cut)
 };
 
 /// Bytes between what two threads write for their data to stay on separate

@@ -66,6 +66,8 @@ public:
             cornerRanges_.assign(3 * candidates.triangles.size(), Range{});
             const detail::PartRanges parts(candidates.triangles.size(), kMinPartCandidates, parallel);
             crossInParts(crosser, parts.size(), parallel, paths, [&](std::size_t part, std::vector<EdgeJob>& jobs) {
+                // A candidate owns about 1.5 of its edges (3 at most): room for 2 grows rarely.
+                jobs.reserve(kOwnedEdgesPerCandidate * (parts.end(part) - parts.begin(part)));
                 for (std::size_t i = parts.begin(part); i < parts.end(part); ++i) gatherOwnedEdges(i, jobs);
             });
             return;
@@ -75,7 +77,7 @@ public:
         ranges_ = detail::EdgeKeyTable<Range>(candidates.triangles.size() * 3);
         const std::size_t slots = ranges_.slotCount();
         std::vector<EdgeJob> jobs;
-        jobs.reserve(candidates.triangles.size() * 2);
+        jobs.reserve(candidates.triangles.size() * kOwnedEdgesPerCandidate);
         for (std::uint32_t t : candidates.triangles) {
             for (int k = 0; k < 3; ++k) {
                 const std::uint32_t ia = mesh.indices[3 * t + k];
@@ -175,6 +177,11 @@ private:
             }
         }
     };
+
+    /// Room for each candidate's edges in a job list: an edge is shared by
+    /// two candidates where the cut crosses it, so a candidate has about 1.5
+    /// edges of its own; 2 leaves a margin without the 3 a bound would take.
+    static constexpr std::size_t kOwnedEdgesPerCandidate = 2;
 
     /// The fewest candidates (or their edges) a part of the crossings gets
     /// (detail::guidedPartEnds): ~4 us of work against ~1 us of queuing it.

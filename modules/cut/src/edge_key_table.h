@@ -16,7 +16,10 @@ namespace freecut::detail {
 template <typename Value>
 class EdgeKeyTable {
 public:
-    explicit EdgeKeyTable(std::size_t capacity = 0) {
+    /// Empty, without slots (a table a cut may not use costs no allocation): the first insertion makes them.
+    EdgeKeyTable() = default;
+    /// Room for `capacity` keys without growing.
+    explicit EdgeKeyTable(std::size_t capacity) {
         std::size_t slots = 16;
         while (slots < 2 * capacity) slots *= 2;
         slots_.assign(slots, Slot{});
@@ -34,6 +37,7 @@ public:
         return {&slots_[i].value, true};
     }
     [[nodiscard]] const Value* find(std::uint64_t key) const {
+        if (slots_.empty()) return nullptr;
         for (std::size_t i = slotOf(key); slots_[i].key != 0; i = (i + 1) & mask_) {
             if (slots_[i].key == key) return &slots_[i].value;
         }
