@@ -70,9 +70,12 @@ public:
         if (wake) wake_.notify_one();
     }
 
+    /// Whether a group has tasks not taken yet, without the lock (spinners poll it).
+    [[nodiscard]] bool hasQueued() const { return queuedGroups_.load(std::memory_order_acquire) != 0; }
+
     /// The oldest group's next task, run on the calling thread; false when no task is queued.
     bool runQueued() {
-        if (queuedGroups_.load(std::memory_order_acquire) == 0) return false;  // spinners poll this: no lock
+        if (!hasQueued()) return false;
         std::unique_lock<std::mutex> lock = spinLocked(mutex_);
         if (groups_.empty()) return false;
         runTaken(*groups_.front(), lock);
@@ -143,7 +146,7 @@ private:
 
     // Looks for queued work without the lock for up to kSpinBeforeSleep (the caller then checks under it).
     void spinForWork() const {
-        spinUntil([this] { return queuedGroups_.load(std::memory_order_acquire) != 0; }, kSpinBeforeSleep);
+        spinUntil([this] { return hasQueued(); }, kSpinBeforeSleep);
     }
 
     void serve() {
@@ -238,6 +241,10 @@ std::vector<std::size_t> guidedPartEnds(std::size_t count, std::size_t minPart) 
 
 bool runQueuedTask() {
     return HelperThread::instance().runQueued();
+}
+
+bool hasQueuedTask() {
+    return HelperThread::instance().hasQueued();
 }
 
 }  // namespace freecut::detail

@@ -137,4 +137,8 @@ struct alignas(kFalseSharingBytes) CacheLinePadded {
 /// it does that thread's queued work meanwhile instead of idling.
 bool runQueuedTask();
 
+/// Whether some group has a task no thread has taken yet (a look without
+/// the helper's lock, for a spinning thread deciding to call runQueuedTask).
+[[nodiscard]] bool hasQueuedTask();
+
 }  // namespace freecut::detail

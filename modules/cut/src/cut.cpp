@@ -7,7 +7,6 @@
 #include <condition_variable>
 #include <functional>
 #include <mutex>
-#include <thread>
 
 #include <glm/geometric.hpp>
 
@@ -118,21 +117,13 @@ public:
     /// The milliseconds it took (those tasks included) are added to `waitedMs`.
     CapMeshSide wait(double& waitedMs) {
         const Clock::time_point start = Clock::now();
-        Clock::time_point lastTask = start;
-        while (state_.load(std::memory_order_acquire) == State::Waiting) {
-            if (detail::runQueuedTask()) {
-                lastTask = Clock::now();
-                continue;
-            }
-            const Clock::duration spun = Clock::now() - lastTask;
-            if (spun < detail::kPauseSpin) {
-                detail::relaxCpu();
-            } else if (spun < detail::kSpinBeforeSleep) {
-                std::this_thread::yield();
-            } else {
-                std::unique_lock<std::mutex> lock(mutex_);
-                changed_.wait_for(lock, kHandoffPoll, [this] { return state_.load(std::memory_order_relaxed) != State::Waiting; });
-            }
+        const auto waiting = [this] { return state_.load(std::memory_order_acquire) == State::Waiting; };
+        while (waiting()) {
+            if (detail::runQueuedTask()) continue;
+            // The spin starts again after each task: the split queues its next soon after.
+            if (detail::spinUntil([&] { return !waiting() || detail::hasQueuedTask(); }, detail::kSpinBeforeSleep)) continue;
+            std::unique_lock<std::mutex> lock(mutex_);
+            changed_.wait_for(lock, kHandoffPoll, [this] { return state_.load(std::memory_order_relaxed) != State::Waiting; });
         }
         const State state = state_.load(std::memory_order_acquire);
         if (state == State::Given) {
