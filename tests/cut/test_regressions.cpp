@@ -314,6 +314,29 @@ TEST(Regression, EdgeCrossedTwiceWithOneCurvedChordIsNoInsideMismatch) {
     }
 }
 
+// Found by tools/soak (calibration cube, seed 12120373): a letter's wall,
+// nearly parallel to the view, crossed twice along its foot (the edge where
+// it meets the top face). In the wall's triangle the cut curves up through
+// an interior point; in the top face's it stays straight along the edge,
+// so the small loop of 3 points bounds a sliver of the wall, and the split
+// gave the straight segment that sliver's normal (the wall's) instead of
+// the top face's. Its one wrong vote outweighed the two right ones (+0.355
+// against -0.195 and -0.146) and the caps refused with "inside disagrees".
+// Such a segment has no normal now (split.cpp, crossesOneEdgeTwice).
+TEST(Regression, EdgeCrossedTwiceAtAWallsFootIsNoInsideMismatch) {
+    FREECUT_REQUIRE_SHARED_MESHES();
+    const Mesh cube = loadedMesh(test::sharedMesh("xyz-calibration-cube-20mm.stl"));
+    const char* file = "xyz_cube_seed_12120373_edge_crossed_twice_at_a_walls_foot.json";
+    const StrokeSurfaceResult surface = buildRuledSurface(strokeFrom(file));
+    ASSERT_EQ(surface.status, StrokeStatus::Ok);
+    const CutResult result = cutMesh(cube, surface.surface);
+    ASSERT_EQ(result.status, CutStatus::Cut) << result.message;
+    test::expectValidSolidCut(cube, surface.surface, result, file);
+    EXPECT_EQ(result.pieces.size(), 2u);
+    EXPECT_EQ(result.loops.size(), 2u) << "the section and the small loop at the wall's foot";
+    EXPECT_EQ(result.stats.degenerateFaces, 0u);
+}
+
 }  // namespace
 }  // namespace freecut
 

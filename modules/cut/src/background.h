@@ -84,7 +84,7 @@ private:
     friend class HelperThread;
     void runOwnTasks();  // a serial group's wait()
     bool parallel_;
-    // Guarded by the helper's mutex.
+    // Guarded by the helper's mutex; a serial group's are the caller's alone.
     std::vector<std::function<void()>> tasks_;
     std::size_t next_ = 0;      // tasks_[next_..] are not taken yet
     // Taken by the helper and not finished: changed under the mutex, read

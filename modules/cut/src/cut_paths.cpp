@@ -66,7 +66,6 @@ public:
             cornerRanges_.assign(3 * candidates.triangles.size(), Range{});
             const detail::PartRanges parts(candidates.triangles.size(), kMinPartCandidates, parallel);
             crossInParts(crosser, parts.size(), parallel, paths, [&](std::size_t part, std::vector<EdgeJob>& jobs) {
-                // A candidate owns about 1.5 of its edges (3 at most): room for 2 grows rarely.
                 jobs.reserve(kOwnedEdgesPerCandidate * (parts.end(part) - parts.begin(part)));
                 for (std::size_t i = parts.begin(part); i < parts.end(part); ++i) gatherOwnedEdges(i, jobs);
             });

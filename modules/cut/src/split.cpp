@@ -1557,9 +1557,26 @@ private:
         if (input_.hasColors()) tasks.run([copy] { copy(&Mesh::colors); });
     }
 
+    // A segment between two crossings of one mesh edge is a chord kept
+    // straight along that edge in one of its triangles, where the cut crosses
+    // the edge twice; the edge's other triangle meets the surface between the
+    // two crossings too (its chord curves through interior points), and the
+    // sliver that chord cuts off is the triangle on the straight segment's
+    // forward side. That sliver's normal is not the mesh's side of the
+    // segment (the calibration cube's seed 12120373: a letter's wall nearly
+    // parallel to the view, crossed twice along its foot; the top face's
+    // normal was the one that counted), so such a segment has none.
+    [[nodiscard]] static bool crossesOneEdgeTwice(const CutPaths& paths, const PathNode& a, const PathNode& b) {
+        if (a.kind != PathNode::Kind::Edge || b.kind != PathNode::Kind::Edge) return false;
+        const EdgeCrossing& ca = paths.crossings[a.id];
+        const EdgeCrossing& cb = paths.crossings[b.id];
+        return ca.low == cb.low && ca.high == cb.high;
+    }
+
     // The two fan edges of each loop segment, in the order made (segmentEdges_:
     // localTriangle kNoFanEdge when it has not exactly two), and the segment's
-    // normal: its triangle's on the side the segment runs forward.
+    // normal: its triangle's on the side the segment runs forward (none for
+    // a segment between two crossings of one edge: crossesOneEdgeTwice).
     void findSegmentNormals(const CutPaths& paths, SplitBoundary& boundary) {
         boundary.loopSegmentNormals.resize(paths.loops.size());
         segmentEdges_.resize(paths.loops.size());
@@ -1574,6 +1591,7 @@ private:
                 const std::uint32_t* group = fanGroupOf_.find(fanKey(pairKey(wa, wb)));
                 if (group == nullptr || fanGroups_[*group].count != 2) continue;
                 segmentEdges_[l][i] = {fanEdges_[fanGroups_[*group].first], fanEdges_[fanGroups_[*group].second]};
+                if (crossesOneEdgeTwice(paths, nodes[i], nodes[detail::nextInRing(i, n)])) continue;
                 for (const FanEdge& e : segmentEdges_[l][i]) {
                     if (e.from() == wa) normals[i] = loopTriangleNormal(e.localTriangle);
                 }
