@@ -122,5 +122,18 @@ TEST(GltfRobustness, GlbWhoseBinChunkRunsPastTheDeclaredLengthFailsCleanly) {
     EXPECT_TRUE(read.mesh.empty());
 }
 
+// Found by CI's fuzz_gltf: a Draco primitive whose indices accessor has
+// component type 5127 (no such type). tinygltf takes its size as -1 and
+// asked for a decoded index buffer of 2^32 - 9 bytes (out of memory). The
+// Draco preflight now refuses unknown component types of a Draco
+// primitive's indices and attributes before anything is decoded.
+TEST(GltfRobustness, DracoIndicesOfAnUnknownComponentTypeFailCleanly) {
+    const std::string path = testDataPath("malformed/glb-draco-indices-of-unknown-component-type.glb").string();
+    const gltf::ReadResult read = gltf::readGltfFile(path);
+    EXPECT_FALSE(read.ok);
+    EXPECT_NE(read.error.find("component type"), std::string::npos) << read.error;
+    EXPECT_TRUE(read.mesh.empty());
+}
+
 }  // namespace
 }  // namespace freecut::test

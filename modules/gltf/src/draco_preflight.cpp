@@ -21,6 +21,7 @@ using Json = nlohmann::json;
 constexpr const char* kDracoExtension = "KHR_draco_mesh_compression";
 constexpr int kUnsignedByte = 5121;
 constexpr int kUnsignedShort = 5123;
+constexpr int kUnsignedInt = 5125;
 
 /// `object[key]` when it is an integer in [0, limit); otherwise fails with `what`.
 std::size_t indexIn(const Json& object, const char* key, std::size_t limit, const std::string& what) {
@@ -125,16 +126,32 @@ void verifyDecodedStream(const Json& root, const Json& primitive, const Json& ex
     }
 }
 
+// tinygltf sizes each decoded buffer by its accessor's component size,
+// which it takes as -1 for a component type it does not know: a size near
+// 2^32 or 2^64 (an index accessor of type 5127 asked for 4 GiB). So the
+// types are checked before any stream is decoded, wherever its bytes are.
+void checkComponentTypes(const Json& root, const Json& primitive, const Json& attributes, const std::string& what) {
+    for (const auto& [semantic, id] : attributes.items()) {
+        if (!id.is_number_unsigned()) fail(what + ": Draco attribute id of " + semantic + " is not an integer");
+        if (componentBytes(primitiveAccessor(root, primitive, semantic, what)) == 0) {
+            fail(what + ": the accessor of Draco attribute " + semantic + " has no valid component type");
+        }
+    }
+    if (!primitive.contains("indices")) return;
+    const Json& accessors = arrayOf(root, "accessors");
+    const Json& indices = accessors[indexIn(primitive, "indices", accessors.size(), what)];
+    const auto type = indices.is_object() ? unsignedOr(indices, "componentType", 0) : 0;
+    if (type != kUnsignedByte && type != kUnsignedShort && type != kUnsignedInt) {
+        fail(what + ": its indices' component type is not an unsigned byte, short or int");
+    }
+}
+
 void checkPrimitive(const Json& root, const Json& primitive, const PreflightInput& input, const std::string& what) {
     const Json& extension = primitive["extensions"][kDracoExtension];
     if (!extension.is_object()) fail(what + ": the extension is not an object");
     const auto attributes = extension.find("attributes");
     if (attributes == extension.end() || !attributes->is_object()) fail(what + ": 'attributes' is missing");
-    for (const auto& [semantic, id] : attributes->items()) {
-        if (!id.is_number_unsigned()) fail(what + ": Draco attribute id of " + semantic + " is not an integer");
-        (void)primitiveAccessor(root, primitive, semantic, what);
-    }
-    if (primitive.contains("indices")) (void)indexIn(primitive, "indices", arrayOf(root, "accessors").size(), what);
+    checkComponentTypes(root, primitive, *attributes, what);
 
     const DracoStream stream = locateStream(root, extension, what);
     const Json& buffer = arrayOf(root, "buffers")[stream.buffer];
