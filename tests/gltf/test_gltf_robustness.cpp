@@ -108,6 +108,15 @@ TEST(GltfRobustness, GlbDeclaringLessThanItsHeadersFailsCleanly) {
     EXPECT_FALSE(read.error.empty());
 }
 
+// tests/data/malformed/`file` fails to read with `reason` in its error, and no mesh.
+void expectMalformedFileFails(const char* file, const char* reason) {
+    const std::string path = testDataPath(std::string("malformed/") + file).string();
+    const gltf::ReadResult read = gltf::readGltfFile(path);
+    EXPECT_FALSE(read.ok) << file;
+    EXPECT_NE(read.error.find(reason), std::string::npos) << read.error;
+    EXPECT_TRUE(read.mesh.empty()) << file;
+}
+
 // Found by fuzz_gltf (tests/data/malformed/glb-bin-chunk-past-declared-length.glb,
 // also in the fuzz corpus): a GLB whose BIN chunk runs 7 bytes past the
 // length its header declares, with a Draco bufferView naming a buffer that
@@ -115,11 +124,7 @@ TEST(GltfRobustness, GlbDeclaringLessThanItsHeadersFailsCleanly) {
 // skipped, while tinygltf read the file to its real end and indexed the
 // missing buffer in its Draco decoding (heap-buffer-overflow).
 TEST(GltfRobustness, GlbWhoseBinChunkRunsPastTheDeclaredLengthFailsCleanly) {
-    const std::string path = testDataPath("malformed/glb-bin-chunk-past-declared-length.glb").string();
-    const gltf::ReadResult read = gltf::readGltfFile(path);
-    EXPECT_FALSE(read.ok);
-    EXPECT_NE(read.error.find("malformed GLB"), std::string::npos) << read.error;
-    EXPECT_TRUE(read.mesh.empty());
+    expectMalformedFileFails("glb-bin-chunk-past-declared-length.glb", "malformed GLB");
 }
 
 // Found by CI's fuzz_gltf: a Draco primitive whose indices accessor has
@@ -128,11 +133,7 @@ TEST(GltfRobustness, GlbWhoseBinChunkRunsPastTheDeclaredLengthFailsCleanly) {
 // Draco preflight now refuses unknown component types of a Draco
 // primitive's indices and attributes before anything is decoded.
 TEST(GltfRobustness, DracoIndicesOfAnUnknownComponentTypeFailCleanly) {
-    const std::string path = testDataPath("malformed/glb-draco-indices-of-unknown-component-type.glb").string();
-    const gltf::ReadResult read = gltf::readGltfFile(path);
-    EXPECT_FALSE(read.ok);
-    EXPECT_NE(read.error.find("component type"), std::string::npos) << read.error;
-    EXPECT_TRUE(read.mesh.empty());
+    expectMalformedFileFails("glb-draco-indices-of-unknown-component-type.glb", "component type");
 }
 
 }  // namespace

@@ -33,6 +33,16 @@ std::unique_lock<std::mutex> spinLocked(std::mutex& mutex) {
     return lock;
 }
 
+// Runs `task`, returning what it threw (null when nothing).
+std::exception_ptr runTask(const std::function<void()>& task) {
+    try {
+        task();
+    } catch (...) {
+        return std::current_exception();
+    }
+    return nullptr;
+}
+
 }  // namespace
 
 // The process's helper thread and the groups it may take tasks from.
@@ -135,15 +145,6 @@ private:
         return task;
     }
 
-    static std::exception_ptr runTask(std::function<void()>& task) {
-        try {
-            task();
-        } catch (...) {
-            return std::current_exception();
-        }
-        return nullptr;
-    }
-
     // Looks for queued work without the lock for up to kSpinBeforeSleep (the caller then checks under it).
     void spinForWork() const {
         spinUntil([this] { return hasQueued(); }, kSpinBeforeSleep);
@@ -217,11 +218,8 @@ void TaskGroup::runOwnTasks() {
     while (next_ < tasks_.size()) {
         // Moved out: a task may queue another in this group (tasks_ may grow).
         const std::function<void()> task = std::move(tasks_[next_++]);
-        try {
-            task();
-        } catch (...) {
-            if (!error) error = std::current_exception();
-        }
+        std::exception_ptr thrown = runTask(task);
+        if (thrown && !error) error = std::move(thrown);
     }
     tasks_.clear();
     next_ = 0;
